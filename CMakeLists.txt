@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.20)
+project(morph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MORPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MORPH_BUILD_TOOLS "Build the morph command line" ON)
+option(MORPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(glm REQUIRED)
+
+add_subdirectory(engine)
+if(MORPH_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(MORPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(MORPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

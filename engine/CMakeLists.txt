@@ -1,0 +1,15 @@
+# The CPU engine: mesh pair → plan → CPU reference evaluation. No Vulkan.
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+file(GLOB MORPH_ENGINE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+add_library(morph_engine STATIC ${MORPH_ENGINE_SOURCES})
+add_library(morph::engine ALIAS morph_engine)
+target_include_directories(morph_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF)
+target_compile_options(morph_engine PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

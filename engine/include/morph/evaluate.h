@@ -1,0 +1,26 @@
+// morph/evaluate.h — the CPU reference evaluator: plan + t → positions.
+//
+// Uses the shared functions of morph/plan_layout.h in float, exactly as the
+// compute shader does, so the GPU is checked against the same arithmetic.
+// t ≤ 0 returns the initial positions and t ≥ 1 the target positions, bit for
+// bit, for every method.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "morph/plan.h"
+
+namespace morph {
+
+/// Writes plan.vertexCount() positions to `out` (caller-owned, that many).
+void evaluate(const Plan& plan, float t, Method method, glm::vec3* out);
+
+/// Convenience form returning a new vector.
+std::vector<glm::vec3> evaluate(const Plan& plan, float t, Method method);
+
+/// One vertex (index < plan.vertexCount()).
+glm::vec3 evaluateVertex(const Plan& plan, size_t vertex, float t, Method method);
+
+}  // namespace morph

@@ -1,0 +1,59 @@
+// morph/io.h — reading meshes from files and writing frames.
+//
+// Every reader fails with a one-line message that starts with the file's path:
+// "PATH: what is wrong" (with a line number for text formats). Readers check
+// syntax and structure; validatePair (morph/mesh.h) checks what a morph needs.
+// Every writer writes to a temporary file beside the destination and renames it
+// into place when complete, so a failed write leaves no partial file and an
+// existing file is replaced only on success.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "morph/mesh.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// Reads a mesh by file extension (case-insensitive): .obj or .ply.
+/// Polygons with more than three corners are split into a fan from their first
+/// corner, the same way in every file, so that two files with the same polygons
+/// get the same triangles whatever their shape.
+Status readMesh(const std::string& path, Mesh* out);
+
+/// Wavefront OBJ: `v x y z [w]` and `f a b c …` lines (a, b, c may be
+/// `i`, `i/t`, `i//n`, `i/t/n`; negative indices count back from the last
+/// vertex). Other statements (vt, vn, g, o, s, usemtl, mtllib, …) are ignored,
+/// so a missing .mtl is not an error. Fails on a malformed number, a
+/// non-finite coordinate, an index of 0 or out of range, a face with fewer than
+/// three corners, or a file without vertices or faces.
+Status readObj(const std::string& path, Mesh* out);
+
+/// PLY, ascii or binary (little or big endian): the `vertex` element's x, y, z
+/// (any numeric type) and the `face` element's `vertex_indices` or
+/// `vertex_index` list. Other elements and properties are skipped.
+Status readPly(const std::string& path, Mesh* out);
+
+/// glTF 2.0 (.gltf or .glb): the first mesh that has morph targets, all of
+/// its triangle primitives merged in order. `from` = the base POSITION,
+/// `to` = POSITION + the chosen target's POSITION delta; sparse accessors are
+/// applied (tinygltf reads them but does not apply them). `target` is a name
+/// from the mesh's extras.targetNames or a 0-based index. Fails when the file
+/// has no mesh with targets, the target does not exist (the message lists the
+/// ones there are), a primitive is not a triangle list, or an accessor is
+/// malformed.
+Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to);
+
+/// Writes an OBJ (`v` lines with 9 significant digits, which round-trip
+/// float exactly, and 1-based `f` lines), with `comment` as a leading
+/// `# ` line if not empty. Atomic as described above.
+Status writeObj(const std::string& path, const std::vector<glm::vec3>& positions,
+                const std::vector<Triangle>& triangles, const std::string& comment = {});
+
+/// Writes `contents` to `path` atomically (temporary file + rename).
+Status writeFileAtomic(const std::string& path, const std::string& contents);
+
+}  // namespace morph

@@ -1,0 +1,116 @@
+// morph/plan.h — the preprocessing: from a mesh pair to the packed per-vertex plan.
+//
+// The paper's pipeline (its section 3, as ../shared/paper/NOTES.md reads it):
+//  1. vertex normals n1, n2 (morph/normals.h) and every vertex's own circle
+//     (morph/circle.h) — these do not depend on the plane, so they are computed
+//     once, not once per candidate;
+//  2. for each candidate transformation plane (morph/planes.h):
+//     - directory vertices: those with a normal n1 at angle α ≤ 1° to the plane
+//       (|n1·u| ≤ sin 1°). They keep their own circle (or move linearly if they
+//       have none, which means θ_d = 0);
+//     - every other vertex steals θ from its nearest directory vertex in edge
+//       hops (multi-source BFS, ties to the smaller vertex index; morph/topology.h)
+//       and gets the plane-specific circle (morph/circle.h planeCircle): centre
+//       in the plane through P parallel to the transformation plane, the
+//       candidate nearer its own centre, or — when it has no own centre — the
+//       one that turns the same way about u as its donor;
+//     - a vertex that no directory vertex reaches (a part with none) moves
+//       linearly, and so does one whose stolen θ is 0;
+//     - the shape at t = 0.5 and its volume (morph/volume.h cappedVolume);
+//  3. the plane whose t = 0.5 volume is closest to (V_initial + V_final)/2
+//     wins (eq. 20–21); ties go to the earlier candidate.
+// Cost: O(V + T) per candidate; no neighbour lists beyond one CSR adjacency.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "morph/circle.h"
+#include "morph/mesh.h"
+#include "morph/normals.h"
+#include "morph/plan_layout.h"
+#include "morph/planes.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// The per-frame methods. Every method evaluates the same plan.
+enum class Method : uint32_t {
+  /// The paper as written: central projection of the chord point (eq. 17–19).
+  /// Keeps the arcs but not the timing: at large angles it rushes through the
+  /// middle of the arc.
+  Paper = gpu::MORPH_METHOD_PAPER,
+  /// The paper's arcs at constant angular speed. At t = 0.5 it gives the same
+  /// shape as Paper (the chord's midpoint projects onto the arc's midpoint), so
+  /// the plane choice is the same. The default: it is what Paper means to do.
+  Uniform = gpu::MORPH_METHOD_UNIFORM,
+  /// Straight lines, (1 − t)·P + t·P' (eq. 14–16): the baseline.
+  Linear = gpu::MORPH_METHOD_LINEAR,
+};
+
+/// Parses "paper", "uniform" or "linear"; false for anything else.
+bool parseMethod(const std::string& name, Method* out);
+const char* toString(Method method);
+
+/// What buildPlan uses.
+struct PlanOptions {
+  NormalWeighting normals = NormalWeighting::Paper;
+  /// Candidate planes; buildPlan fails on an empty list.
+  std::vector<Plane> planes = candidatePlanes(12);
+  /// A vertex is a directory vertex when its normal is within this angle of
+  /// the plane (the paper: π/180).
+  double directory_angle = 3.14159265358979323846 / 180.0;
+};
+
+/// Counts of the kinds of vertex for one candidate plane.
+struct KindCounts {
+  size_t own = 0;       ///< directory vertices with their own circle
+  size_t plane = 0;     ///< non-directory, plane circle, nearest own centre
+  size_t fallback = 0;  ///< non-directory, plane circle, side by donor's sense
+  size_t linear = 0;    ///< straight lines, for any reason
+  size_t directory = 0; ///< directory vertices (own circle or θ_d = 0)
+  size_t unreached = 0; ///< non-directory vertices no directory vertex reaches
+};
+
+/// One candidate plane as tested: its t = 0.5 volume and what it did.
+struct PlaneTrial {
+  Plane plane;
+  double volume_half = 0.0;  ///< capped volume of the t = 0.5 shape
+  double deviation = 0.0;    ///< |V_ref − volume_half|
+  KindCounts counts;
+};
+
+/// The plan: everything the per-frame evaluation needs, in the GPU's layout,
+/// plus what the preprocessing decided (for reports).
+struct Plan {
+  /// One record and one axis word per vertex (morph/plan_layout.h).
+  std::vector<gpu::MorphArcRecord> records;
+  std::vector<uint32_t> axes;
+  /// The target positions P', for t = 1 and the linear method.
+  std::vector<glm::vec3> targets;
+  /// The plane table: every candidate as tested, and which one won.
+  std::vector<PlaneTrial> trials;
+  size_t chosen = 0;
+  double volume_initial = 0.0;  ///< capped volume of the initial shape
+  double volume_target = 0.0;   ///< capped volume of the target shape
+  size_t missing_normals = 0;   ///< vertices without a normal (morph/normals.h)
+
+  size_t vertexCount() const { return records.size(); }
+  const PlaneTrial& chosenTrial() const { return trials[chosen]; }
+};
+
+/// Runs the whole preprocessing. Fails only on an empty plane list.
+Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
+
+/// Packs one vertex's arc into its record and axis word. `p` is the vertex's
+/// initial position (copied bit for bit), `p_target` its target.
+void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint32_t kind,
+             gpu::MorphArcRecord* record, uint32_t* axis_word);
+
+/// The plan for one given plane only, with its single trial filled in
+/// (buildPlan runs the same steps per candidate). For tests and tools that
+/// study one plane.
+Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const Plane& plane,
+                         Plan* out);
+
+}  // namespace morph

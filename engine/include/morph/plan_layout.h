@@ -1,0 +1,184 @@
+/* morph/plan_layout.h — THE packed per-vertex plan, defined once for C++ and GLSL.
+ *
+ * Included by the engine (C++17 with GLM) and by the compute shaders (GLSL 450
+ * with GL_GOOGLE_include_directive), so both read and evaluate the same bits
+ * with the same arithmetic. Keep to the common subset of the two languages:
+ * value parameters only, float literals with an f suffix, no references, no
+ * overloading, no templates.
+ *
+ * ## The record: 32 bytes per vertex (two vec4, std430 array stride 32)
+ *   origin_angle.xyz  P, the vertex's initial position (bit-exact copy)
+ *   origin_angle.w    θ, the turning angle in radians, 0 ≤ θ < π.
+ *                     θ == 0 means a straight line.
+ *   radius_axial.xyz  θ > 0: e1 = P − C, the radius vector from the centre C to P
+ *                            (radius r = |e1|, centre C = P − e1);
+ *                     θ == 0: P' − P, the whole displacement.
+ *   radius_axial.w    θ > 0: h, the signed distance moved along the axis w by
+ *                            t = 1 (the paper's linear motion along the
+ *                            transformation plane's normal); θ == 0: 0.
+ * plus one 32-bit axis word per vertex, in a second array (4 bytes per vertex):
+ *   bits 0–23   ψ, the rotation axis w as an angle in the plane perpendicular
+ *               to e1: w = cos ψ·b1 + sin ψ·b2 with (b1, b2) the orthonormal
+ *               basis of morphBasis(e1), ψ = (q / 2^24 − 1/2)·2π. The
+ *               quantisation step, 3.7e-7 rad, is below float resolution.
+ *               The vertex turns by +θ about w (right-hand rule). Unused (0)
+ *               when θ == 0.
+ *   bits 24–25  kind: MORPH_KIND_* below (how the arc was found; for reports
+ *               and debugging, never needed to evaluate).
+ *   bits 26–31  reserved, 0.
+ * and the target positions P' (read only for t == 1 and by the linear method).
+ *
+ * Why this shape: the per-frame kernel reads 36 bytes per vertex where a lerp
+ * of two vec4 positions reads 32; C is stored relative to P so that nearly
+ * straight arcs (huge r, tiny θ) keep their precision in float; the arc is
+ * rotation-based so θ up to π is well defined.
+ *
+ * ## Evaluation, 0 < t < 1 (t ≤ 0 gives P, t ≥ 1 gives P', both bit-exact)
+ *   uniform: P(t) = P + 2 sin(tθ/2)·(cos(tθ/2)·e2 − sin(tθ/2)·e1) + t·h·w,
+ *            with e2 = w × e1 — constant angular speed along the arc.
+ *   paper:   the paper's eq. 17–19: the chord point of the arc's plane,
+ *            P + t·(P'' − P) with P'' = the arc's end before the axial part,
+ *            projected from C onto the circle, plus t·h·w.
+ *   linear:  (1 − t)·P + t·P' (eq. 14–16).
+ * sin and cos come from morphSinCos (a polynomial, |error| < 1.2e-7 on
+ * [−π/2, π/2]), not from the GLSL built-ins, whose absolute error Vulkan only
+ * bounds by 2^-11.
+ */
+#ifndef MORPH_PLAN_LAYOUT_H
+#define MORPH_PLAN_LAYOUT_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+namespace morph {
+namespace gpu {
+using glm::cross;
+using glm::dot;
+using glm::length;
+using glm::normalize;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+typedef uint32_t uint;
+#define MORPH_CONST static constexpr
+#define MORPH_FN inline
+#else
+#define MORPH_CONST const
+#define MORPH_FN
+#endif
+
+/* Methods, as passed to the evaluators (and the shader's push constants). */
+MORPH_CONST uint MORPH_METHOD_PAPER = 0u;
+MORPH_CONST uint MORPH_METHOD_UNIFORM = 1u;
+MORPH_CONST uint MORPH_METHOD_LINEAR = 2u;
+
+/* Kinds of arc, bits 24–25 of the axis word. */
+MORPH_CONST uint MORPH_KIND_LINE = 0u;      /* straight line (θ == 0) */
+MORPH_CONST uint MORPH_KIND_OWN = 1u;       /* directory vertex: its own circle */
+MORPH_CONST uint MORPH_KIND_PLANE = 2u;     /* stolen θ, centre in the plane, nearest own C */
+MORPH_CONST uint MORPH_KIND_FALLBACK = 3u;  /* stolen θ, no own C: side by the donor's sense */
+
+MORPH_CONST uint MORPH_AXIS_BITS = 24u;
+MORPH_CONST uint MORPH_AXIS_MASK = 0x00ffffffu;
+MORPH_CONST uint MORPH_KIND_SHIFT = 24u;
+MORPH_CONST float MORPH_TWO_PI = 6.28318530717958647692f;
+
+struct MorphArcRecord {
+  vec4 origin_angle;
+  vec4 radius_axial;
+};
+
+/* sin and cos of x, |x| ≤ π/2, by Taylor polynomials to x^13 and x^14 in Horner
+ * form: truncation error < 6e-10 there, so the float rounding (a few ulp of 1)
+ * dominates. Returns vec2(sin x, cos x). */
+MORPH_FN vec2 morphSinCos(float x) {
+  float x2 = x * x;
+  float s = x * (1.0f + x2 * (-1.6666666666666667e-1f + x2 * (8.3333333333333333e-3f +
+            x2 * (-1.9841269841269841e-4f + x2 * (2.7557319223985891e-6f +
+            x2 * (-2.5052108385441719e-8f + x2 * 1.6059043836821615e-10f))))));
+  float c = 1.0f + x2 * (-0.5f + x2 * (4.1666666666666667e-2f + x2 * (-1.3888888888888889e-3f +
+            x2 * (2.4801587301587302e-5f + x2 * (-2.7557319223985891e-7f +
+            x2 * (2.0876756987868099e-9f - x2 * 1.1470745597729725e-11f))))));
+  return vec2(s, c);
+}
+
+/* First vector b1 of the orthonormal basis (b1, b2) of the plane perpendicular
+ * to n = normalize(e1) (Duff et al., "Building an Orthonormal Basis,
+ * Revisited", JCGT 2017); b2 = morphBasis2(e1). */
+MORPH_FN vec3 morphBasis1(vec3 e1) {
+  vec3 n = normalize(e1);
+  float sgn = n.z >= 0.0f ? 1.0f : -1.0f;
+  float a = -1.0f / (sgn + n.z);
+  float b = n.x * n.y * a;
+  return vec3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+}
+MORPH_FN vec3 morphBasis2(vec3 e1) {
+  vec3 n = normalize(e1);
+  float sgn = n.z >= 0.0f ? 1.0f : -1.0f;
+  float a = -1.0f / (sgn + n.z);
+  float b = n.x * n.y * a;
+  return vec3(b, sgn + n.y * n.y * a, -n.y);
+}
+
+/* The unit rotation axis w from the radius vector and the axis word. */
+MORPH_FN vec3 morphDecodeAxis(vec3 e1, uint axis_word) {
+  float psi = (float(axis_word & MORPH_AXIS_MASK) * (1.0f / 16777216.0f) - 0.5f) * MORPH_TWO_PI;
+  vec2 sc = morphSinCos(0.5f * psi);
+  float cos_psi = 1.0f - 2.0f * sc.x * sc.x;
+  float sin_psi = 2.0f * sc.x * sc.y;
+  return cos_psi * morphBasis1(e1) + sin_psi * morphBasis2(e1);
+}
+
+/* The kind bits of an axis word (MORPH_KIND_*). */
+MORPH_FN uint morphKind(uint axis_word) { return axis_word >> MORPH_KIND_SHIFT; }
+
+/* Constant angular speed, 0 < t < 1. */
+MORPH_FN vec3 morphArcUniform(MorphArcRecord rec, uint axis_word, float t) {
+  vec3 p = vec3(rec.origin_angle);
+  float theta = rec.origin_angle.w;
+  vec3 e1 = vec3(rec.radius_axial);
+  if (theta == 0.0f) return p + t * e1;
+  vec3 w = morphDecodeAxis(e1, axis_word);
+  vec3 e2 = cross(w, e1);
+  vec2 sc = morphSinCos(0.5f * t * theta);
+  return p + (2.0f * sc.x) * (sc.y * e2 - sc.x * e1) + (t * rec.radius_axial.w) * w;
+}
+
+/* The paper's central projection (eq. 17–19), 0 < t < 1. With q = the chord
+ * point minus C, C + r·q/|q| = P + t·chord + k·q where
+ * k = (r − |q|)/|q| = |chord|²·t(1 − t) / (|q|(r + |q|)), an identity that keeps
+ * the result precise when r is huge. At the chord's midpoint through C
+ * (θ → π, where the paper's formula is undefined) it returns the arc's midpoint. */
+MORPH_FN vec3 morphArcPaper(MorphArcRecord rec, uint axis_word, float t) {
+  vec3 p = vec3(rec.origin_angle);
+  float theta = rec.origin_angle.w;
+  vec3 e1 = vec3(rec.radius_axial);
+  if (theta == 0.0f) return p + t * e1;
+  vec3 w = morphDecodeAxis(e1, axis_word);
+  vec3 e2 = cross(w, e1);
+  vec2 sc = morphSinCos(0.5f * theta);
+  vec3 chord = (2.0f * sc.x) * (sc.y * e2 - sc.x * e1);
+  vec3 q = e1 + t * chord;
+  float r = length(e1);
+  float ql = length(q);
+  vec3 axial = (t * rec.radius_axial.w) * w;
+  if (!(ql > 0.0f)) {
+    vec2 m = morphSinCos(0.25f * theta);
+    return p + (2.0f * m.x) * (m.y * e2 - m.x * e1) + axial;
+  }
+  float k = dot(chord, chord) * (t * (1.0f - t)) / (ql * (r + ql));
+  return p + t * chord + k * q + axial;
+}
+
+#ifdef __cplusplus
+static_assert(sizeof(MorphArcRecord) == 32, "the record must match std430: two vec4");
+}  // namespace gpu
+}  // namespace morph
+#endif
+#undef MORPH_CONST
+#undef MORPH_FN
+
+#endif /* MORPH_PLAN_LAYOUT_H */

@@ -1,0 +1,33 @@
+// morph/topology.h — vertex adjacency over edges, for θ stealing (morph/plan.h).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "morph/mesh.h"
+
+namespace morph {
+
+/// Vertex → neighbour lists in compressed (CSR) form: neighbours of v are
+/// neighbours[offsets[v] … offsets[v+1]), sorted, without duplicates or v
+/// itself. Built in O(V + T log d) with d the largest vertex degree.
+struct Adjacency {
+  std::vector<uint32_t> offsets;
+  std::vector<uint32_t> neighbours;
+};
+
+Adjacency buildAdjacency(size_t vertex_count, const std::vector<Triangle>& triangles);
+
+/// Multi-source breadth-first search over edges. For every vertex, the nearest
+/// source vertex in edge hops; among sources equally near, the one with the
+/// smallest index (so the result does not depend on traversal order).
+/// Vertices that no source reaches get kNoSource. Linear time.
+struct NearestSource {
+  static constexpr uint32_t kNoSource = 0xffffffffu;
+  std::vector<uint32_t> source;  ///< per vertex: index of the nearest source
+  std::vector<uint32_t> hops;    ///< per vertex: distance in edges (kNoSource if none)
+};
+
+NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8_t>& is_source);
+
+}  // namespace morph
