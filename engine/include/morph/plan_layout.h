@@ -40,7 +40,7 @@
  *            P + t·(P'' − P) with P'' = the arc's end before the axial part,
  *            projected from C onto the circle, plus t·h·w.
  *   linear:  (1 − t)·P + t·P' (eq. 14–16).
- * sin and cos come from morphSinCos (a polynomial, |error| < 1.2e-7 on
+ * sin and cos come from morphSinCos (a polynomial, |error| < 2e-7 on
  * [−π/2, π/2]), not from the GLSL built-ins, whose absolute error Vulkan only
  * bounds by 2^-11.
  */

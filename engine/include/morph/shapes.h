@@ -13,9 +13,11 @@ namespace morph {
 /// corner and edge vertices are welded. n ≥ 1: 6n² · 2 triangles.
 Mesh cubeMesh(int n);
 
-/// A closed cylinder along z from 0 to `length`, radius `radius`, with
-/// `sides` vertices per ring and `rings` rings (rings ≥ 2, sides ≥ 3), capped
-/// by a centre vertex at each end. Triangles: 2·sides·(rings − 1) + 2·sides.
+/// A closed prism along z from 0 to `length` with `sides` vertices per ring on
+/// a circle of radius `radius` and `rings` rings (rings ≥ 2, sides ≥ 3), each
+/// end capped by a fan from the ring's first vertex. Triangles:
+/// 2·sides·(rings − 1) + 2·(sides − 2); rodMesh(4, 10, …) is the paper's
+/// 76-triangle rod.
 Mesh rodMesh(int sides, int rings, double radius, double length);
 
 /// A closed capsule (cylinder with hemispherical ends) along z, from 0 to

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "morph/mesh.h"
 
 namespace morph {
@@ -19,15 +21,17 @@ struct Adjacency {
 Adjacency buildAdjacency(size_t vertex_count, const std::vector<Triangle>& triangles);
 
 /// Multi-source breadth-first search over edges. For every vertex, the nearest
-/// source vertex in edge hops; among sources equally near, the one with the
-/// smallest index (so the result does not depend on traversal order).
-/// Vertices that no source reaches get kNoSource. Linear time.
+/// source vertex in edge hops. Among sources equally near in hops, the one
+/// nearest in space (Euclidean distance at `positions`, when given; distances
+/// within a relative 1e-6 count as equal), then the one with the smallest index — so the result does not depend on
+/// traversal order. Vertices that no source reaches get kNoSource. Linear time.
 struct NearestSource {
   static constexpr uint32_t kNoSource = 0xffffffffu;
   std::vector<uint32_t> source;  ///< per vertex: index of the nearest source
   std::vector<uint32_t> hops;    ///< per vertex: distance in edges (kNoSource if none)
 };
 
-NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8_t>& is_source);
+NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8_t>& is_source,
+                             const std::vector<glm::vec3>* positions = nullptr);
 
 }  // namespace morph

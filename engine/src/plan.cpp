@@ -1,0 +1,179 @@
+#include "morph/plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "morph/evaluate.h"
+#include "morph/topology.h"
+#include "morph/volume.h"
+
+namespace morph {
+
+bool parseMethod(const std::string& name, Method* out) {
+  if (name == "paper") *out = Method::Paper;
+  else if (name == "uniform") *out = Method::Uniform;
+  else if (name == "linear") *out = Method::Linear;
+  else return false;
+  return true;
+}
+
+const char* toString(Method method) {
+  switch (method) {
+    case Method::Paper: return "paper";
+    case Method::Uniform: return "uniform";
+    case Method::Linear: return "linear";
+  }
+  return "?";
+}
+
+void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint32_t kind,
+             gpu::MorphArcRecord* record, uint32_t* axis_word) {
+  constexpr float kBelowPi = 3.14159250f;  // the largest float below π
+  record->origin_angle = glm::vec4(p, 0.0f);
+  const glm::vec3 straight = glm::vec3(glm::dvec3(p_target) - glm::dvec3(p));
+  auto packLine = [&] {
+    record->origin_angle.w = 0.0f;
+    record->radius_axial = glm::vec4(straight, 0.0f);
+    *axis_word = gpu::MORPH_KIND_LINE << gpu::MORPH_KIND_SHIFT;
+  };
+  if (!arc.isArc()) return packLine();
+  const float theta = std::min(float(arc.theta), kBelowPi);
+  const glm::vec3 e1 = glm::vec3(glm::dvec3(p) - arc.centre);
+  if (!(theta > 0.0f) || (e1.x == 0.0f && e1.y == 0.0f && e1.z == 0.0f) ||
+      !std::isfinite(e1.x + e1.y + e1.z))
+    return packLine();
+  // ψ: the axis in the basis the decoder builds from the stored (float) e1.
+  const glm::dvec3 n = glm::normalize(glm::dvec3(e1));
+  const double sgn = n.z >= 0.0 ? 1.0 : -1.0;
+  const double a = -1.0 / (sgn + n.z);
+  const double b = n.x * n.y * a;
+  const glm::dvec3 b1(1.0 + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+  const glm::dvec3 b2(b, sgn + n.y * n.y * a, -n.y);
+  const double psi = std::atan2(glm::dot(arc.axis, b2), glm::dot(arc.axis, b1));
+  const double unit = psi / (2.0 * 3.14159265358979323846) + 0.5;  // [0, 1]
+  const uint32_t q = uint32_t(std::llround(unit * 16777216.0)) & gpu::MORPH_AXIS_MASK;
+  record->origin_angle.w = theta;
+  record->radius_axial = glm::vec4(e1, float(arc.axial));
+  *axis_word = q | (kind << gpu::MORPH_KIND_SHIFT);
+}
+
+namespace {
+
+// What every candidate plane shares: computed once.
+struct Stage {
+  VertexNormals normals;
+  std::vector<Arc> own;
+  Adjacency adjacency;
+  Boundary boundary;
+  double tiny = 0.0;
+  double volume_initial = 0.0, volume_target = 0.0;
+};
+
+Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
+  Stage s;
+  const size_t n = pair.vertexCount();
+  s.tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
+  s.normals = vertexNormals(pair, options.normals);
+  s.own.resize(n);
+  for (size_t v = 0; v < n; ++v)
+    s.own[v] = ownCircle(glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]), s.normals.initial[v],
+                         s.normals.target[v], s.tiny);
+  s.adjacency = buildAdjacency(n, pair.triangles);
+  s.boundary = findBoundary(n, pair.triangles);
+  s.volume_initial = cappedVolume(pair.from, pair.triangles, s.boundary);
+  s.volume_target = cappedVolume(pair.to, pair.triangles, s.boundary);
+  return s;
+}
+
+// Fills plan->records/axes for one plane and returns the trial.
+PlaneTrial runPlane(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                    const Plane& plane, Plan* plan) {
+  const size_t n = pair.vertexCount();
+  const glm::dvec3 u = plane.normal;
+  const double sin_limit = std::sin(options.directory_angle);
+  std::vector<uint8_t> directory(n, 0);
+  for (size_t v = 0; v < n; ++v) {
+    const glm::dvec3& n1 = s.normals.initial[v];
+    directory[v] = glm::dot(n1, n1) > 0.0 && std::abs(glm::dot(n1, u)) <= sin_limit;
+  }
+  const NearestSource nearest = nearestSources(s.adjacency, directory, &pair.from);
+
+  PlaneTrial trial;
+  trial.plane = plane;
+  plan->records.resize(n);
+  plan->axes.resize(n);
+  for (size_t v = 0; v < n; ++v) {
+    const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
+    Arc arc;
+    uint32_t kind = gpu::MORPH_KIND_LINE;
+    if (directory[v]) {
+      ++trial.counts.directory;
+      arc = s.own[v];
+      if (arc.isArc()) kind = gpu::MORPH_KIND_OWN;
+    } else if (nearest.source[v] == NearestSource::kNoSource) {
+      ++trial.counts.unreached;
+      arc.linear = LinearReason::ZeroAngle;
+    } else {
+      const Arc& donor = s.own[nearest.source[v]];
+      const double theta = donor.isArc() ? donor.theta : 0.0;
+      const double sense = donor.isArc() && glm::dot(donor.axis, u) < 0.0 ? -1.0 : 1.0;
+      const bool has_own = s.own[v].isArc();
+      arc = planeCircle(p, q, u, theta, has_own ? &s.own[v].centre : nullptr, sense, s.tiny);
+      if (arc.isArc()) kind = has_own ? gpu::MORPH_KIND_PLANE : gpu::MORPH_KIND_FALLBACK;
+    }
+    packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
+    switch (gpu::morphKind(plan->axes[v])) {
+      case gpu::MORPH_KIND_OWN: ++trial.counts.own; break;
+      case gpu::MORPH_KIND_PLANE: ++trial.counts.plane; break;
+      case gpu::MORPH_KIND_FALLBACK: ++trial.counts.fallback; break;
+      default: ++trial.counts.linear; break;
+    }
+  }
+  plan->targets = pair.to;
+  const std::vector<glm::vec3> half = evaluate(*plan, 0.5f, Method::Paper);
+  trial.volume_half = cappedVolume(half, pair.triangles, s.boundary);
+  trial.deviation = std::abs(0.5 * (s.volume_initial + s.volume_target) - trial.volume_half);
+  return trial;
+}
+
+void finish(const Stage& s, Plan* plan) {
+  plan->volume_initial = s.volume_initial;
+  plan->volume_target = s.volume_target;
+  plan->missing_normals = s.normals.missing;
+}
+
+}  // namespace
+
+Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const Plane& plane,
+                         Plan* out) {
+  const Stage s = makeStage(pair, options);
+  Plan plan;
+  plan.trials.push_back(runPlane(pair, options, s, plane, &plan));
+  plan.chosen = 0;
+  finish(s, &plan);
+  *out = std::move(plan);
+  return Status::success();
+}
+
+Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
+  if (options.planes.empty()) return Status::failure("no candidate planes");
+  const Stage s = makeStage(pair, options);
+  Plan best, trial_plan;
+  for (size_t k = 0; k < options.planes.size(); ++k) {
+    PlaneTrial trial = runPlane(pair, options, s, options.planes[k], &trial_plan);
+    best.trials.push_back(trial);
+    if (k == 0 || trial.deviation < best.trials[best.chosen].deviation) {
+      best.chosen = k;
+      std::swap(best.records, trial_plan.records);
+      std::swap(best.axes, trial_plan.axes);
+    }
+  }
+  best.targets = pair.to;
+  finish(s, &best);
+  *out = std::move(best);
+  return Status::success();
+}
+
+}  // namespace morph

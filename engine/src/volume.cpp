@@ -1,0 +1,131 @@
+#include "morph/volume.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+
+namespace morph {
+namespace {
+
+double tet(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return glm::dot(a, glm::cross(b, c));
+}
+
+uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+}  // namespace
+
+double signedVolume(const std::vector<glm::vec3>& positions,
+                    const std::vector<Triangle>& triangles) {
+  double sum = 0.0;
+  for (const Triangle& t : triangles)
+    sum += tet(glm::dvec3(positions[t[0]]), glm::dvec3(positions[t[1]]),
+               glm::dvec3(positions[t[2]]));
+  return sum / 6.0;
+}
+
+Boundary findBoundary(size_t vertex_count, const std::vector<Triangle>& triangles) {
+  // Directed edges sorted by (min, max, direction); an edge is boundary when
+  // its uses in one direction outnumber those in the other.
+  struct Edge {
+    uint64_t key;  // min << 32 | max
+    int dir;       // +1 if stored as (min, max), −1 if (max, min)
+  };
+  std::vector<Edge> edges;
+  edges.reserve(triangles.size() * 3);
+  for (const Triangle& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a == b) continue;
+      edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), a < b ? 1 : -1});
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& x, const Edge& y) { return x.key < y.key; });
+
+  Boundary out;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    int balance = 0;
+    while (j < edges.size() && edges[j].key == edges[i].key) balance += edges[j++].dir;
+    uint32_t lo = uint32_t(edges[i].key >> 32), hi = uint32_t(edges[i].key);
+    for (int k = 0; k < std::abs(balance); ++k) {
+      if (balance > 0) out.edges.push_back({lo, hi});
+      else out.edges.push_back({hi, lo});
+    }
+    i = j;
+  }
+
+  // Components of the boundary-edge graph (union–find on vertices).
+  std::vector<uint32_t> parent(vertex_count);
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const auto& e : out.edges) {
+    uint32_t ra = findRoot(parent, e[0]), rb = findRoot(parent, e[1]);
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+  }
+  std::vector<uint32_t> component_of_root(vertex_count, UINT32_MAX);
+  std::vector<uint8_t> seen(vertex_count, 0);
+  std::vector<std::vector<uint32_t>> members;
+  out.edge_component.resize(out.edges.size());
+  for (size_t i = 0; i < out.edges.size(); ++i) {
+    uint32_t root = findRoot(parent, out.edges[i][0]);
+    if (component_of_root[root] == UINT32_MAX) {
+      component_of_root[root] = uint32_t(members.size());
+      members.emplace_back();
+    }
+    uint32_t c = component_of_root[root];
+    out.edge_component[i] = c;
+    for (uint32_t v : out.edges[i]) {
+      if (!seen[v]) {
+        seen[v] = 1;
+        members[c].push_back(v);
+      }
+    }
+  }
+  out.component_offsets.push_back(0);
+  for (auto& m : members) {
+    std::sort(m.begin(), m.end());
+    out.component_vertices.insert(out.component_vertices.end(), m.begin(), m.end());
+    out.component_offsets.push_back(uint32_t(out.component_vertices.size()));
+  }
+  return out;
+}
+
+double cappedVolume(const std::vector<glm::vec3>& positions,
+                    const std::vector<Triangle>& triangles, const Boundary& boundary) {
+  // With the caps the surface is closed, so the sum of tetrahedra is the same
+  // from any apex; taking them from the shape's mean position instead of the
+  // origin keeps the double sum precise for a shape far from the origin.
+  glm::dvec3 o(0.0);
+  for (const glm::vec3& p : positions) o += glm::dvec3(p);
+  if (!positions.empty()) o /= double(positions.size());
+  double sum = 0.0;
+  for (const Triangle& t : triangles)
+    sum += tet(glm::dvec3(positions[t[0]]) - o, glm::dvec3(positions[t[1]]) - o,
+               glm::dvec3(positions[t[2]]) - o);
+  std::vector<glm::dvec3> centroid(boundary.componentCount());
+  for (size_t c = 0; c < centroid.size(); ++c) {
+    glm::dvec3 acc(0.0);
+    uint32_t begin = boundary.component_offsets[c], end = boundary.component_offsets[c + 1];
+    for (uint32_t i = begin; i < end; ++i)
+      acc += glm::dvec3(positions[boundary.component_vertices[i]]) - o;
+    centroid[c] = acc / double(end - begin);
+  }
+  // The cap triangle (b, a, centroid) closes the boundary edge (a, b).
+  for (size_t i = 0; i < boundary.edges.size(); ++i) {
+    const glm::dvec3& g = centroid[boundary.edge_component[i]];
+    glm::dvec3 a = glm::dvec3(positions[boundary.edges[i][0]]) - o;
+    glm::dvec3 b = glm::dvec3(positions[boundary.edges[i][1]]) - o;
+    sum += tet(b, a, g);
+  }
+  return sum / 6.0;
+}
+
+}  // namespace morph
