@@ -16,7 +16,7 @@ find_package(glm REQUIRED)
 
 add_subdirectory(engine)
 if(MORPH_BUILD_TOOLS)
-  #add_subdirectory(tools)
+  add_subdirectory(tools)
 endif()
 if(MORPH_BUILD_BENCH)
   #add_subdirectory(bench)

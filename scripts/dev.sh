@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The project's two entry points, from a fresh clone on Debian 12:
+#   scripts/dev.sh demo   install what is missing, build, run `morph demo`
+#   scripts/dev.sh test   install what is missing, build, run the whole test suite
+# Packages come from packages.txt (the one list). The build goes to ./build.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${MORPH_BUILD_DIR:-$root/build}
+
+install_packages() {
+  local missing=() p
+  for p in $(grep -v '^\s*#' "$root/packages.txt"); do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  echo "installing: ${missing[*]}"
+  $sudo apt-get update -qq
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build_dir" -j"$(nproc)"
+}
+
+case "${1:-}" in
+  demo)
+    install_packages
+    build
+    "$build_dir/tools/morph" demo -o "$build_dir/demo"
+    ;;
+  test)
+    install_packages
+    build
+    ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
+    ;;
+  build)
+    install_packages
+    build
+    ;;
+  *)
+    echo "usage: scripts/dev.sh demo|test|build" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,5 @@
+# The command line as a user meets it: bad input gets one line naming the file,
+# a non-zero exit and no output; good input writes every frame and the report.
+add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:morph>)
+add_test(NAME cli.run_and_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_and_demo.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.bad_input cli.run_and_demo PROPERTIES LABELS "cpu;cli" TIMEOUT 300)

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# A good run writes N frames and a report with the documented fields; the demo
+# runs from nothing and prints its table.
+set -u
+morph=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+pass=0 fail=0
+check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+
+cat > a.obj <<'OBJ'
+v -1 -1 -1
+v 1 -1 -1
+v 1 1 -1
+v -1 1 -1
+v -1 -1 1
+v 1 -1 1
+v 1 1 1
+v -1 1 1
+f 1 4 3 2
+f 5 6 7 8
+f 1 2 6 5
+f 2 3 7 6
+f 3 4 8 7
+f 4 1 5 8
+OBJ
+# The same cube turned by 90° about z: (x, y) → (−y, x).
+awk '/^v /{print "v", -$3, $2, $4; next} {print}' a.obj > b.obj
+
+check "run exits 0" '"$morph" run a.obj b.obj -o out -n 5 --planes 3 >stdout 2>stderr'
+check "five frames" '[ "$(ls out | grep -c "^frame_000[0-4].obj$")" -eq 5 ]'
+check "nothing else but the report" '[ "$(ls -A out | wc -l)" -eq 6 ] && [ -f out/report.json ]'
+check "frame 0 is the input" 'diff <(grep "^v " out/frame_0000.obj) <(awk "/^v /{printf \"v %.9g %.9g %.9g\\n\", \$2, \$3, \$4}" a.obj)'
+check "frame 4 is the target" 'diff <(grep "^v " out/frame_0004.obj) <(awk "/^v /{printf \"v %.9g %.9g %.9g\\n\", \$2, \$3, \$4}" b.obj)'
+check "report names the plane XOY" 'grep -q "\"chosen_plane\": \"XOY\"" out/report.json'
+check "report has per-frame volumes" '[ "$(grep -c "\"linear\":" out/report.json)" -ge 5 ]'
+check "one-line summary" '[ "$(wc -l < stdout)" -eq 2 ] && grep -q "plane XOY" stdout'
+check "rerun replaces" '"$morph" run a.obj b.obj -o out -n 5 --method paper -q && grep -q "\"method\": \"paper\"" out/report.json'
+check "demo runs" '"$morph" demo -o demo >demo.txt 2>&1 && grep -q "^rod " demo.txt && grep -q "^cube " demo.txt && grep -q "^tongue " demo.txt'
+check "demo frames" '[ -f demo/tongue/uniform/frame_0029.obj ] && [ -f demo/cube/linear/report.json ]'
+check "help lists options" '"$morph" run --help | grep -q -- "--planes"'
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

@@ -1,0 +1,67 @@
+// `morph demo`: the paper's kinds of example, generated in code.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "morph/shapes.h"
+#include "run.h"
+
+namespace morph::tools {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct DemoCase {
+  const char* name;
+  const char* what;
+  Mesh from, to;
+};
+
+std::vector<DemoCase> demoCases() {
+  std::vector<DemoCase> cases;
+  const Mesh rod = rodMesh(4, 10, 0.5, 6.0);  // the paper's 76-triangle rod (Fig. 6)
+  cases.push_back({"rod", "square rod twisted by 90° (Fig. 6)", rod, twisted(rod, kPi / 2, 6.0)});
+  const Mesh cube = cubeMesh(4);
+  cases.push_back({"cube", "cube turned by 90° about z (Fig. 1)", cube, rotated(cube, {0, 0, 1}, kPi / 2)});
+  const Mesh tongue = capsuleMesh(16, 34, 6, 0.3, 3.0);
+  cases.push_back({"tongue", "capsule bent by 90° in XOZ (Fig. 7)", tongue, bent(tongue, kPi / 2, 0.5, 3.0)});
+  return cases;
+}
+
+}  // namespace
+
+int demoCommand(const std::string& out_dir, bool quiet) {
+  std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
+  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
+              "uniform");
+  for (DemoCase& c : demoCases()) {
+    MeshPair pair;
+    if (Status s = validatePair(c.from, c.to, &pair); !s) {
+      std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
+      return 1;
+    }
+    PlanOptions plan_options;
+    double deviation[3] = {0, 0, 0};
+    std::string plane;
+    const Method methods[3] = {Method::Linear, Method::Paper, Method::Uniform};
+    for (int m = 0; m < 3; ++m) {
+      const std::string dir = (std::filesystem::path(out_dir) / c.name / toString(methods[m])).string();
+      MorphResult result;
+      nlohmann::json inputs = {{"demo", c.name}, {"what", c.what}};
+      if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result); !s) {
+        std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+        return 1;
+      }
+      deviation[m] = result.max_deviation_method;
+      plane = result.plan.chosenTrial().plane.name;
+    }
+    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what, pair.triangles.size(),
+                plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2]);
+  }
+  if (!quiet)
+    std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",
+                out_dir.c_str());
+  return 0;
+}
+
+}  // namespace morph::tools

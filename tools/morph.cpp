@@ -1,0 +1,57 @@
+// The morph command line: wires files → mesh pair → plan → frames.
+#include <cstdio>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "run.h"
+
+using namespace morph;
+using namespace morph::tools;
+
+int main(int argc, char** argv) {
+  CLI::App app{"morph: morph one mesh into another along circular arcs (Ilie et al. 2011, and beyond)"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  std::string method = "uniform", normals = "paper";
+  CLI::App* run_cmd = app.add_subcommand("run", "morph FROM into TO and write the frames and report.json");
+  run_cmd->add_option("FROM", run.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();
+  run_cmd->add_option("TO", run.to, "target mesh with FROM's vertices and triangles (.obj, .ply)");
+  run_cmd->add_option("-o,--output", run.out_dir, "output directory for frame_NNNN.obj and report.json")->required();
+  run_cmd->add_option("-n,--frames", run.frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  run_cmd->add_option("--method", method,
+                      "paper (the paper as written: central projection), uniform (the same arcs at constant "
+                      "angular speed; default: what the paper means, exact for rigid turns in the plane), linear")
+      ->capture_default_str();
+  run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
+  run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
+  run_cmd->add_option("--normals", normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
+  run_cmd->add_option("--target", run.target, "glTF morph target: name (extras.targetNames) or 0-based index");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
+
+  std::string demo_dir = "morph-demo";
+  bool demo_quiet = false;
+  CLI::App* demo_cmd = app.add_subcommand("demo", "run linear and circular morphs on generated examples");
+  demo_cmd->add_option("-o,--output", demo_dir, "output directory")->capture_default_str();
+  demo_cmd->add_flag("-q,--quiet", demo_quiet, "print only the table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (run_cmd->parsed()) {
+    if (!parseMethod(method, &run.method)) {
+      std::fprintf(stderr, "morph run: --method must be paper, uniform or linear (got '%s')\n", method.c_str());
+      return 2;
+    }
+    if (!parseNormalWeighting(normals, &run.normals)) {
+      std::fprintf(stderr, "morph run: --normals must be paper, gouraud, angle or area (got '%s')\n", normals.c_str());
+      return 2;
+    }
+    return runCommand(run);
+  }
+  if (demo_cmd->parsed()) return demoCommand(demo_dir, demo_quiet);
+  return 2;
+}

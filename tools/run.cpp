@@ -1,0 +1,206 @@
+#include "run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "morph/evaluate.h"
+#include "morph/io.h"
+#include "morph/volume.h"
+#include "output.h"
+
+namespace morph::tools {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+bool endsWithGltf(const std::string& path) {
+  auto lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return lower.size() >= 5 && (lower.substr(lower.size() - 5) == ".gltf" ||
+                               lower.substr(lower.size() - 4) == ".glb");
+}
+
+nlohmann::json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+nlohmann::json countsJson(const KindCounts& c, size_t vertices) {
+  return {{"directory", c.directory},
+          {"non_directory", vertices - c.directory},
+          {"own_circle", c.own},
+          {"plane_circle", c.plane},
+          {"plane_circle_fallback", c.fallback},
+          {"linear", c.linear},
+          {"unreached", c.unreached}};
+}
+
+}  // namespace
+
+Status loadPair(const RunOptions& o, MeshPair* pair) {
+  Mesh from, to;
+  std::string from_name = o.from, to_name = o.to;
+  if (endsWithGltf(o.from)) {
+    if (!o.to.empty())
+      return Status::failure(o.from + ": a glTF file holds both shapes: give --target, not a second file");
+    if (o.target.empty())
+      return Status::failure(o.from + ": a glTF input needs --target NAME|INDEX");
+    if (Status s = readGltfPair(o.from, o.target, &from, &to); !s) return s;
+    to_name = o.from + " (target " + o.target + ")";
+  } else {
+    if (o.to.empty()) return Status::failure(o.from + ": needs a second mesh file (TO)");
+    if (!o.target.empty())
+      return Status::failure("--target applies to a glTF input only (" + o.from + " is not one)");
+    if (Status s = readMesh(o.from, &from); !s) return s;
+    if (Status s = readMesh(o.to, &to); !s) return s;
+  }
+  if (Status s = validatePair(from, to, pair); !s) {
+    const std::string& m = s.message;
+    if (m.rfind("initial mesh: ", 0) == 0) return Status::failure(from_name + ": " + m.substr(14));
+    if (m.rfind("target mesh: ", 0) == 0) return Status::failure(to_name + ": " + m.substr(13));
+    return Status::failure(from_name + " and " + to_name + ": " + m);
+  }
+  return Status::success();
+}
+
+Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
+                 const std::string& out_dir, nlohmann::json inputs, MorphResult* r) {
+  if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
+  StagedDirectory out;
+  if (!out_dir.empty()) {
+    if (Status s = out.open(out_dir); !s) return s;
+  }
+
+  auto start = Clock::now();
+  if (Status s = buildPlan(pair, plan_options, &r->plan); !s) return s;
+  r->preprocess_ms = msSince(start);
+  const Plan& plan = r->plan;
+
+  const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+  const double v0 = plan.volume_initial, v1 = plan.volume_target;
+  const double scale = std::max(0.5 * (std::abs(v0) + std::abs(v1)), 1e-300);
+  std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
+  double eval_total = 0.0, eval_max = 0.0, linear_total = 0.0;
+  for (int k = 0; k < frames; ++k) {
+    const float t = float(k) / float(frames - 1);
+    auto t0 = Clock::now();
+    evaluate(plan, t, method, shape.data());
+    const double ms = msSince(t0);
+    eval_total += ms;
+    eval_max = std::max(eval_max, ms);
+    auto t1 = Clock::now();
+    evaluate(plan, t, Method::Linear, line.data());
+    linear_total += msSince(t1);
+    const double ref = (1.0 - t) * v0 + t * v1;
+    r->t.push_back(t);
+    r->volume_method.push_back(cappedVolume(shape, pair.triangles, boundary));
+    r->volume_linear.push_back(cappedVolume(line, pair.triangles, boundary));
+    r->max_deviation_method = std::max(r->max_deviation_method, std::abs(r->volume_method.back() - ref) / scale);
+    r->max_deviation_linear = std::max(r->max_deviation_linear, std::abs(r->volume_linear.back() - ref) / scale);
+    if (!out_dir.empty()) {
+      std::string path;
+      if (Status s = out.stagedPath(frameName(size_t(k)), &path); !s) return s;
+      char comment[96];
+      std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(method), k,
+                    frames, double(t));
+      if (Status s = writeObj(path, shape, pair.triangles, comment); !s)
+        return Status::failure(out_dir + "/" + frameName(size_t(k)) + ": cannot write");
+    }
+  }
+  r->evaluate_ms_mean = eval_total / frames;
+  r->evaluate_ms_max = eval_max;
+  r->linear_ms_mean = linear_total / frames;
+
+  nlohmann::json planes = nlohmann::json::array();
+  for (const PlaneTrial& trial : plan.trials) {
+    planes.push_back({{"name", trial.plane.name},
+                      {"normal", vec(trial.plane.normal)},
+                      {"volume_half", trial.volume_half},
+                      {"deviation", trial.deviation},
+                      {"counts", countsJson(trial.counts, pair.vertexCount())}});
+  }
+  nlohmann::json volumes = nlohmann::json::array();
+  for (size_t k = 0; k < r->t.size(); ++k)
+    volumes.push_back({{"t", r->t[k]}, {"method", r->volume_method[k]}, {"linear", r->volume_linear[k]}});
+  r->report = {
+      {"inputs", inputs},
+      {"method", toString(method)},
+      {"normals", toString(plan_options.normals)},
+      {"frames", frames},
+      {"vertices", pair.vertexCount()},
+      {"triangles", pair.triangles.size()},
+      {"degenerate_triangles", pair.diagnostics.degenerate_triangles},
+      {"isolated_vertices", pair.diagnostics.isolated_vertices},
+      {"missing_normals", plan.missing_normals},
+      {"closed", boundary.closed()},
+      {"boundary_components", boundary.componentCount()},
+      {"volume_initial", v0},
+      {"volume_target", v1},
+      {"volume_reference_half", 0.5 * (v0 + v1)},
+      {"planes", planes},
+      {"chosen_plane", plan.chosenTrial().plane.name},
+      {"counts", countsJson(plan.chosenTrial().counts, pair.vertexCount())},
+      {"volume_per_frame", volumes},
+      {"max_volume_deviation", {{"method", r->max_deviation_method}, {"linear", r->max_deviation_linear}}},
+      {"timing_ms",
+       {{"preprocess", r->preprocess_ms},
+        {"evaluate_per_frame_mean", r->evaluate_ms_mean},
+        {"evaluate_per_frame_max", r->evaluate_ms_max},
+        {"linear_per_frame_mean", r->linear_ms_mean}}},
+  };
+  if (!out_dir.empty()) {
+    std::string path;
+    if (Status s = out.stagedPath("report.json", &path); !s) return s;
+    if (Status s = writeFileAtomic(path, r->report.dump(2) + "\n"); !s)
+      return Status::failure(out_dir + "/report.json: cannot write");
+    if (Status s = out.commit(); !s) return s;
+  }
+  return Status::success();
+}
+
+int runCommand(const RunOptions& o) {
+  MeshPair pair;
+  if (Status s = loadPair(o, &pair); !s) {
+    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
+    return 1;
+  }
+  PlanOptions plan_options;
+  plan_options.normals = o.normals;
+  if (!o.plane.empty()) {
+    Plane plane;
+    std::string error;
+    if (!parsePlane(o.plane, &plane, &error)) {
+      std::fprintf(stderr, "morph run: --plane: %s\n", error.c_str());
+      return 2;
+    }
+    plan_options.planes = {plane};
+  } else {
+    plan_options.planes = candidatePlanes(o.plane_count);
+    if (plan_options.planes.empty()) {
+      std::fprintf(stderr, "morph run: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
+      return 2;
+    }
+  }
+  nlohmann::json inputs = {{"from", o.from}};
+  if (!o.to.empty()) inputs["to"] = o.to;
+  if (!o.target.empty()) inputs["target"] = o.target;
+  MorphResult result;
+  auto start = Clock::now();
+  if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result); !s) {
+    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
+    return 1;
+  }
+  if (!o.quiet) {
+    std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s: %d frames and report.json in %s (%.0f ms)\n",
+                pair.vertexCount(), pair.triangles.size(), result.plan.chosenTrial().plane.name.c_str(),
+                result.plan.trials.size(), toString(o.method), o.frames, o.out_dir.c_str(), msSince(start));
+    std::printf("  max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
+                toString(o.method), 100.0 * result.max_deviation_method, 100.0 * result.max_deviation_linear,
+                result.preprocess_ms, result.evaluate_ms_mean);
+  }
+  return 0;
+}
+
+}  // namespace morph::tools

@@ -1,0 +1,55 @@
+// tools/run.h — `morph run` and the pipeline it shares with `morph demo`:
+// mesh pair → plan → frames + report.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "morph/plan.h"
+#include "morph/status.h"
+
+namespace morph::tools {
+
+/// Options of `morph run` (defaults are the command line's defaults).
+struct RunOptions {
+  std::string from, to;     ///< input files; `to` empty for a glTF with `target`
+  std::string target;       ///< glTF morph target name or index
+  std::string out_dir;
+  int frames = 30;
+  Method method = Method::Uniform;
+  int plane_count = 12;     ///< used when `plane` is empty
+  std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
+  NormalWeighting normals = NormalWeighting::Paper;
+  bool quiet = false;
+};
+
+/// The numbers of one morph, as written to report.json.
+struct MorphResult {
+  Plan plan;
+  double preprocess_ms = 0.0;
+  std::vector<double> t, volume_method, volume_linear;
+  double evaluate_ms_mean = 0.0, evaluate_ms_max = 0.0, linear_ms_mean = 0.0;
+  double max_deviation_method = 0.0;  ///< max |V(t) − lerp(V0, V1, t)| / mean |V|
+  double max_deviation_linear = 0.0;
+  nlohmann::json report;
+};
+
+/// Builds the plan and evaluates `frames` frames with `method` and linear,
+/// measuring volumes and times; writes frame_NNNN.obj files of `method` and
+/// report.json under `out_dir` when it is not empty (atomically: all or none).
+Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
+                 const std::string& out_dir, nlohmann::json inputs, MorphResult* result);
+
+/// Loads the inputs named in `options` into a validated pair. Error messages
+/// name the file (or both files for a mismatch between them).
+Status loadPair(const RunOptions& options, MeshPair* pair);
+
+/// The whole `morph run`; returns the process exit code, printing errors.
+int runCommand(const RunOptions& options);
+
+/// `morph demo`: generated cases, linear and circular, a table on stdout.
+int demoCommand(const std::string& out_dir, bool quiet);
+
+}  // namespace morph::tools
