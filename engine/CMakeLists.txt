@@ -9,7 +9,8 @@ add_library(morph::engine ALIAS morph_engine)
 target_include_directories(morph_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF)
+find_package(Threads REQUIRED)
+target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF Threads::Threads)
 target_compile_options(morph_engine PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -156,10 +156,12 @@ TEST(Plan, TheChosenTrialHasTheSmallestDeviation) {
   ASSERT_EQ(plan.trials.size(), 12u);
   for (const PlaneTrial& trial : plan.trials)
     EXPECT_LE(plan.chosenTrial().deviation, trial.deviation);
-  // The recorded t = 0.5 volume is the volume of the plan's own t = 0.5 shape.
+  // The recorded t = 0.5 volume (computed in double before packing) is the
+  // volume of the packed plan's own t = 0.5 shape, to float precision.
   const Boundary b = findBoundary(pair.vertexCount(), pair.triangles);
-  EXPECT_DOUBLE_EQ(cappedVolume(evaluate(plan, 0.5f, Method::Paper), pair.triangles, b),
-                   plan.chosenTrial().volume_half);
+  for (Method m : {Method::Paper, Method::Uniform})
+    EXPECT_NEAR(cappedVolume(evaluate(plan, 0.5f, m), pair.triangles, b), plan.chosenTrial().volume_half,
+                1e-6 * plan.volume_initial);
 }
 
 TEST(Plan, ScaledAndMovedInputGivesTheSameShapeScaledAndMoved) {

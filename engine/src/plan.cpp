@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -87,9 +88,11 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   return s;
 }
 
-// Fills plan->records/axes for one plane and returns the trial.
-PlaneTrial runPlane(const MeshPair& pair, const PlanOptions& options, const Stage& s,
-                    const Plane& plane, Plan* plan) {
+// One candidate plane's arcs, in double precision: calls visit(v, arc, kind)
+// for every vertex in order, so trials need not store them.
+template <typename Visit>
+void forEachPlaneArc(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                     const Plane& plane, KindCounts* counts, Visit visit) {
   const size_t n = pair.vertexCount();
   const glm::dvec3 u = plane.normal;
   const double sin_limit = std::sin(options.directory_angle);
@@ -99,43 +102,78 @@ PlaneTrial runPlane(const MeshPair& pair, const PlanOptions& options, const Stag
     directory[v] = glm::dot(n1, n1) > 0.0 && std::abs(glm::dot(n1, u)) <= sin_limit;
   }
   const NearestSource nearest = nearestSources(s.adjacency, directory, &pair.from);
-
-  PlaneTrial trial;
-  trial.plane = plane;
-  plan->records.resize(n);
-  plan->axes.resize(n);
   for (size_t v = 0; v < n; ++v) {
-    const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
     Arc arc;
     uint32_t kind = gpu::MORPH_KIND_LINE;
     if (directory[v]) {
-      ++trial.counts.directory;
+      ++counts->directory;
       arc = s.own[v];
       if (arc.isArc()) kind = gpu::MORPH_KIND_OWN;
     } else if (nearest.source[v] == NearestSource::kNoSource) {
-      ++trial.counts.unreached;
+      ++counts->unreached;
       arc.linear = LinearReason::ZeroAngle;
     } else {
       const Arc& donor = s.own[nearest.source[v]];
       const double theta = donor.isArc() ? donor.theta : 0.0;
       const double sense = donor.isArc() && glm::dot(donor.axis, u) < 0.0 ? -1.0 : 1.0;
       const bool has_own = s.own[v].isArc();
-      arc = planeCircle(p, q, u, theta, has_own ? &s.own[v].centre : nullptr, sense, s.tiny);
+      arc = planeCircle(glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]), u, theta,
+                        has_own ? &s.own[v].centre : nullptr, sense, s.tiny);
       if (arc.isArc()) kind = has_own ? gpu::MORPH_KIND_PLANE : gpu::MORPH_KIND_FALLBACK;
     }
-    packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
-    switch (gpu::morphKind(plan->axes[v])) {
-      case gpu::MORPH_KIND_OWN: ++trial.counts.own; break;
-      case gpu::MORPH_KIND_PLANE: ++trial.counts.plane; break;
-      case gpu::MORPH_KIND_FALLBACK: ++trial.counts.fallback; break;
-      default: ++trial.counts.linear; break;
-    }
+    visit(v, arc, kind);
   }
-  plan->targets = pair.to;
-  const std::vector<glm::vec3> half = evaluate(*plan, 0.5f, Method::Paper);
+}
+
+void countKind(uint32_t kind, KindCounts* counts) {
+  if (kind == gpu::MORPH_KIND_LINE) ++counts->linear;
+  else if (kind == gpu::MORPH_KIND_OWN) ++counts->own;
+  else if (kind == gpu::MORPH_KIND_PLANE) ++counts->plane;
+  else ++counts->fallback;
+}
+
+// The t = 0.5 point of an arc without trigonometry: the arc's midpoint lies on
+// the bisector of the radius vectors to P and to P'' (θ < π), plus half the
+// axial motion. Central projection and constant speed agree there.
+glm::dvec3 halfwayPoint(const Arc& arc, const glm::dvec3& p, const glm::dvec3& q) {
+  if (!arc.isArc()) return 0.5 * (p + q);
+  const glm::dvec3 e1 = p - arc.centre;
+  const glm::dvec3 e1pp = (q - arc.axial * arc.axis) - arc.centre;
+  const glm::dvec3 bisector = e1 + e1pp;
+  const double len = glm::length(bisector);
+  const glm::dvec3 axial = (0.5 * arc.axial) * arc.axis;
+  if (!(len > 0.0)) return arcPointUniform(arc, p, q, 0.5);
+  return arc.centre + (glm::length(e1) / len) * bisector + axial;
+}
+
+PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                    const Plane& plane) {
+  PlaneTrial trial;
+  trial.plane = plane;
+  std::vector<glm::vec3> half(pair.vertexCount());
+  forEachPlaneArc(pair, options, s, plane, &trial.counts, [&](size_t v, const Arc& arc, uint32_t kind) {
+    half[v] = glm::vec3(halfwayPoint(arc, glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v])));
+    countKind(kind, &trial.counts);
+  });
   trial.volume_half = cappedVolume(half, pair.triangles, s.boundary);
   trial.deviation = std::abs(0.5 * (s.volume_initial + s.volume_target) - trial.volume_half);
   return trial;
+}
+
+// Packs the winning plane's arcs. A vertex whose arc does not survive packing
+// (θ or the radius rounding to zero in float) becomes a line and is counted so.
+void packPlan(const MeshPair& pair, const PlanOptions& options, const Stage& s, const Plane& plane,
+              Plan* plan, KindCounts* counts) {
+  const size_t n = pair.vertexCount();
+  plan->records.resize(n);
+  plan->axes.resize(n);
+  KindCounts packed;
+  forEachPlaneArc(pair, options, s, plane, &packed, [&](size_t v, const Arc& arc, uint32_t kind) {
+    packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
+    countKind(gpu::morphKind(plan->axes[v]), &packed);
+  });
+  plan->targets = pair.to;
+  *counts = packed;
 }
 
 void finish(const Stage& s, Plan* plan) {
@@ -148,31 +186,36 @@ void finish(const Stage& s, Plan* plan) {
 
 Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const Plane& plane,
                          Plan* out) {
-  const Stage s = makeStage(pair, options);
-  Plan plan;
-  plan.trials.push_back(runPlane(pair, options, s, plane, &plan));
-  plan.chosen = 0;
-  finish(s, &plan);
-  *out = std::move(plan);
-  return Status::success();
+  PlanOptions one = options;
+  one.planes = {plane};
+  return buildPlan(pair, one, out);
 }
 
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   if (options.planes.empty()) return Status::failure("no candidate planes");
   const Stage s = makeStage(pair, options);
-  Plan best, trial_plan;
-  for (size_t k = 0; k < options.planes.size(); ++k) {
-    PlaneTrial trial = runPlane(pair, options, s, options.planes[k], &trial_plan);
-    best.trials.push_back(trial);
-    if (k == 0 || trial.deviation < best.trials[best.chosen].deviation) {
-      best.chosen = k;
-      std::swap(best.records, trial_plan.records);
-      std::swap(best.axes, trial_plan.axes);
-    }
-  }
-  best.targets = pair.to;
-  finish(s, &best);
-  *out = std::move(best);
+  const size_t k_count = options.planes.size();
+  std::vector<PlaneTrial> trials(k_count);
+  // Candidates are independent: try them on all cores. Each thread takes
+  // every stride-th plane; the result does not depend on the thread count.
+  const size_t threads = std::min<size_t>(k_count, std::max(1u, std::thread::hardware_concurrency()));
+  auto work = [&](size_t first) {
+    for (size_t k = first; k < k_count; k += threads)
+      trials[k] = tryPlane(pair, options, s, options.planes[k]);
+  };
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < threads; ++i) pool.emplace_back(work, i);
+  work(0);
+  for (std::thread& t : pool) t.join();
+
+  Plan plan;
+  plan.chosen = 0;
+  for (size_t k = 1; k < k_count; ++k)
+    if (trials[k].deviation < trials[plan.chosen].deviation) plan.chosen = k;
+  packPlan(pair, options, s, options.planes[plan.chosen], &plan, &trials[plan.chosen].counts);
+  plan.trials = std::move(trials);
+  finish(s, &plan);
+  *out = std::move(plan);
   return Status::success();
 }
 

@@ -32,30 +32,35 @@ double signedVolume(const std::vector<glm::vec3>& positions,
 }
 
 Boundary findBoundary(size_t vertex_count, const std::vector<Triangle>& triangles) {
-  // Directed edges sorted by (min, max, direction); an edge is boundary when
-  // its uses in one direction outnumber those in the other.
-  struct Edge {
-    uint64_t key;  // min << 32 | max
-    int dir;       // +1 if stored as (min, max), −1 if (max, min)
-  };
-  std::vector<Edge> edges;
-  edges.reserve(triangles.size() * 3);
+  // Directed edges as sorted integer keys ((min, max) in the high bits, the
+  // direction in bit 0); an edge is boundary when its uses in one direction
+  // outnumber those in the other. Plain integer keys sort several times faster
+  // than records; vertex counts below 2^31 fit.
+  Boundary out;
+  std::vector<uint64_t> keys;
+  keys.reserve(triangles.size() * 3);
+  const bool small = vertex_count < (size_t(1) << 31);
+  std::vector<std::pair<uint64_t, int>> wide;  // the same for ≥ 2^31 vertices
   for (const Triangle& t : triangles) {
     for (int k = 0; k < 3; ++k) {
       uint32_t a = t[k], b = t[(k + 1) % 3];
       if (a == b) continue;
-      edges.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), a < b ? 1 : -1});
+      const uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      if (small) keys.push_back((key << 1) | (a < b ? 1u : 0u));
+      else wide.push_back({key, a < b ? 1 : -1});
     }
   }
-  std::sort(edges.begin(), edges.end(),
-            [](const Edge& x, const Edge& y) { return x.key < y.key; });
-
-  Boundary out;
-  for (size_t i = 0; i < edges.size();) {
+  if (small) {
+    std::sort(keys.begin(), keys.end());
+    for (uint64_t k : keys) wide.push_back({k >> 1, (k & 1u) ? 1 : -1});
+  } else {
+    std::sort(wide.begin(), wide.end());
+  }
+  for (size_t i = 0; i < wide.size();) {
     size_t j = i;
     int balance = 0;
-    while (j < edges.size() && edges[j].key == edges[i].key) balance += edges[j++].dir;
-    uint32_t lo = uint32_t(edges[i].key >> 32), hi = uint32_t(edges[i].key);
+    while (j < wide.size() && wide[j].first == wide[i].first) balance += wide[j++].second;
+    const uint32_t lo = uint32_t(wide[i].first >> 32), hi = uint32_t(wide[i].first);
     for (int k = 0; k < std::abs(balance); ++k) {
       if (balance > 0) out.edges.push_back({lo, hi});
       else out.edges.push_back({hi, lo});

@@ -19,7 +19,7 @@
  * plus one 32-bit axis word per vertex, in a second array (4 bytes per vertex):
  *   bits 0–23   ψ, the rotation axis w as an angle in the plane perpendicular
  *               to e1: w = cos ψ·b1 + sin ψ·b2 with (b1, b2) the orthonormal
- *               basis of morphBasis(e1), ψ = (q / 2^24 − 1/2)·2π. The
+ *               basis that morphFrame builds from e1, ψ = (q / 2^24 − 1/2)·2π. The
  *               quantisation step, 3.7e-7 rad, is below float resolution.
  *               The vertex turns by +θ about w (right-hand rule). Unused (0)
  *               when θ == 0.
@@ -59,6 +59,7 @@ using glm::cross;
 using glm::dot;
 using glm::length;
 using glm::normalize;
+using glm::sqrt;
 using glm::vec2;
 using glm::vec3;
 using glm::vec4;
@@ -105,32 +106,38 @@ MORPH_FN vec2 morphSinCos(float x) {
   return vec2(s, c);
 }
 
-/* First vector b1 of the orthonormal basis (b1, b2) of the plane perpendicular
- * to n = normalize(e1) (Duff et al., "Building an Orthonormal Basis,
- * Revisited", JCGT 2017); b2 = morphBasis2(e1). */
-MORPH_FN vec3 morphBasis1(vec3 e1) {
-  vec3 n = normalize(e1);
-  float sgn = n.z >= 0.0f ? 1.0f : -1.0f;
-  float a = -1.0f / (sgn + n.z);
-  float b = n.x * n.y * a;
-  return vec3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
-}
-MORPH_FN vec3 morphBasis2(vec3 e1) {
-  vec3 n = normalize(e1);
-  float sgn = n.z >= 0.0f ? 1.0f : -1.0f;
-  float a = -1.0f / (sgn + n.z);
-  float b = n.x * n.y * a;
-  return vec3(b, sgn + n.y * n.y * a, -n.y);
-}
+/* The arc's frame at a vertex: the unit axis w and e2 = w × e1 (the radius
+ * vector a quarter turn ahead), decoded from e1 and the axis word. With
+ * n = e1/|e1| and (b1, b2) the orthonormal basis of the plane perpendicular to
+ * n from Duff et al., "Building an Orthonormal Basis, Revisited" (JCGT 2017),
+ * for which b1 × b2 = n: w = cos ψ·b1 + sin ψ·b2 and
+ * e2 = w × e1 = |e1|·(sin ψ·b1 − cos ψ·b2). */
+struct MorphFrame {
+  vec3 w;
+  vec3 e2;
+};
 
-/* The unit rotation axis w from the radius vector and the axis word. */
-MORPH_FN vec3 morphDecodeAxis(vec3 e1, uint axis_word) {
+MORPH_FN MorphFrame morphFrame(vec3 e1, uint axis_word) {
+  float r2 = dot(e1, e1);
+  float inv_r = 1.0f / sqrt(r2);
+  vec3 n = e1 * inv_r;
+  float sgn = n.z >= 0.0f ? 1.0f : -1.0f;
+  float a = -1.0f / (sgn + n.z);
+  float b = n.x * n.y * a;
+  vec3 b1 = vec3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
+  vec3 b2 = vec3(b, sgn + n.y * n.y * a, -n.y);
   float psi = (float(axis_word & MORPH_AXIS_MASK) * (1.0f / 16777216.0f) - 0.5f) * MORPH_TWO_PI;
   vec2 sc = morphSinCos(0.5f * psi);
   float cos_psi = 1.0f - 2.0f * sc.x * sc.x;
   float sin_psi = 2.0f * sc.x * sc.y;
-  return cos_psi * morphBasis1(e1) + sin_psi * morphBasis2(e1);
+  MorphFrame f;
+  f.w = cos_psi * b1 + sin_psi * b2;
+  f.e2 = (r2 * inv_r) * (sin_psi * b1 - cos_psi * b2);
+  return f;
 }
+
+/* The unit rotation axis w alone. */
+MORPH_FN vec3 morphDecodeAxis(vec3 e1, uint axis_word) { return morphFrame(e1, axis_word).w; }
 
 /* The kind bits of an axis word (MORPH_KIND_*). */
 MORPH_FN uint morphKind(uint axis_word) { return axis_word >> MORPH_KIND_SHIFT; }
@@ -141,10 +148,9 @@ MORPH_FN vec3 morphArcUniform(MorphArcRecord rec, uint axis_word, float t) {
   float theta = rec.origin_angle.w;
   vec3 e1 = vec3(rec.radius_axial);
   if (theta == 0.0f) return p + t * e1;
-  vec3 w = morphDecodeAxis(e1, axis_word);
-  vec3 e2 = cross(w, e1);
+  MorphFrame f = morphFrame(e1, axis_word);
   vec2 sc = morphSinCos(0.5f * t * theta);
-  return p + (2.0f * sc.x) * (sc.y * e2 - sc.x * e1) + (t * rec.radius_axial.w) * w;
+  return p + (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1) + (t * rec.radius_axial.w) * f.w;
 }
 
 /* The paper's central projection (eq. 17–19), 0 < t < 1. With q = the chord
@@ -157,17 +163,16 @@ MORPH_FN vec3 morphArcPaper(MorphArcRecord rec, uint axis_word, float t) {
   float theta = rec.origin_angle.w;
   vec3 e1 = vec3(rec.radius_axial);
   if (theta == 0.0f) return p + t * e1;
-  vec3 w = morphDecodeAxis(e1, axis_word);
-  vec3 e2 = cross(w, e1);
+  MorphFrame f = morphFrame(e1, axis_word);
   vec2 sc = morphSinCos(0.5f * theta);
-  vec3 chord = (2.0f * sc.x) * (sc.y * e2 - sc.x * e1);
+  vec3 chord = (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1);
   vec3 q = e1 + t * chord;
   float r = length(e1);
   float ql = length(q);
-  vec3 axial = (t * rec.radius_axial.w) * w;
+  vec3 axial = (t * rec.radius_axial.w) * f.w;
   if (!(ql > 0.0f)) {
     vec2 m = morphSinCos(0.25f * theta);
-    return p + (2.0f * m.x) * (m.y * e2 - m.x * e1) + axial;
+    return p + (2.0f * m.x) * (m.y * f.e2 - m.x * e1) + axial;
   }
   float k = dot(chord, chord) * (t * (1.0f - t)) / (ql * (r + ql));
   return p + t * chord + k * q + axial;

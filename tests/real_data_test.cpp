@@ -1,0 +1,95 @@
+// Real meshes made by other people, from ../shared/data (skipped when absent).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "morph/evaluate.h"
+#include "morph/io.h"
+#include "morph/plan.h"
+#include "morph/volume.h"
+
+namespace morph {
+namespace {
+
+std::string sharedData() {
+  if (const char* env = std::getenv("MORPH_SHARED_DATA")) return env;
+  return MORPH_SHARED_DATA_DIR;
+}
+
+// Loads FROM and TO under the shared data folder, or skips the test.
+#define LOAD_PAIR_OR_SKIP(from_rel, to_rel, pair)                                                 \
+  do {                                                                                            \
+    const std::string from_path = sharedData() + "/" + (from_rel);                                \
+    const std::string to_path = sharedData() + "/" + (to_rel);                                    \
+    if (!std::filesystem::exists(from_path) || !std::filesystem::exists(to_path))                 \
+      GTEST_SKIP() << "shared data not found (" << from_path << "); set MORPH_SHARED_DATA";       \
+    Mesh a, b;                                                                                    \
+    Status sa = readMesh(from_path, &a);                                                          \
+    ASSERT_TRUE(sa.ok()) << sa.message;                                                           \
+    Status sb = readMesh(to_path, &b);                                                            \
+    ASSERT_TRUE(sb.ok()) << sb.message;                                                           \
+    Status sp = validatePair(a, b, &(pair));                                                      \
+    ASSERT_TRUE(sp.ok()) << sp.message;                                                           \
+  } while (0)
+
+void expectExactEndpointsAndFiniteFrames(const MeshPair& pair, const Plan& plan) {
+  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+    const std::vector<glm::vec3> a = evaluate(plan, 0.0f, m), b = evaluate(plan, 1.0f, m);
+    ASSERT_EQ(a, pair.from) << toString(m);
+    ASSERT_EQ(b, pair.to) << toString(m);
+    for (float t : {0.1f, 0.5f, 0.9f}) {
+      for (const glm::vec3& p : evaluate(plan, t, m))
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << toString(m);
+    }
+  }
+}
+
+// Max over t of |V(t) − lerp(V0, V1, t)| / mean |V|.
+double volumeDeviation(const MeshPair& pair, const Plan& plan, Method m) {
+  const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+  const double v0 = plan.volume_initial, v1 = plan.volume_target;
+  double worst = 0.0;
+  for (int k = 1; k < 20; ++k) {
+    const float t = float(k) / 20.0f;
+    const double v = cappedVolume(evaluate(plan, t, m), pair.triangles, boundary);
+    worst = std::max(worst, std::abs(v - ((1 - t) * v0 + t * v1)));
+  }
+  return worst / (0.5 * (std::abs(v0) + std::abs(v1)));
+}
+
+TEST(RealData, FaceRigJawOpen) {
+  MeshPair pair;
+  LOAD_PAIR_OR_SKIP("ict-facekit/generic_neutral_mesh.obj", "ict-facekit/jawOpen.obj", pair);
+  EXPECT_EQ(pair.vertexCount(), 26719u);
+  EXPECT_EQ(pair.triangles.size(), 52220u);
+  Plan plan;
+  ASSERT_TRUE(buildPlan(pair, PlanOptions{}, &plan).ok());
+  expectExactEndpointsAndFiniteFrames(pair, plan);
+  // An open head of many parts: the capped volume is defined and positive.
+  EXPECT_FALSE(findBoundary(pair.vertexCount(), pair.triangles).closed());
+  EXPECT_GT(plan.volume_initial, 0.0);
+}
+
+TEST(RealData, BendingRodKeepsVolumeBetterThanLinear) {
+  MeshPair pair;
+  LOAD_PAIR_OR_SKIP("khronos-riggedsimple/baked/rest.obj",
+                    "khronos-riggedsimple/baked/frame_004_t1.042.obj", pair);
+  ASSERT_TRUE(findBoundary(pair.vertexCount(), pair.triangles).closed());
+  for (int planes : {3, 12}) {
+    PlanOptions options;
+    options.planes = candidatePlanes(planes);
+    Plan plan;
+    ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
+    expectExactEndpointsAndFiniteFrames(pair, plan);
+    const double linear = volumeDeviation(pair, plan, Method::Linear);
+    // Measured: linear 1.49 %; uniform 0.67 % (3 planes), 0.09 % (12).
+    EXPECT_LT(volumeDeviation(pair, plan, Method::Uniform), 0.5 * linear) << planes << " planes";
+    EXPECT_LT(volumeDeviation(pair, plan, Method::Paper), 0.5 * linear) << planes << " planes";
+  }
+}
+
+}  // namespace
+}  // namespace morph
