@@ -47,7 +47,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     for (int m = 0; m < 3; ++m) {
       const std::string dir = (std::filesystem::path(out_dir) / c.name / toString(methods[m])).string();
       MorphResult result;
-      nlohmann::json inputs = {{"demo", c.name}, {"what", c.what}};
+      nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
       if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result); !s) {
         std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
         return 1;

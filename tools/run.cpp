@@ -25,9 +25,9 @@ bool endsWithGltf(const std::string& path) {
                                lower.substr(lower.size() - 4) == ".glb");
 }
 
-nlohmann::json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-nlohmann::json countsJson(const KindCounts& c, size_t vertices) {
+nlohmann::ordered_json countsJson(const KindCounts& c, size_t vertices) {
   return {{"directory", c.directory},
           {"non_directory", vertices - c.directory},
           {"own_circle", c.own},
@@ -66,7 +66,7 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
 }
 
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
-                 const std::string& out_dir, nlohmann::json inputs, MorphResult* r) {
+                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
   StagedDirectory out;
   if (!out_dir.empty()) {
@@ -113,7 +113,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   r->evaluate_ms_max = eval_max;
   r->linear_ms_mean = linear_total / frames;
 
-  nlohmann::json planes = nlohmann::json::array();
+  nlohmann::ordered_json planes = nlohmann::ordered_json::array();
   for (const PlaneTrial& trial : plan.trials) {
     planes.push_back({{"name", trial.plane.name},
                       {"normal", vec(trial.plane.normal)},
@@ -121,7 +121,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
                       {"deviation", trial.deviation},
                       {"counts", countsJson(trial.counts, pair.vertexCount())}});
   }
-  nlohmann::json volumes = nlohmann::json::array();
+  nlohmann::ordered_json volumes = nlohmann::ordered_json::array();
   for (size_t k = 0; k < r->t.size(); ++k)
     volumes.push_back({{"t", r->t[k]}, {"method", r->volume_method[k]}, {"linear", r->volume_linear[k]}});
   r->report = {
@@ -183,7 +183,7 @@ int runCommand(const RunOptions& o) {
       return 2;
     }
   }
-  nlohmann::json inputs = {{"from", o.from}};
+  nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
   MorphResult result;

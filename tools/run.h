@@ -33,14 +33,14 @@ struct MorphResult {
   double evaluate_ms_mean = 0.0, evaluate_ms_max = 0.0, linear_ms_mean = 0.0;
   double max_deviation_method = 0.0;  ///< max |V(t) − lerp(V0, V1, t)| / mean |V|
   double max_deviation_linear = 0.0;
-  nlohmann::json report;
+  nlohmann::ordered_json report;
 };
 
 /// Builds the plan and evaluates `frames` frames with `method` and linear,
 /// measuring volumes and times; writes frame_NNNN.obj files of `method` and
 /// report.json under `out_dir` when it is not empty (atomically: all or none).
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
-                 const std::string& out_dir, nlohmann::json inputs, MorphResult* result);
+                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result);
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them).

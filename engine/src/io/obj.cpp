@@ -1,5 +1,5 @@
 // Reading Wavefront OBJ meshes, choosing a reader by extension, and the helpers
-// the text readers share (io_detail, declared again where used).
+// the readers share (io_detail, declared in detail.h).
 //
 // The parser reads the whole file into memory and walks it with pointers; it
 // keeps only `v` positions and `f` corners' vertex indices.
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "morph/io.h"
+#include "detail.h"
 
 namespace morph {
 namespace io_detail {
@@ -75,6 +76,16 @@ std::string parseFloat(const char* begin, const char* end, float* out) {
   if (std::fabs(value) >= kFloatLimit) return quoted() + " is out of float range";
   *out = static_cast<float>(value);
   return {};
+}
+
+// The extension from the last '.' of the file name, lower-cased ("" if none).
+std::string lowerExtension(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  const size_t slash = path.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+  std::string extension = path.substr(dot);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
 }
 
 }  // namespace io_detail
@@ -219,15 +230,6 @@ class ObjParser {
   std::vector<ForwardReference> forward_;
 };
 
-std::string lowerExtension(const std::string& path) {
-  const size_t dot = path.rfind('.');
-  const size_t slash = path.rfind('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
-  std::string extension = path.substr(dot);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension;
-}
-
 }  // namespace
 
 Status readObj(const std::string& path, Mesh* out) {
@@ -243,7 +245,7 @@ Status readObj(const std::string& path, Mesh* out) {
 }
 
 Status readMesh(const std::string& path, Mesh* out) {
-  const std::string extension = lowerExtension(path);
+  const std::string extension = io_detail::lowerExtension(path);
   if (extension == ".obj") return readObj(path, out);
   if (extension == ".ply") return readPly(path, out);
   return Status::failure(path + ": unknown mesh format '" + extension + "' (expected .obj or .ply)");

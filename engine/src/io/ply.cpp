@@ -14,13 +14,9 @@
 #include <vector>
 
 #include "morph/io.h"
+#include "detail.h"
 
 namespace morph {
-namespace io_detail {  // defined in obj.cpp
-Status readWholeFile(const std::string& path, std::string* contents);
-std::string parseFloat(const char* begin, const char* end, float* out);
-}  // namespace io_detail
-
 namespace {
 
 enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };

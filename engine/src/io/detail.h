@@ -1,0 +1,17 @@
+// engine/src/io/detail.h — helpers the readers share (private; defined in obj.cpp).
+#pragma once
+
+#include <string>
+
+#include "morph/status.h"
+
+namespace morph::io_detail {
+
+/// Reads the whole file; fails with "PATH: cannot open (reason)".
+Status readWholeFile(const std::string& path, std::string* contents);
+/// The file name's extension, lower-case, with its dot ("" if none).
+std::string lowerExtension(const std::string& path);
+/// Parses one finite float from [begin, end); returns why not, or "".
+std::string parseFloat(const char* begin, const char* end, float* out);
+
+}  // namespace morph::io_detail

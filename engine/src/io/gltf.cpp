@@ -1,0 +1,437 @@
+// Reading a morph pair from glTF 2.0 (.gltf or .glb) with tinygltf.
+//
+// tinygltf parses the JSON and loads buffers; everything about accessors is
+// done here: bounds checks against the bufferView and the buffer, byteStride,
+// and sparse accessors (which tinygltf parses but does not apply).
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "morph/io.h"
+#include "detail.h"
+
+namespace morph {
+namespace {
+
+constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
+constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
+constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+
+// Accessors without a bufferView are zeros; refuse absurd counts for them.
+constexpr size_t kMaxDatalessCount = size_t{1} << 24;
+
+size_t componentSize(int componentType) {
+  switch (componentType) {
+    case kByte:
+    case kUnsignedByte: return 1;
+    case kShort:
+    case kUnsignedShort: return 2;
+    case kUnsignedInt:
+    case kFloat: return 4;
+    default: return 0;  // not a glTF component type
+  }
+}
+
+size_t componentCount(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_MAT2: return 4;
+    case TINYGLTF_TYPE_MAT3: return 9;
+    case TINYGLTF_TYPE_MAT4: return 16;
+    default: return 0;
+  }
+}
+
+const char* modeName(int mode) {
+  switch (mode) {
+    case TINYGLTF_MODE_POINTS: return "POINTS";
+    case TINYGLTF_MODE_LINE: return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
+    case TINYGLTF_MODE_TRIANGLES: return "TRIANGLES";
+    case TINYGLTF_MODE_TRIANGLE_STRIP: return "TRIANGLE_STRIP";
+    case TINYGLTF_MODE_TRIANGLE_FAN: return "TRIANGLE_FAN";
+    default: return "unknown";
+  }
+}
+
+// One little-endian component as a double (exact for every glTF component type).
+double component(const unsigned char* p, int componentType) {
+  uint32_t bits = 0;
+  const size_t size = componentSize(componentType);
+  for (size_t i = size; i-- > 0;) bits = (bits << 8) | p[i];
+  switch (componentType) {
+    case kByte: return static_cast<int8_t>(bits);
+    case kUnsignedByte: return static_cast<uint8_t>(bits);
+    case kShort: return static_cast<int16_t>(bits);
+    case kUnsignedShort: return static_cast<uint16_t>(bits);
+    case kUnsignedInt: return bits;
+    default: {
+      float f;
+      std::memcpy(&f, &bits, sizeof f);
+      return f;
+    }
+  }
+}
+
+// Reads accessors with every offset checked; messages name the accessor.
+class AccessorReader {
+ public:
+  explicit AccessorReader(const tinygltf::Model& model) : model_(model) {}
+
+  const std::string& error() const { return error_; }
+
+  // Decodes accessor `index` (sparse values applied) into out: count × components.
+  // `what` says what it is for ("mesh 0 primitive 1 POSITION"). On false, error() says why.
+  bool read(int index, const std::string& what, std::vector<double>* out, size_t* count) {
+    if (index < 0 || static_cast<size_t>(index) >= model_.accessors.size())
+      return fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
+    const tinygltf::Accessor& accessor = model_.accessors[static_cast<size_t>(index)];
+    name_ = "accessor " + std::to_string(index) + " (" + what + ")";
+    const size_t size = componentSize(accessor.componentType);
+    const size_t components = componentCount(accessor.type);
+    if (size == 0) return fail(name_ + " has component type " + std::to_string(accessor.componentType) +
+                               ", which glTF does not allow");
+    if (components == 0) return fail(name_ + " has an unknown type");
+    const size_t elementSize = size * components;
+    *count = accessor.count;
+    if (accessor.bufferView < 0) {
+      if (accessor.count > kMaxDatalessCount)
+        return fail(name_ + " has no bufferView and an implausible count " + std::to_string(accessor.count));
+      out->assign(accessor.count * components, 0.0);
+    } else {
+      const unsigned char* data = nullptr;
+      size_t available = 0;
+      if (!view(accessor.bufferView, "its bufferView", &data, &available)) return false;
+      const size_t viewStride = model_.bufferViews[static_cast<size_t>(accessor.bufferView)].byteStride;
+      const size_t stride = viewStride == 0 ? elementSize : viewStride;
+      if (stride < elementSize)
+        return fail(name_ + " has byteStride " + std::to_string(stride) + ", less than its element size " +
+                    std::to_string(elementSize));
+      if (!fits(accessor.byteOffset, stride, accessor.count, elementSize, available))
+        return fail(name_ + " reads past the end of bufferView " + std::to_string(accessor.bufferView) +
+                    " (byteOffset " + std::to_string(accessor.byteOffset) + ", count " +
+                    std::to_string(accessor.count) + ", stride " + std::to_string(stride) +
+                    ", bufferView byteLength " + std::to_string(available) + ")");
+      out->resize(accessor.count * components);
+      for (size_t e = 0; e < accessor.count; ++e) {
+        const unsigned char* element = data + accessor.byteOffset + e * stride;
+        for (size_t c = 0; c < components; ++c)
+          (*out)[e * components + c] = component(element + c * size, accessor.componentType);
+      }
+    }
+    return !accessor.sparse.isSparse || applySparse(accessor, components, out);
+  }
+
+ private:
+  bool fail(const std::string& message) {
+    error_ = message;
+    return false;
+  }
+
+  // True when offset + stride × (count − 1) + elementSize ≤ available, without overflow.
+  static bool fits(size_t offset, size_t stride, size_t count, size_t elementSize, size_t available) {
+    if (count == 0) return offset <= available;
+    if (offset > available || elementSize > available - offset) return false;
+    const size_t room = available - offset - elementSize;
+    return count - 1 <= room / stride;
+  }
+
+  // The bytes of bufferView `index`, checked against its buffer.
+  bool view(int index, const std::string& which, const unsigned char** data, size_t* length) {
+    if (index < 0 || static_cast<size_t>(index) >= model_.bufferViews.size())
+      return fail(name_ + ": " + which + " " + std::to_string(index) + " does not exist");
+    const tinygltf::BufferView& bufferView = model_.bufferViews[static_cast<size_t>(index)];
+    if (bufferView.buffer < 0 || static_cast<size_t>(bufferView.buffer) >= model_.buffers.size())
+      return fail(name_ + ": bufferView " + std::to_string(index) + " refers to buffer " +
+                  std::to_string(bufferView.buffer) + ", which does not exist");
+    const std::vector<unsigned char>& buffer = model_.buffers[static_cast<size_t>(bufferView.buffer)].data;
+    if (bufferView.byteOffset > buffer.size() || bufferView.byteLength > buffer.size() - bufferView.byteOffset)
+      return fail(name_ + ": bufferView " + std::to_string(index) + " (byteOffset " +
+                  std::to_string(bufferView.byteOffset) +
+                  ", byteLength " + std::to_string(bufferView.byteLength) + ") lies outside buffer " +
+                  std::to_string(bufferView.buffer) + " (" + std::to_string(buffer.size()) + " bytes)");
+    *data = buffer.data() + bufferView.byteOffset;
+    *length = bufferView.byteLength;
+    return true;
+  }
+
+  bool applySparse(const tinygltf::Accessor& accessor, size_t components, std::vector<double>* out) {
+    const auto& sparse = accessor.sparse;
+    if (sparse.count < 1 || static_cast<size_t>(sparse.count) > accessor.count)
+      return fail(name_ + " has sparse count " + std::to_string(sparse.count) + " (accessor count " +
+                  std::to_string(accessor.count) + ")");
+    const size_t count = static_cast<size_t>(sparse.count);
+    const int indexType = sparse.indices.componentType;
+    if (indexType != kUnsignedByte && indexType != kUnsignedShort && indexType != kUnsignedInt)
+      return fail(name_ + " has sparse indices of component type " + std::to_string(indexType) +
+                  " (must be unsigned byte, short or int)");
+    if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+      return fail(name_ + " has a negative sparse byteOffset");
+    const unsigned char* indices = nullptr;
+    const unsigned char* values = nullptr;
+    size_t indicesLength = 0, valuesLength = 0;
+    if (!view(sparse.indices.bufferView, "its sparse indices bufferView", &indices, &indicesLength) ||
+        !view(sparse.values.bufferView, "its sparse values bufferView", &values, &valuesLength))
+      return false;
+    const size_t indexSize = componentSize(indexType);
+    const size_t size = componentSize(accessor.componentType);
+    const size_t elementSize = size * components;
+    const size_t indicesOffset = static_cast<size_t>(sparse.indices.byteOffset);
+    const size_t valuesOffset = static_cast<size_t>(sparse.values.byteOffset);
+    if (!fits(indicesOffset, indexSize, count, indexSize, indicesLength))
+      return fail(name_ + ": its sparse indices read past the end of bufferView " +
+                  std::to_string(sparse.indices.bufferView));
+    if (!fits(valuesOffset, elementSize, count, elementSize, valuesLength))
+      return fail(name_ + ": its sparse values read past the end of bufferView " +
+                  std::to_string(sparse.values.bufferView));
+    for (size_t k = 0; k < count; ++k) {
+      const double target = component(indices + indicesOffset + k * indexSize, indexType);
+      if (target >= static_cast<double>(accessor.count))
+        return fail(name_ + " has sparse index " + std::to_string(static_cast<uint64_t>(target)) +
+                    " out of range (count " + std::to_string(accessor.count) + ")");
+      const size_t element = static_cast<size_t>(target);
+      for (size_t c = 0; c < components; ++c)
+        (*out)[element * components + c] =
+            component(values + valuesOffset + k * elementSize + c * size, accessor.componentType);
+    }
+    return true;
+  }
+
+  const tinygltf::Model& model_;
+  std::string name_;   // the accessor being read, for messages
+  std::string error_;
+};
+
+// The mesh's target names from extras.targetNames (empty strings where absent).
+std::vector<std::string> targetNames(const tinygltf::Mesh& mesh, size_t targetCount) {
+  std::vector<std::string> names(targetCount);
+  if (!mesh.extras.IsObject() || !mesh.extras.Has("targetNames")) return names;
+  const tinygltf::Value& list = mesh.extras.Get("targetNames");
+  if (!list.IsArray()) return names;
+  for (size_t i = 0; i < targetCount && i < list.ArrayLen(); ++i) {
+    const tinygltf::Value& name = list.Get(static_cast<int>(i));
+    if (name.IsString()) names[i] = name.Get<std::string>();
+  }
+  return names;
+}
+
+// The target index for `target`: a name first, then a 0-based index.
+bool findTarget(const std::vector<std::string>& names, const std::string& target, size_t* index) {
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!names[i].empty() && names[i] == target) {
+      *index = i;
+      return true;
+    }
+  }
+  if (target.empty() || target.size() > 9 ||
+      !std::all_of(target.begin(), target.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return false;
+  *index = std::stoul(target);
+  return *index < names.size();
+}
+
+std::string listTargets(const std::vector<std::string>& names) {
+  std::string list;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) list += ", ";
+    list += names[i].empty() ? std::to_string(i) : names[i];
+  }
+  return list;
+}
+
+// tinygltf's messages can span lines and end with a period; a Status is one line without.
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  const size_t first = text.find_first_not_of(' ');
+  const size_t last = text.find_last_not_of(" .");
+  if (first == std::string::npos || last == std::string::npos || last < first) return "invalid glTF";
+  text = text.substr(first, last - first + 1);
+  std::string squeezed;
+  for (char c : text)
+    if (!(c == ' ' && !squeezed.empty() && squeezed.back() == ' ')) squeezed += c;
+  return squeezed;
+}
+
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+               void*) {
+  return true;  // images are not needed for geometry
+}
+
+Status loadModel(const std::string& path, tinygltf::Model* model) {
+  const std::string extension = io_detail::lowerExtension(path);
+  if (extension != ".gltf" && extension != ".glb")
+    return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
+  std::string bytes;
+  if (Status s = io_detail::readWholeFile(path, &bytes); !s) return s;
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    return Status::failure(path + ": file too large for the glTF reader");
+  const size_t slash = path.rfind('/');
+  const std::string baseDir = slash == std::string::npos ? std::string() : path.substr(0, slash);
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&skipImage, nullptr);
+  std::string err, warn;
+  bool loaded = false;
+  try {
+    const auto length = static_cast<unsigned int>(bytes.size());
+    loaded = extension == ".glb"
+                 ? loader.LoadBinaryFromMemory(model, &err, &warn,
+                                               reinterpret_cast<const unsigned char*>(bytes.data()), length,
+                                               baseDir)
+                 : loader.LoadASCIIFromString(model, &err, &warn, bytes.data(), length, baseDir);
+  } catch (const std::exception& e) {
+    return Status::failure(path + ": " + oneLine(e.what()));
+  }
+  if (!loaded) return Status::failure(path + ": " + oneLine(err));
+  return Status::success();
+}
+
+// Appends one primitive's base and target positions and its triangles.
+Status addPrimitive(const std::string& path, const tinygltf::Model& model, AccessorReader* reader,
+                    const tinygltf::Primitive& primitive, const std::string& where, size_t chosen, Mesh* base,
+                    Mesh* moved) {
+  std::string why;
+  const auto failure = [&] { return Status::failure(path + ": " + why); };
+  const auto readerFailure = [&] { return Status::failure(path + ": " + reader->error()); };
+  if (primitive.mode != TINYGLTF_MODE_TRIANGLES)
+    return Status::failure(path + ": " + where + " has mode " + std::to_string(primitive.mode) + " (" +
+                           modeName(primitive.mode) + "); only TRIANGLES is supported");
+  const auto position = primitive.attributes.find("POSITION");
+  if (position == primitive.attributes.end()) return Status::failure(path + ": " + where + " has no POSITION");
+
+  const auto checkPositions = [&](int index, const std::string& what) -> bool {
+    if (index < 0 || static_cast<size_t>(index) >= model.accessors.size()) return true;  // read() says so
+    const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(index)];
+    if (accessor.componentType == kFloat && accessor.type == TINYGLTF_TYPE_VEC3) return true;
+    why = "accessor " + std::to_string(index) + " (" + what + ") must be float VEC3";
+    return false;
+  };
+  std::vector<double> positions, deltas;
+  size_t count = 0, deltaCount = 0;
+  if (!checkPositions(position->second, where + " POSITION")) return failure();
+  if (!reader->read(position->second, where + " POSITION", &positions, &count)) return readerFailure();
+  const std::string targetWhere = where + " target " + std::to_string(chosen) + " POSITION";
+  const auto delta = primitive.targets[chosen].find("POSITION");
+  if (delta == primitive.targets[chosen].end()) {
+    deltas.assign(positions.size(), 0.0);  // a target that does not move positions
+  } else {
+    if (!checkPositions(delta->second, targetWhere)) return failure();
+    if (!reader->read(delta->second, targetWhere, &deltas, &deltaCount)) return readerFailure();
+    if (deltaCount != count)
+      return Status::failure(path + ": " + targetWhere + " has " + std::to_string(deltaCount) +
+                             " elements, POSITION has " + std::to_string(count));
+  }
+
+  const size_t offset = base->positions.size();
+  if (count > UINT32_MAX - offset) return Status::failure(path + ": " + where + " brings too many vertices");
+  for (size_t v = 0; v < count; ++v) {
+    const glm::vec3 b(static_cast<float>(positions[3 * v]), static_cast<float>(positions[3 * v + 1]),
+                      static_cast<float>(positions[3 * v + 2]));
+    const glm::vec3 d(static_cast<float>(deltas[3 * v]), static_cast<float>(deltas[3 * v + 1]),
+                      static_cast<float>(deltas[3 * v + 2]));
+    const glm::vec3 t = b + d;
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(b[c]) || !std::isfinite(t[c]))
+        return Status::failure(path + ": " + where + " vertex " + std::to_string(v) + " has a non-finite " +
+                               (std::isfinite(b[c]) ? "target" : "base") + " position");
+    }
+    base->positions.push_back(b);
+    moved->positions.push_back(t);
+  }
+
+  std::vector<double> indices;
+  size_t indexCount = count;
+  if (primitive.indices >= 0) {
+    const std::string indicesWhere = where + " indices";
+    if (static_cast<size_t>(primitive.indices) < model.accessors.size()) {
+      const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(primitive.indices)];
+      const int type = accessor.componentType;
+      if (accessor.type != TINYGLTF_TYPE_SCALAR ||
+          (type != kUnsignedByte && type != kUnsignedShort && type != kUnsignedInt))
+        return Status::failure(path + ": accessor " + std::to_string(primitive.indices) + " (" +
+                               indicesWhere + ") must be unsigned byte, short or int SCALAR");
+    }
+    if (!reader->read(primitive.indices, indicesWhere, &indices, &indexCount)) return readerFailure();
+  }
+  if (indexCount % 3 != 0)
+    return Status::failure(path + ": " + where + " has " + std::to_string(indexCount) +
+                           (primitive.indices >= 0 ? " indices" : " vertices and no indices") +
+                           ", not a multiple of 3");
+  for (size_t i = 0; i < indexCount; i += 3) {
+    Triangle triangle{};
+    for (size_t k = 0; k < 3; ++k) {
+      const size_t index = primitive.indices >= 0 ? static_cast<size_t>(indices[i + k]) : i + k;
+      if (index >= count)
+        return Status::failure(path + ": " + where + " triangle " + std::to_string(i / 3) + " has index " +
+                               std::to_string(index) + " out of range (" + std::to_string(count) +
+                               " vertices)");
+      triangle[k] = static_cast<uint32_t>(offset + index);
+    }
+    base->triangles.push_back(triangle);
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
+  tinygltf::Model model;
+  if (Status s = loadModel(path, &model); !s) return s;
+
+  const tinygltf::Mesh* mesh = nullptr;
+  size_t meshIndex = 0;
+  for (size_t m = 0; m < model.meshes.size() && mesh == nullptr; ++m) {
+    for (const tinygltf::Primitive& primitive : model.meshes[m].primitives) {
+      if (!primitive.targets.empty()) {
+        mesh = &model.meshes[m];
+        meshIndex = m;
+        break;
+      }
+    }
+  }
+  if (mesh == nullptr) return Status::failure(path + ": no mesh has morph targets");
+  const std::string meshName =
+      "mesh " + std::to_string(meshIndex) + (mesh->name.empty() ? "" : " '" + mesh->name + "'");
+
+  const size_t targetCount = mesh->primitives.front().targets.size();
+  for (size_t p = 0; p < mesh->primitives.size(); ++p) {
+    if (mesh->primitives[p].targets.size() != targetCount)
+      return Status::failure(path + ": " + meshName + " primitive " + std::to_string(p) + " has " +
+                             std::to_string(mesh->primitives[p].targets.size()) + " morph targets, primitive 0 has " +
+                             std::to_string(targetCount));
+  }
+  const std::vector<std::string> names = targetNames(*mesh, targetCount);
+  size_t chosen = 0;
+  if (!findTarget(names, target, &chosen))
+    return Status::failure(path + ": no morph target '" + target + "' (targets: " + listTargets(names) + ")");
+
+  AccessorReader reader(model);
+  Mesh base, moved;
+  for (size_t p = 0; p < mesh->primitives.size(); ++p) {
+    const std::string where = meshName + " primitive " + std::to_string(p);
+    if (Status s = addPrimitive(path, model, &reader, mesh->primitives[p], where, chosen, &base, &moved); !s)
+      return s;
+  }
+  if (base.positions.empty()) return Status::failure(path + ": " + meshName + " has no vertices");
+  if (base.triangles.empty()) return Status::failure(path + ": " + meshName + " has no triangles");
+  moved.triangles = base.triangles;
+  *from = std::move(base);
+  *to = std::move(moved);
+  return Status::success();
+}
+
+}  // namespace morph
