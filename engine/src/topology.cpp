@@ -65,8 +65,8 @@ NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8
   auto better = [&](uint32_t v, uint32_t a, uint32_t b) {  // is source a better than b for v?
     if (positions) {
       const glm::dvec3 p((*positions)[v]);
-      const double da = glm::dot(glm::dvec3((*positions)[a]) - p, glm::dvec3((*positions)[a]) - p);
-      const double db = glm::dot(glm::dvec3((*positions)[b]) - p, glm::dvec3((*positions)[b]) - p);
+      const double da = glm::length(glm::dvec3((*positions)[a]) - p);
+      const double db = glm::length(glm::dvec3((*positions)[b]) - p);
       // Distances within a relative 1e-6 tie, so that rounding (a shape
       // scaled or moved) does not flip the choice on symmetric meshes.
       if (da < db * (1.0 - 1e-6)) return true;

@@ -9,8 +9,8 @@
 //       (|n1·u| ≤ sin 1°). They keep their own circle (or move linearly if they
 //       have none, which means θ_d = 0);
 //     - every other vertex steals θ from its nearest directory vertex in edge
-//       hops (multi-source BFS; among equally near ones the nearest in space,
-//       then the smaller index; morph/topology.h)
+//       hops (multi-source BFS; ties go to the nearest in space among the
+//       donors of the neighbours one hop nearer, then the smaller index; morph/topology.h)
 //       and gets the plane-specific circle (morph/circle.h planeCircle): centre
 //       in the plane through P parallel to the transformation plane, the
 //       candidate nearer its own centre, or — when it has no own centre — the

@@ -20,11 +20,14 @@ struct Adjacency {
 
 Adjacency buildAdjacency(size_t vertex_count, const std::vector<Triangle>& triangles);
 
-/// Multi-source breadth-first search over edges. For every vertex, the nearest
-/// source vertex in edge hops. Among sources equally near in hops, the one
-/// nearest in space (Euclidean distance at `positions`, when given; distances
-/// within a relative 1e-6 count as equal), then the one with the smallest index — so the result does not depend on
-/// traversal order. Vertices that no source reaches get kNoSource. Linear time.
+/// Multi-source breadth-first search over edges. For every vertex, a nearest
+/// source vertex in edge hops. Where several are equally near in hops, the
+/// vertex chooses among the sources already chosen by its neighbours one hop
+/// nearer (so choices are inherited along the search, which keeps it linear
+/// time): the one nearest to it in space (Euclidean distance at `positions`,
+/// when given; distances within a relative 1e-6 count as equal), then the one
+/// with the smallest index. The result does not depend on traversal order.
+/// Vertices that no source reaches get kNoSource.
 struct NearestSource {
   static constexpr uint32_t kNoSource = 0xffffffffu;
   std::vector<uint32_t> source;  ///< per vertex: index of the nearest source
