@@ -7,6 +7,8 @@
 
 #include "morph/shapes.h"
 #include "morph/volume.h"
+#include "morph/topology.h"
+#include "morph/shapes.h"
 
 namespace morph {
 namespace {
@@ -301,6 +303,32 @@ TEST(Volume, CappedSingleTriangleIsFlat) {
   EXPECT_EQ(b.edges.size(), 3u);
   EXPECT_EQ(b.componentCount(), 1u);
   EXPECT_NEAR(cappedVolume(p, t, b), 0.0, 1e-7);
+}
+
+}  // namespace
+}  // namespace morph
+
+namespace morph {
+namespace {
+
+// The adjacency-based boundary finder gives exactly what the sorting one does,
+// on closed, open, multi-hole and non-manifold inputs.
+TEST(Volume, BoundaryFromAdjacencyEqualsSorted) {
+  std::vector<Mesh> meshes = {cubeMesh(3), capsuleMesh(8, 6, 3, 0.5, 2.0)};
+  Mesh open = cubeMesh(4);
+  open.triangles.erase(open.triangles.begin() + 10, open.triangles.begin() + 40);
+  meshes.push_back(open);
+  Mesh doubled = cubeMesh(1);
+  doubled.triangles.push_back(doubled.triangles[0]);  // an edge used twice one way
+  meshes.push_back(doubled);
+  for (const Mesh& m : meshes) {
+    const Boundary a = findBoundary(m.positions.size(), m.triangles);
+    const Boundary b = findBoundary(buildAdjacency(m.positions.size(), m.triangles), m.triangles);
+    EXPECT_EQ(a.edges, b.edges);
+    EXPECT_EQ(a.edge_component, b.edge_component);
+    EXPECT_EQ(a.component_vertices, b.component_vertices);
+    EXPECT_EQ(a.component_offsets, b.component_offsets);
+  }
 }
 
 }  // namespace

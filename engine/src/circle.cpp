@@ -88,12 +88,14 @@ Arc planeCircle(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec
   const glm::dvec3 mid = p + 0.5 * dpp;
   // Candidate C+ = M + |CM|·(u × d'')^ turns P onto P'' counter-clockwise
   // about u; C− = M − |CM|·(u × d'')^ clockwise.
-  const glm::dvec3 side = glm::normalize(glm::cross(u, dpp));
+  const glm::dvec3 side = glm::cross(u, dpp) / chord;  // unit: u ⊥ d''
   const double cm = 0.5 * chord / std::tan(0.5 * theta);
   const glm::dvec3 c_plus = mid + cm * side, c_minus = mid - cm * side;
   bool plus;
   if (own_centre) {
-    plus = glm::length(c_plus - *own_centre) <= glm::length(c_minus - *own_centre);
+    // |C+ − O|² − |C− − O|² = 4|CM|·(M − O)·ŝ: C+ is nearer (or as near) when
+    // (O − M)·ŝ ≥ 0.
+    plus = glm::dot(*own_centre - mid, side) >= 0.0;
   } else {
     plus = sense >= 0.0;
   }

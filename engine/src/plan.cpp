@@ -62,10 +62,26 @@ void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint
 
 namespace {
 
+// The t = 0.5 point of an arc without trigonometry: the arc's midpoint lies on
+// the bisector of the radius vectors to P and to P'' (θ < π), plus half the
+// axial motion. Central projection and constant speed agree there.
+glm::dvec3 halfwayPoint(const Arc& arc, const glm::dvec3& p, const glm::dvec3& q) {
+  if (!arc.isArc()) return 0.5 * (p + q);
+  const glm::dvec3 e1 = p - arc.centre;
+  const glm::dvec3 e1pp = (q - arc.axial * arc.axis) - arc.centre;
+  const glm::dvec3 bisector = e1 + e1pp;
+  const double len = glm::length(bisector);
+  const glm::dvec3 axial = (0.5 * arc.axial) * arc.axis;
+  if (!(len > 0.0)) return arcPointUniform(arc, p, q, 0.5);
+  return arc.centre + (glm::length(e1) / len) * bisector + axial;
+}
+
 // What every candidate plane shares: computed once.
 struct Stage {
   VertexNormals normals;
   std::vector<Arc> own;
+  std::vector<glm::dvec3> own_half;      // own arc's t = 0.5 point (chord midpoint if none)
+  std::vector<double> own_tan_quarter;   // tan(θ/4) of the own arc, 0 if none
   Adjacency adjacency;
   Boundary boundary;
   double tiny = 0.0;
@@ -81,11 +97,30 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   for (size_t v = 0; v < n; ++v)
     s.own[v] = ownCircle(glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]), s.normals.initial[v],
                          s.normals.target[v], s.tiny);
+  s.own_half.resize(n);
+  s.own_tan_quarter.assign(n, 0.0);
+  for (size_t v = 0; v < n; ++v) {
+    s.own_half[v] = halfwayPoint(s.own[v], glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]));
+    if (s.own[v].isArc()) s.own_tan_quarter[v] = std::tan(0.25 * s.own[v].theta);
+  }
   s.adjacency = buildAdjacency(n, pair.triangles);
-  s.boundary = findBoundary(n, pair.triangles);
+  s.boundary = findBoundary(s.adjacency, pair.triangles);
   s.volume_initial = cappedVolume(pair.from, pair.triangles, s.boundary);
   s.volume_target = cappedVolume(pair.to, pair.triangles, s.boundary);
   return s;
+}
+
+// Classifies the vertices for one plane: directory flags and nearest donors.
+NearestSource donorsFor(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                        const glm::dvec3& u, std::vector<uint8_t>* directory) {
+  const size_t n = pair.vertexCount();
+  const double sin_limit = std::sin(options.directory_angle);
+  directory->assign(n, 0);
+  for (size_t v = 0; v < n; ++v) {
+    const glm::dvec3& n1 = s.normals.initial[v];
+    (*directory)[v] = glm::dot(n1, n1) > 0.0 && std::abs(glm::dot(n1, u)) <= sin_limit;
+  }
+  return nearestSources(s.adjacency, *directory, &pair.from);
 }
 
 // One candidate plane's arcs, in double precision: calls visit(v, arc, kind)
@@ -95,13 +130,8 @@ void forEachPlaneArc(const MeshPair& pair, const PlanOptions& options, const Sta
                      const Plane& plane, KindCounts* counts, Visit visit) {
   const size_t n = pair.vertexCount();
   const glm::dvec3 u = plane.normal;
-  const double sin_limit = std::sin(options.directory_angle);
-  std::vector<uint8_t> directory(n, 0);
-  for (size_t v = 0; v < n; ++v) {
-    const glm::dvec3& n1 = s.normals.initial[v];
-    directory[v] = glm::dot(n1, n1) > 0.0 && std::abs(glm::dot(n1, u)) <= sin_limit;
-  }
-  const NearestSource nearest = nearestSources(s.adjacency, directory, &pair.from);
+  std::vector<uint8_t> directory;
+  const NearestSource nearest = donorsFor(pair, options, s, u, &directory);
   for (size_t v = 0; v < n; ++v) {
     Arc arc;
     uint32_t kind = gpu::MORPH_KIND_LINE;
@@ -132,29 +162,57 @@ void countKind(uint32_t kind, KindCounts* counts) {
   else ++counts->fallback;
 }
 
-// The t = 0.5 point of an arc without trigonometry: the arc's midpoint lies on
-// the bisector of the radius vectors to P and to P'' (θ < π), plus half the
-// axial motion. Central projection and constant speed agree there.
-glm::dvec3 halfwayPoint(const Arc& arc, const glm::dvec3& p, const glm::dvec3& q) {
-  if (!arc.isArc()) return 0.5 * (p + q);
-  const glm::dvec3 e1 = p - arc.centre;
-  const glm::dvec3 e1pp = (q - arc.axial * arc.axis) - arc.centre;
-  const glm::dvec3 bisector = e1 + e1pp;
-  const double len = glm::length(bisector);
-  const glm::dvec3 axial = (0.5 * arc.axial) * arc.axis;
-  if (!(len > 0.0)) return arcPointUniform(arc, p, q, 0.5);
-  return arc.centre + (glm::length(e1) / len) * bisector + axial;
-}
-
+// One candidate's t = 0.5 shape and counts, straight from the geometry of
+// planeCircle without building arcs: the centre C± = M ± |CM|·ŝ with
+// ŝ = (u × d'')/|d''|; C+ is nearer the own centre O when (O − M)·ŝ ≥ 0; the
+// arc's midpoint lies opposite C at distance r − |CM| = (|d''|/2)·tan(θ/4)
+// from M. packPlan builds the same arcs with planeCircle; a test checks that
+// the packed plan's t = 0.5 volume equals the one recorded here.
 PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stage& s,
                     const Plane& plane) {
   PlaneTrial trial;
   trial.plane = plane;
-  std::vector<glm::vec3> half(pair.vertexCount());
-  forEachPlaneArc(pair, options, s, plane, &trial.counts, [&](size_t v, const Arc& arc, uint32_t kind) {
-    half[v] = glm::vec3(halfwayPoint(arc, glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v])));
-    countKind(kind, &trial.counts);
-  });
+  const glm::dvec3 u = plane.normal;
+  std::vector<uint8_t> directory;
+  const NearestSource nearest = donorsFor(pair, options, s, u, &directory);
+  const size_t n = pair.vertexCount();
+  std::vector<glm::vec3> half(n);
+  KindCounts& c = trial.counts;
+  for (size_t v = 0; v < n; ++v) {
+    const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
+    glm::dvec3 h = 0.5 * (p + q);
+    if (directory[v]) {
+      ++c.directory;
+      h = s.own_half[v];
+      ++(s.own[v].isArc() ? c.own : c.linear);
+    } else if (nearest.source[v] == NearestSource::kNoSource) {
+      ++c.unreached;
+      ++c.linear;
+    } else {
+      const uint32_t donor = nearest.source[v];
+      const glm::dvec3 d = q - p;
+      const double along = glm::dot(d, u);
+      const glm::dvec3 dpp = d - along * u;
+      const double chord = glm::length(dpp);
+      if (!s.own[donor].isArc() || !(chord > s.tiny)) {
+        ++c.linear;
+      } else {
+        const glm::dvec3 side = glm::cross(u, dpp) / chord;
+        const glm::dvec3 mid = p + 0.5 * dpp;
+        bool plus;
+        if (s.own[v].isArc()) {
+          plus = glm::dot(s.own[v].centre - mid, side) >= 0.0;
+          ++c.plane;
+        } else {
+          plus = !(glm::dot(s.own[donor].axis, u) < 0.0);
+          ++c.fallback;
+        }
+        const double bulge = 0.5 * chord * s.own_tan_quarter[donor];
+        h = mid + (plus ? -bulge : bulge) * side + (0.5 * along) * u;
+      }
+    }
+    half[v] = glm::vec3(h);
+  }
   trial.volume_half = cappedVolume(half, pair.triangles, s.boundary);
   trial.deviation = std::abs(0.5 * (s.volume_initial + s.volume_target) - trial.volume_half);
   return trial;

@@ -61,31 +61,36 @@ NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8
   }
   // FIFO order processes the whole of layer d before any of layer d + 1, so a
   // vertex's source is final (the best over its layer-d neighbours) before it
-  // is expanded itself.
-  auto better = [&](uint32_t v, uint32_t a, uint32_t b) {  // is source a better than b for v?
-    if (positions) {
-      const glm::dvec3 p((*positions)[v]);
-      const double da = glm::length(glm::dvec3((*positions)[a]) - p);
-      const double db = glm::length(glm::dvec3((*positions)[b]) - p);
-      // Distances within a relative 1e-6 tie, so that rounding (a shape
-      // scaled or moved) does not flip the choice on symmetric meshes.
-      if (da < db * (1.0 - 1e-6)) return true;
-      if (db < da * (1.0 - 1e-6)) return false;
-    }
-    return a < b;
+  // is expanded itself. With positions, each vertex keeps the squared distance
+  // to its current source; squared distances within a relative 2e-6 (distances
+  // within 1e-6) tie, so that rounding (a shape scaled or moved) does not flip
+  // the choice on symmetric meshes.
+  std::vector<double> best;
+  if (positions) best.assign(n, 0.0);
+  auto dist2 = [&](uint32_t v, uint32_t src) {
+    const glm::dvec3 d = glm::dvec3((*positions)[src]) - glm::dvec3((*positions)[v]);
+    return glm::dot(d, d);
   };
   for (size_t head = 0; head < queue.size(); ++head) {
-    uint32_t u = queue[head];
-    uint32_t next = out.hops[u] + 1;
+    const uint32_t u = queue[head];
+    const uint32_t next = out.hops[u] + 1;
+    const uint32_t candidate = out.source[u];
     for (uint32_t i = adjacency.offsets[u]; i < adjacency.offsets[u + 1]; ++i) {
-      uint32_t v = adjacency.neighbours[i];
+      const uint32_t v = adjacency.neighbours[i];
       if (out.hops[v] == NearestSource::kNoSource) {
         out.hops[v] = next;
-        out.source[v] = out.source[u];
+        out.source[v] = candidate;
+        if (positions) best[v] = dist2(v, candidate);
         queue.push_back(v);
-      } else if (out.hops[v] == next && out.source[u] != out.source[v] &&
-                 better(v, out.source[u], out.source[v])) {
-        out.source[v] = out.source[u];
+      } else if (out.hops[v] == next && out.source[v] != candidate) {
+        bool take = candidate < out.source[v];
+        if (positions) {
+          const double d = dist2(v, candidate);
+          if (d < best[v] * (1.0 - 2e-6)) take = true;
+          else if (best[v] < d * (1.0 - 2e-6)) take = false;
+          if (take) best[v] = d;
+        }
+        if (take) out.source[v] = candidate;
       }
     }
   }

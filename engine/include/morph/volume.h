@@ -43,6 +43,11 @@ struct Boundary {
 /// Finds the boundary of a mesh in O(V + T log T).
 Boundary findBoundary(size_t vertex_count, const std::vector<Triangle>& triangles);
 
+struct Adjacency;  // morph/topology.h
+/// The same from the mesh's adjacency (built from the same triangles), in
+/// O(V + T log d) without sorting: the result is identical.
+Boundary findBoundary(const Adjacency& adjacency, const std::vector<Triangle>& triangles);
+
 /// The volume of the mesh with every boundary component capped by a fan from
 /// each boundary edge (b, a, centroid) to the centroid of that component's
 /// vertices, taken at `positions`. For a closed mesh this equals signedVolume.
