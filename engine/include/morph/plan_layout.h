@@ -115,6 +115,7 @@ MORPH_FN vec2 morphSinCos(float x) {
 struct MorphFrame {
   vec3 w;
   vec3 e2;
+  float r; /* |e1| */
 };
 
 MORPH_FN MorphFrame morphFrame(vec3 e1, uint axis_word) {
@@ -132,7 +133,8 @@ MORPH_FN MorphFrame morphFrame(vec3 e1, uint axis_word) {
   float sin_psi = 2.0f * sc.x * sc.y;
   MorphFrame f;
   f.w = cos_psi * b1 + sin_psi * b2;
-  f.e2 = (r2 * inv_r) * (sin_psi * b1 - cos_psi * b2);
+  f.r = r2 * inv_r;
+  f.e2 = f.r * (sin_psi * b1 - cos_psi * b2);
   return f;
 }
 
@@ -167,8 +169,8 @@ MORPH_FN vec3 morphArcPaper(MorphArcRecord rec, uint axis_word, float t) {
   vec2 sc = morphSinCos(0.5f * theta);
   vec3 chord = (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1);
   vec3 q = e1 + t * chord;
-  float r = length(e1);
-  float ql = length(q);
+  float r = f.r;
+  float ql = sqrt(dot(q, q));
   vec3 axial = (t * rec.radius_axial.w) * f.w;
   if (!(ql > 0.0f)) {
     vec2 m = morphSinCos(0.25f * theta);
