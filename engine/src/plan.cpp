@@ -92,21 +92,34 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   Stage s;
   const size_t n = pair.vertexCount();
   s.tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
-  s.normals = vertexNormals(pair, options.normals);
-  s.own.resize(n);
-  for (size_t v = 0; v < n; ++v)
-    s.own[v] = ownCircle(glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]), s.normals.initial[v],
-                         s.normals.target[v], s.tiny);
-  s.own_half.resize(n);
-  s.own_tan_quarter.assign(n, 0.0);
-  for (size_t v = 0; v < n; ++v) {
-    s.own_half[v] = halfwayPoint(s.own[v], glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]));
-    if (s.own[v].isArc()) s.own_tan_quarter[v] = std::tan(0.25 * s.own[v].theta);
+  // Two independent chains, one per core when there are two: normals → own
+  // circles, and adjacency → boundary → end volumes.
+  auto circles = [&] {
+    s.normals = vertexNormals(pair, options.normals);
+    s.own.reserve(n);
+    s.own_half.reserve(n);
+    s.own_tan_quarter.reserve(n);
+    for (size_t v = 0; v < n; ++v) {
+      const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
+      s.own.push_back(ownCircle(p, q, s.normals.initial[v], s.normals.target[v], s.tiny));
+      s.own_half.push_back(halfwayPoint(s.own[v], p, q));
+      s.own_tan_quarter.push_back(s.own[v].isArc() ? std::tan(0.25 * s.own[v].theta) : 0.0);
+    }
+  };
+  auto topology = [&] {
+    s.adjacency = buildAdjacency(n, pair.triangles);
+    s.boundary = findBoundary(s.adjacency, pair.triangles);
+    s.volume_initial = cappedVolume(pair.from, pair.triangles, s.boundary);
+    s.volume_target = cappedVolume(pair.to, pair.triangles, s.boundary);
+  };
+  if (std::thread::hardware_concurrency() > 1) {
+    std::thread other(topology);
+    circles();
+    other.join();
+  } else {
+    circles();
+    topology();
   }
-  s.adjacency = buildAdjacency(n, pair.triangles);
-  s.boundary = findBoundary(s.adjacency, pair.triangles);
-  s.volume_initial = cappedVolume(pair.from, pair.triangles, s.boundary);
-  s.volume_target = cappedVolume(pair.to, pair.triangles, s.boundary);
   return s;
 }
 

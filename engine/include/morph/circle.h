@@ -16,7 +16,8 @@ enum class LinearReason : uint8_t {
   None = 0,          ///< it has a circle
   Stationary,        ///< P' = P (to within 1e-12 of the pair's size)
   NoNormal,          ///< n1 or n2 is missing (morph/normals.h)
-  NormalAlongChord,  ///< n1 ∥ PP': the plane holding n1 and the chord is undefined
+  NormalAlongChord,  ///< n1 ∥ PP' (the plane holding n1 and the chord is undefined) or
+                     ///< n2' ∥ PP' (I lies on the chord's line: no side to put C on)
   ParallelNormals,   ///< n1 × n2' = 0 after projection: the lines do not meet (eq. 7)
   ZeroAngle,         ///< θ = 0 (own, or stolen from a linear directory vertex)
   OnAxis,            ///< P lies on the rotation axis: only the axial part moves
