@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(morph VERSION 0.1.0 LANGUAGES CXX)
+project(morph VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,6 +15,7 @@ option(MORPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 find_package(glm REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(host)
 if(MORPH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

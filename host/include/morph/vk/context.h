@@ -1,0 +1,86 @@
+// morph/vk/context.h — a standalone Vulkan context for tools and tests.
+//
+// Creates its own instance, device and queue, headless (no surface). It uses
+// volk, so it belongs in executables only: the embeddable library
+// (morph/vk/embed.h) never links it.
+//
+// Device choice: `ContextOptions::device`, else the environment variable
+// MORPH_DEVICE, else the first device whose name contains "llvmpipe" (Mesa's
+// lavapipe, a CPU implementation that every CI machine can have), else device
+// 0. A choice is a 0-based index or a case-insensitive substring of the name.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "morph/vk/embed.h"
+
+namespace morph::vk {
+
+struct ContextOptions {
+  std::string device;           ///< index or name substring; empty: see above
+  bool validation = false;      ///< enable VK_LAYER_KHRONOS_validation
+  bool sync_validation = false; ///< … with synchronisation validation
+};
+
+/// A host-visible buffer the context owns (for outputs and readbacks).
+struct HostBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;
+};
+
+class Context {
+ public:
+  /// Fails with one line: "no Vulkan driver found", "no Vulkan device matches
+  /// 'X' (devices: 0 'llvmpipe …', …)", a missing layer or extension.
+  static Status create(const ContextOptions& options, std::unique_ptr<Context>* out);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  /// What morph::vk::Evaluator needs to borrow this context's device.
+  EmbedCreateInfo embedInfo() const;
+
+  /// Records with `record` into a fresh command buffer, submits it and waits.
+  /// Fails on VK_ERROR_DEVICE_LOST and other errors, naming the device.
+  Status submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+
+  /// A host-visible, host-coherent storage buffer, mapped.
+  Status createHostBuffer(VkDeviceSize size, HostBuffer* out);
+  void destroyHostBuffer(HostBuffer* buffer);
+
+  const std::string& deviceName() const { return device_name_; }
+  std::string driverInfo() const { return driver_info_; }
+  /// Validation messages (warnings and errors) seen so far; each is also
+  /// printed to stderr.
+  uint32_t validationMessages() const { return messages_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  VkDevice device() const { return device_; }
+
+  /// Names and indices of the devices the loader reports, for messages.
+  static std::vector<std::string> listDevices();
+
+ private:
+  Context() = default;
+  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                  VkDebugUtilsMessageTypeFlagsEXT,
+                                                  const VkDebugUtilsMessengerCallbackDataEXT*, void*);
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t family_ = 0;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  std::string device_name_, driver_info_;
+  uint32_t messages_ = 0;
+};
+
+}  // namespace morph::vk

@@ -1,0 +1,44 @@
+/* morph/vk/gpu_interface.h — bindings, push constants and workgroup size of the
+ * morph compute shaders, defined once for C++ and GLSL (the record layout itself
+ * is morph/plan_layout.h).
+ *
+ * Descriptor set 0 of the evaluation pipelines:
+ *   binding 0  readonly  MorphArcRecord records[]  (32 bytes per vertex)
+ *   binding 1  readonly  uint axes[]               (4 bytes per vertex)
+ *   binding 2  readonly  vec4 targets[]            (P', w = 1; read at t = 1 and by linear)
+ *   binding 3  writeonly vec4 positions[]          (the output: xyz, w = 1)
+ * The lerp baseline kernel reads vec4 initial positions at binding 0 and vec4
+ * targets at binding 2; the copy kernel copies binding 0 (as vec4) to binding 3.
+ */
+#ifndef MORPH_VK_GPU_INTERFACE_H
+#define MORPH_VK_GPU_INTERFACE_H
+
+#define MORPH_WORKGROUP_SIZE 64
+
+#define MORPH_BINDING_RECORDS 0
+#define MORPH_BINDING_AXES 1
+#define MORPH_BINDING_TARGETS 2
+#define MORPH_BINDING_OUTPUT 3
+
+#ifdef __cplusplus
+#include <cstdint>
+namespace morph::vk {
+/// Push constants of every evaluation kernel (16 bytes).
+struct PushConstants {
+  float t;          ///< 0 ≤ t ≤ 1
+  uint32_t method;  ///< MORPH_METHOD_* of morph/plan_layout.h
+  uint32_t first;   ///< first vertex of this dispatch (dispatches are split)
+  uint32_t count;   ///< vertices in this dispatch
+};
+static_assert(sizeof(PushConstants) == 16, "push constants must match the GLSL block");
+}  // namespace morph::vk
+#else
+layout(push_constant) uniform MorphPush {
+  float t;
+  uint method;
+  uint first;
+  uint count;
+} pc;
+#endif
+
+#endif /* MORPH_VK_GPU_INTERFACE_H */

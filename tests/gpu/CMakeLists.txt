@@ -1,0 +1,18 @@
+# GPU tests (label gpu): lavapipe by default, validation layers on.
+add_executable(morph_gpu_tests gpu_test.cpp)
+target_include_directories(morph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(morph_gpu_tests PRIVATE morph_vk_context GTest::gtest_main)
+gtest_discover_tests(morph_gpu_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
+
+# Every SPIR-V module passes spirv-val.
+find_program(SPIRV_VAL spirv-val REQUIRED)
+foreach(spv ${MORPH_SPIRV_FILES})
+  get_filename_component(name ${spv} NAME_WE)
+  add_test(NAME spirv-val.${name} COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv})
+  set_tests_properties(spirv-val.${name} PROPERTIES LABELS "gpu")
+endforeach()
+
+# The embeddable library defines and needs no global vk* symbol.
+add_test(NAME morph_vk.no_global_vk_symbols
+         COMMAND sh -c "! nm -C $<TARGET_FILE:morph_vk> | grep -E ' [TUDBW] vk[A-Z]'")
+set_tests_properties(morph_vk.no_global_vk_symbols PROPERTIES LABELS "gpu")

@@ -1,0 +1,210 @@
+// GPU evaluation against the CPU reference, on lavapipe (or MORPH_DEVICE),
+// with the Khronos validation layer and synchronisation validation on: any
+// validation message fails the test. Without a Vulkan device the tests skip,
+// unless MORPH_REQUIRE_GPU is set (CI sets it), when they fail.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "morph/circle.h"
+#include "morph/evaluate.h"
+#include "morph/shapes.h"
+#include "morph/vk/context.h"
+#include "morph/vk/embed.h"
+#include "tolerance.h"
+
+namespace morph {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr uint32_t kSentinel = 0x7fbadbadu;  // a NaN pattern no evaluation writes
+
+class Gpu : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    vk::ContextOptions options;
+    options.validation = true;
+    options.sync_validation = true;
+    Status s = vk::Context::create(options, &context_);
+    if (!s) {
+      if (std::getenv("MORPH_REQUIRE_GPU")) FAIL() << "MORPH_REQUIRE_GPU is set: " << s.message;
+      GTEST_SKIP() << "no Vulkan device: " << s.message;
+    }
+    ASSERT_TRUE(vk::Evaluator::create(context_->embedInfo(), &evaluator_).ok());
+  }
+  void TearDown() override {
+    if (context_) EXPECT_EQ(context_->validationMessages(), 0u) << "validation messages (printed above)";
+  }
+
+  // Evaluates on the GPU into a fresh buffer with `pad` sentinel vec4s before
+  // and after the output; checks the sentinels and returns the positions.
+  std::vector<glm::vec3> run(const Plan& plan, float t, Method m, uint32_t max_groups = 0, uint32_t pad = 4) {
+    std::unique_ptr<vk::Evaluator> local;
+    const vk::Evaluator* ev = evaluator_.get();
+    if (max_groups) {
+      vk::EmbedCreateInfo info = context_->embedInfo();
+      info.max_workgroups_per_dispatch = max_groups;
+      EXPECT_TRUE(vk::Evaluator::create(info, &local).ok());
+      ev = local.get();
+    }
+    std::unique_ptr<vk::GpuPlan> gp;
+    Status s = ev->upload(plan, &gp);
+    EXPECT_TRUE(s.ok()) << s.message;
+    const size_t n = plan.vertexCount();
+    const size_t words = (n + 2 * pad) * 4;
+    vk::HostBuffer out;
+    EXPECT_TRUE(context_->createHostBuffer(words * 4, &out).ok());
+    uint32_t* w = static_cast<uint32_t*>(out.mapped);
+    for (size_t i = 0; i < words; ++i) w[i] = kSentinel;
+    s = context_->submitAndWait([&](VkCommandBuffer cmd) { ev->cmdEvaluate(cmd, *gp, t, m, out.buffer, pad * 16); });
+    EXPECT_TRUE(s.ok()) << s.message;
+    for (size_t i = 0; i < pad * 4; ++i) {
+      EXPECT_EQ(w[i], kSentinel) << "word " << i << " before the output was written";
+      EXPECT_EQ(w[words - 1 - i], kSentinel) << "word " << i << " after the end was written";
+    }
+    std::vector<glm::vec3> result(n);
+    const float* f = reinterpret_cast<const float*>(w) + pad * 4;
+    for (size_t i = 0; i < n; ++i) {
+      result[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
+      EXPECT_EQ(f[4 * i + 3], 1.0f);
+    }
+    context_->destroyHostBuffer(&out);
+    return result;
+  }
+
+  std::unique_ptr<vk::Context> context_;
+  std::unique_ptr<vk::Evaluator> evaluator_;
+};
+
+// A plan of random arcs: positions of magnitude 10^-3 … 10^3, radii from
+// 10^-4 to 10^2 of it, angles over (0, π) with many near 0 and near π, random
+// axes, axial parts, and one in eight a straight line.
+Plan randomPlan(size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  Plan plan;
+  plan.records.resize(n);
+  plan.axes.resize(n);
+  plan.targets.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double scale = std::pow(10.0, -3.0 + 6.0 * u01(rng));
+    const glm::vec3 p(glm::dvec3(u(rng), u(rng), u(rng)) * scale);
+    Arc arc;
+    const double pick = u01(rng);
+    arc.theta = pick < 0.1 ? 1e-6 + 1e-3 * u01(rng) : pick < 0.2 ? kPi - 1e-4 - 1e-2 * u01(rng) : kPi * u01(rng);
+    glm::dvec3 axis(u(rng), u(rng), u(rng));
+    if (glm::length(axis) < 1e-3) axis = glm::dvec3(0, 0, 1);
+    arc.axis = glm::normalize(axis);
+    glm::dvec3 radial = glm::cross(arc.axis, glm::dvec3(u(rng), u(rng), u(rng)));
+    if (glm::length(radial) < 1e-3) radial = glm::cross(arc.axis, glm::dvec3(1, 0, 0)) + glm::dvec3(1e-3);
+    radial = glm::normalize(radial - glm::dot(radial, arc.axis) * arc.axis);
+    const double r = scale * std::pow(10.0, -4.0 + 6.0 * u01(rng));
+    arc.centre = glm::dvec3(p) - r * radial;
+    arc.axial = u01(rng) < 0.5 ? 0.0 : r * u(rng);
+    if (u01(rng) < 0.125) arc.linear = LinearReason::ZeroAngle;
+    const glm::vec3 q(arcPointUniform(arc, glm::dvec3(p), glm::dvec3(p) + glm::dvec3(u(rng), u(rng), u(rng)) * scale, 1.0));
+    plan.targets[i] = q;
+    packArc(arc, p, q, arc.isArc() ? gpu::MORPH_KIND_OWN : gpu::MORPH_KIND_LINE, &plan.records[i], &plan.axes[i]);
+  }
+  return plan;
+}
+
+void expectWithinTolerance(const Plan& plan, const std::vector<glm::vec3>& got, float t, Method m) {
+  const std::vector<glm::vec3> want = evaluate(plan, t, m);
+  ASSERT_EQ(got.size(), want.size());
+  double worst_ratio = 0.0;
+  size_t failures = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    const double err = glm::length(glm::dvec3(got[i]) - glm::dvec3(want[i]));
+    const double bound = test::gpuTolerance(plan.records[i], plan.targets[i], m);
+    worst_ratio = std::max(worst_ratio, bound > 0 ? err / bound : (err > 0 ? 1e30 : 0.0));
+    if (!(err <= bound) && failures++ < 5)
+      ADD_FAILURE() << toString(m) << " t=" << t << " vertex " << i << ": error " << err << " > bound " << bound;
+  }
+  EXPECT_EQ(failures, 0u) << toString(m) << " t=" << t;
+  ::testing::Test::RecordProperty(std::string(toString(m)) + "_worst_error_over_bound", std::to_string(worst_ratio));
+}
+
+TEST_F(Gpu, RandomRecordsMatchTheCpuReference) {
+  const Plan plan = randomPlan(100000, 1234);
+  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+    for (float t : {0.001f, 0.25f, 0.5f, 0.8f, 0.999f}) expectWithinTolerance(plan, run(plan, t, m), t, m);
+  }
+}
+
+TEST_F(Gpu, EndpointsAreBitExact) {
+  const Plan plan = randomPlan(5000, 99);
+  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+    const std::vector<glm::vec3> a = run(plan, 0.0f, m), b = run(plan, 1.0f, m);
+    for (size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(std::memcmp(&a[i], &plan.records[i].origin_angle, 12), 0) << toString(m) << " vertex " << i;
+      ASSERT_EQ(std::memcmp(&b[i], &plan.targets[i], 12), 0) << toString(m) << " vertex " << i;
+    }
+  }
+}
+
+TEST_F(Gpu, TwoRunsGiveIdenticalOutput) {
+  const Plan plan = randomPlan(20000, 5);
+  const std::vector<glm::vec3> a = run(plan, 0.37f, Method::Uniform), b = run(plan, 0.37f, Method::Uniform);
+  ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)), 0);
+}
+
+TEST_F(Gpu, EdgeVertexCounts) {
+  for (size_t n : {size_t(0), size_t(1), size_t(63), size_t(64), size_t(65), size_t(1000)}) {
+    const Plan plan = randomPlan(n, uint32_t(n) + 7);
+    expectWithinTolerance(plan, run(plan, 0.6f, Method::Uniform), 0.6f, Method::Uniform);
+  }
+}
+
+TEST_F(Gpu, LargeWorkSplitsIntoSeveralDispatches) {
+  // With at most 2 workgroups per dispatch, 1000 vertices take 8 dispatches;
+  // every vertex is still written once, and none past the end.
+  const Plan plan = randomPlan(1000, 77);
+  for (uint32_t groups : {1u, 2u, 15u}) {
+    expectWithinTolerance(plan, run(plan, 0.3f, Method::Paper, groups), 0.3f, Method::Paper);
+  }
+}
+
+TEST_F(Gpu, BackToBackFramesInOneCommandBufferAreSynchronised) {
+  // Two evaluations into the same output in one command buffer, as a renderer
+  // records frame after frame: the barriers cmdEvaluate records must order
+  // them, and the second one wins. (Synchronisation validation 1.3.239 does not
+  // track shader accesses made through push descriptors — a known limitation
+  // of the layer — so here it cannot report a missing barrier; removing the
+  // barriers was tried and produced no message. The check is the result.)
+  const Plan plan = randomPlan(3000, 3);
+  std::unique_ptr<vk::GpuPlan> gp;
+  ASSERT_TRUE(evaluator_->upload(plan, &gp).ok());
+  vk::HostBuffer out;
+  ASSERT_TRUE(context_->createHostBuffer(plan.vertexCount() * 16, &out).ok());
+  ASSERT_TRUE(context_
+                  ->submitAndWait([&](VkCommandBuffer cmd) {
+                    evaluator_->cmdEvaluate(cmd, *gp, 0.2f, Method::Uniform, out.buffer, 0);
+                    evaluator_->cmdEvaluate(cmd, *gp, 0.7f, Method::Uniform, out.buffer, 0);
+                  })
+                  .ok());
+  const std::vector<glm::vec3> want = evaluate(plan, 0.7f, Method::Uniform);
+  const float* f = static_cast<const float*>(out.mapped);
+  std::vector<glm::vec3> got(plan.vertexCount());
+  for (size_t i = 0; i < got.size(); ++i) got[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
+  context_->destroyHostBuffer(&out);
+  expectWithinTolerance(plan, got, 0.7f, Method::Uniform);
+}
+
+TEST_F(Gpu, RealPlanMatchesTheCpuReference) {
+  const Mesh rod = capsuleMesh(24, 40, 8, 0.3, 4.0);
+  MeshPair pair;
+  ASSERT_TRUE(validatePair(rod, bent(twisted(rod, 1.0, 4.0), kPi / 2, 1.0, 4.0), &pair).ok());
+  Plan plan;
+  ASSERT_TRUE(buildPlan(pair, PlanOptions{}, &plan).ok());
+  for (Method m : {Method::Paper, Method::Uniform, Method::Linear})
+    for (float t : {0.1f, 0.5f, 0.9f}) expectWithinTolerance(plan, run(plan, t, m), t, m);
+}
+
+}  // namespace
+}  // namespace morph
