@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands.h"
 #include "run.h"
 
 using namespace morph;
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
   demo_cmd->add_option("-o,--output", demo_dir, "output directory")->capture_default_str();
   demo_cmd->add_flag("-q,--quiet", demo_quiet, "print only the table");
 
+  int exit_code = 0;
+  registerBench(app, &exit_code);
+  registerConformance(app, &exit_code);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -53,5 +58,5 @@ int main(int argc, char** argv) {
     return runCommand(run);
   }
   if (demo_cmd->parsed()) return demoCommand(demo_dir, demo_quiet);
-  return 2;
+  return exit_code;  // a registered subcommand ran in its callback
 }

@@ -194,6 +194,7 @@ Status Context::create(const ContextOptions& options, std::unique_ptr<Context>* 
   VkPhysicalDeviceFeatures supported{}, enabled{};
   vkGetPhysicalDeviceFeatures(c->physical_, &supported);
   enabled.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+  c->pipeline_statistics_ = supported.pipelineStatisticsQuery == VK_TRUE;
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &q;

@@ -61,6 +61,11 @@ class Context {
   uint32_t validationMessages() const { return messages_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   VkDevice device() const { return device_; }
+  VkPhysicalDevice physicalDevice() const { return physical_; }
+  VkInstance instance() const { return instance_; }
+  uint32_t queueFamily() const { return family_; }
+  /// Whether the device was created with pipelineStatisticsQuery enabled.
+  bool pipelineStatistics() const { return pipeline_statistics_; }
 
   /// Names and indices of the devices the loader reports, for messages.
   static std::vector<std::string> listDevices();
@@ -81,6 +86,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   std::string device_name_, driver_info_;
   uint32_t messages_ = 0;
+  bool pipeline_statistics_ = false;
 };
 
 }  // namespace morph::vk
