@@ -201,11 +201,7 @@ GpuPlan::~GpuPlan() {
 Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool baselines) const {
   const Impl& m = *impl_;
   const uint64_t n = plan.vertexCount();
-  const uint64_t limit = m.properties.limits.maxStorageBufferRange;
-  if (n > UINT32_MAX || n * sizeof(gpu::MorphArcRecord) > limit)
-    return Status::failure(m.name + ": a plan of " + std::to_string(n) + " vertices needs " +
-                           std::to_string(n * sizeof(gpu::MorphArcRecord)) +
-                           " bytes in one binding, more than maxStorageBufferRange (" + std::to_string(limit) + ")");
+  if (n > UINT32_MAX) return Status::failure(m.name + ": a plan of " + std::to_string(n) + " vertices is too large");
   std::unique_ptr<GpuPlan> g(new GpuPlan());
   g->owner_ = this;
   g->count_ = uint32_t(n);
@@ -247,31 +243,44 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
 
   const VkPipeline pipe = kernel == Kernel::Arc ? m.arc : kernel == Kernel::Lerp ? m.lerp : m.copy;
   m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
-  VkDescriptorBufferInfo infos[4] = {
-      {kernel == Kernel::Arc ? plan.records_ : plan.initial_, 0, VK_WHOLE_SIZE},
-      {plan.axes_, 0, VK_WHOLE_SIZE},
-      {plan.targets_, 0, VK_WHOLE_SIZE},
-      {output, offset, out_size},
-  };
-  VkWriteDescriptorSet writes[4];
-  for (uint32_t i = 0; i < 4; ++i) {
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  m.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.layout, 0, 4, writes);
 
+  // Each binding may span at most maxStorageBufferRange bytes: bind the plan
+  // in chunks of whole 256-vertex blocks (so every descriptor offset is a
+  // multiple of 1024 bytes, above any minStorageBufferOffsetAlignment), the
+  // largest binding being the 32-byte records.
+  const uint64_t range = m.properties.limits.maxStorageBufferRange;
+  const uint64_t chunk = std::max<uint64_t>(256, (range / sizeof(gpu::MorphArcRecord)) / 256 * 256);
   const uint64_t per_dispatch = uint64_t(m.max_groups) * MORPH_WORKGROUP_SIZE;
-  for (uint64_t first = 0; first < n; first += per_dispatch) {
-    PushConstants pc;
-    pc.t = t;
-    pc.method = uint32_t(method);
-    pc.first = uint32_t(first);
-    pc.count = uint32_t(std::min<uint64_t>(per_dispatch, n - first));
-    m.vkCmdPushConstants(cmd, m.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
-    m.vkCmdDispatch(cmd, (pc.count + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
+  const VkBuffer first_binding = kernel == Kernel::Arc ? plan.records_ : plan.initial_;
+  const VkDeviceSize first_stride = kernel == Kernel::Arc ? sizeof(gpu::MorphArcRecord) : 16;
+  for (uint64_t base = 0; base < n; base += chunk) {
+    const uint64_t count = std::min<uint64_t>(chunk, n - base);
+    VkDescriptorBufferInfo infos[4] = {
+        {first_binding, base * first_stride, count * first_stride},
+        {plan.axes_, base * 4, count * 4},
+        {plan.targets_, base * 16, count * 16},
+        {output, offset + base * 16, count * 16},
+    };
+    VkWriteDescriptorSet writes[4];
+    for (uint32_t i = 0; i < 4; ++i) {
+      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &infos[i];
+    }
+    m.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.layout, 0, 4, writes);
+    // Past maxComputeWorkGroupCount[0] workgroups, several dispatches, each
+    // told its first vertex within the chunk.
+    for (uint64_t first = 0; first < count; first += per_dispatch) {
+      PushConstants pc;
+      pc.t = t;
+      pc.method = uint32_t(method);
+      pc.first = uint32_t(first);
+      pc.count = uint32_t(std::min<uint64_t>(per_dispatch, count - first));
+      m.vkCmdPushConstants(cmd, m.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
+      m.vkCmdDispatch(cmd, (pc.count + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
+    }
   }
 
   // The positions, written by the dispatches, become visible to whoever reads

@@ -196,6 +196,25 @@ TEST_F(Gpu, BackToBackFramesInOneCommandBufferAreSynchronised) {
   expectWithinTolerance(plan, got, 0.7f, Method::Uniform);
 }
 
+TEST_F(Gpu, MoreThan65535WorkgroupsAndMoreThanOneBindingRange) {
+  // 65536 · 64 + 1 vertices: one workgroup more than one dispatch may have
+  // (maxComputeWorkGroupCount[0] is 65535 on lavapipe), and 32-byte records
+  // just past 128 MiB, lavapipe's maxStorageBufferRange: both splits at once.
+  // 100,000 distinct random records, tiled.
+  const size_t n = size_t(65536) * 64 + 1;
+  const Plan base = randomPlan(100000, 4242);
+  Plan plan;
+  plan.records.resize(n);
+  plan.axes.resize(n);
+  plan.targets.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    plan.records[i] = base.records[i % 100000];
+    plan.axes[i] = base.axes[i % 100000];
+    plan.targets[i] = base.targets[i % 100000];
+  }
+  expectWithinTolerance(plan, run(plan, 0.45f, Method::Uniform), 0.45f, Method::Uniform);
+}
+
 TEST_F(Gpu, RealPlanMatchesTheCpuReference) {
   const Mesh rod = capsuleMesh(24, 40, 8, 0.3, 4.0);
   MeshPair pair;

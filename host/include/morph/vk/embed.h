@@ -108,8 +108,8 @@ class Evaluator {
   Evaluator& operator=(const Evaluator&) = delete;
 
   /// Copies the plan into new device buffers (through a mapping: no commands,
-  /// no submission). Fails on an allocation the device refuses, or on a plan
-  /// larger than the device's maxStorageBufferRange allows per binding.
+  /// no submission). Fails on an allocation the device refuses (the message
+  /// names the device and the size).
   /// With `baselines`, also uploads the initial positions as vec4 for the
   /// Lerp and Copy kernels (16 more bytes per vertex).
   Status upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool baselines = false) const;
@@ -117,9 +117,11 @@ class Evaluator {
   /// Records the evaluation of `plan` at `t` into `cmd` (which must be in the
   /// recording state, outside a render pass, on a queue of the family given at
   /// creation): `plan.vertexCount()` vec4 positions written to `output` from
-  /// byte `offset` (a multiple of 16). Lerp and Copy need a plan uploaded with
-  /// baselines (else nothing is recorded). Splits the work into several dispatches
-  /// past maxComputeWorkGroupCount[0]. See the synchronisation contract above.
+  /// byte `offset` (a multiple of the device's minStorageBufferOffsetAlignment
+  /// and of 16). Lerp and Copy need a plan uploaded with baselines (else nothing
+  /// is recorded). Splits the work into several dispatches past
+  /// maxComputeWorkGroupCount[0], and binds the buffers in chunks past
+  /// maxStorageBufferRange. See the synchronisation contract above.
   /// A plan of 0 vertices records nothing.
   void cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Method method,
                    VkBuffer output, VkDeviceSize offset, Kernel kernel = Kernel::Arc) const;
