@@ -29,6 +29,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
   run_cmd->add_option("--normals", normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
   run_cmd->add_option("--target", run.target, "glTF morph target: name (extras.targetNames) or 0-based index");
+  run_cmd->add_option("--device", run.device,
+                      "where frames are evaluated: cpu (default: the reference, always available, and writing "
+                      "the frames costs far more than evaluating them) or gpu (the Vulkan compute kernel; "
+                      "frames equal the CPU's within the tolerance of morph/vk/tolerance.h)")
+      ->capture_default_str();
+  run_cmd->add_option("--vk-device", run.vk_device,
+                      "with --device gpu: Vulkan device index or name substring (default: MORPH_DEVICE, else "
+                      "lavapipe if present, else device 0)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
 
   std::string demo_dir = "morph-demo";

@@ -8,6 +8,7 @@
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/volume.h"
+#include "gpu_frames.h"
 #include "output.h"
 
 namespace morph::tools {
@@ -66,8 +67,11 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
 }
 
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
-                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r) {
+                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
+                 const std::string& device, const std::string& vk_device) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
+  if (device != "cpu" && device != "gpu")
+    return Status::failure("--device must be cpu or gpu (got '" + device + "')");
   StagedDirectory out;
   if (!out_dir.empty()) {
     if (Status s = out.open(out_dir); !s) return s;
@@ -77,6 +81,10 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   if (Status s = buildPlan(pair, plan_options, &r->plan); !s) return s;
   r->preprocess_ms = msSince(start);
   const Plan& plan = r->plan;
+  std::unique_ptr<GpuFrames> gpu;
+  if (device == "gpu") {
+    if (Status s = GpuFrames::create(plan, vk_device, &gpu); !s) return Status::failure("--device gpu: " + s.message);
+  }
 
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
   const double v0 = plan.volume_initial, v1 = plan.volume_target;
@@ -86,7 +94,11 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   for (int k = 0; k < frames; ++k) {
     const float t = float(k) / float(frames - 1);
     auto t0 = Clock::now();
-    evaluate(plan, t, method, shape.data());
+    if (gpu) {
+      if (Status s = gpu->evaluate(t, method, shape.data()); !s) return s;
+    } else {
+      evaluate(plan, t, method, shape.data());
+    }
     const double ms = msSince(t0);
     eval_total += ms;
     eval_max = std::max(eval_max, ms);
@@ -127,6 +139,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   r->report = {
       {"inputs", inputs},
       {"method", toString(method)},
+      {"device", gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu")},
       {"normals", toString(plan_options.normals)},
       {"frames", frames},
       {"vertices", pair.vertexCount()},
@@ -188,14 +201,16 @@ int runCommand(const RunOptions& o) {
   if (!o.target.empty()) inputs["target"] = o.target;
   MorphResult result;
   auto start = Clock::now();
-  if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result); !s) {
+  if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device);
+      !s) {
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
     return 1;
   }
   if (!o.quiet) {
-    std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s: %d frames and report.json in %s (%.0f ms)\n",
+    std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s on %s: %d frames and report.json in %s (%.0f ms)\n",
                 pair.vertexCount(), pair.triangles.size(), result.plan.chosenTrial().plane.name.c_str(),
-                result.plan.trials.size(), toString(o.method), o.frames, o.out_dir.c_str(), msSince(start));
+                result.plan.trials.size(), toString(o.method), result.report["device"].get<std::string>().c_str(),
+                o.frames, o.out_dir.c_str(), msSince(start));
     std::printf("  max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
                 toString(o.method), 100.0 * result.max_deviation_method, 100.0 * result.max_deviation_linear,
                 result.preprocess_ms, result.evaluate_ms_mean);

@@ -23,6 +23,11 @@ struct RunOptions {
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
   NormalWeighting normals = NormalWeighting::Paper;
   bool quiet = false;
+  /// Where frames are evaluated: "cpu" (the reference; the default) or "gpu".
+  std::string device = "cpu";
+  /// With "gpu": which Vulkan device (index or name substring; empty: the
+  /// default of morph/vk/context.h, lavapipe if present).
+  std::string vk_device;
 };
 
 /// The numbers of one morph, as written to report.json.
@@ -39,8 +44,10 @@ struct MorphResult {
 /// Builds the plan and evaluates `frames` frames with `method` and linear,
 /// measuring volumes and times; writes frame_NNNN.obj files of `method` and
 /// report.json under `out_dir` when it is not empty (atomically: all or none).
+/// `device` is "cpu" or "gpu" (then `vk_device` picks the Vulkan device).
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
-                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result);
+                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result,
+                 const std::string& device = "cpu", const std::string& vk_device = {});
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them).
