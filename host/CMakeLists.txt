@@ -9,7 +9,7 @@ set(MORPH_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${MORPH_GENERATED}/shaders)
 set(MORPH_SPIRV_FILES "")
 set(MORPH_SHADER_HEADERS "")
-foreach(name arc lerp copy)
+foreach(name arc lerp copy normals)
   string(SUBSTRING ${name} 0 1 first)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${name} 1 -1 rest)
@@ -45,3 +45,15 @@ set_target_properties(morph_vk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_path(VOLK_INCLUDE_DIR volk.h volk.c REQUIRED)
 add_library(morph_vk_context STATIC src/context.cpp ${VOLK_INCLUDE_DIR}/volk.c)
 target_link_libraries(morph_vk_context PUBLIC morph_vk Vulkan::Headers ${CMAKE_DL_LIBS})
+
+# Install: the embeddable library (exported as morph::vk) and its headers. The
+# shaders are compiled into it, so no SPIR-V is installed. morph_vk_context
+# (volk) is for this project's executables only: neither installed nor exported.
+include(GNUInstallDirs)
+set_target_properties(morph_vk PROPERTIES EXPORT_NAME vk)
+install(TARGETS morph_vk EXPORT morphTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/morph/vk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/morph
+  FILES_MATCHING PATTERN "*.h")

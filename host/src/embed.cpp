@@ -9,6 +9,8 @@
 #include "shaders/arc_comp.h"
 #include "shaders/copy_comp.h"
 #include "shaders/lerp_comp.h"
+#include "shaders/normals_comp.h"
+#include "morph/smooth_normals.h"
 
 namespace morph::vk {
 
@@ -52,20 +54,96 @@ struct Evaluator::Impl {
   VkPhysicalDeviceMemoryProperties memory{};
   std::string name;
   uint32_t max_groups = 65535;
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
+  VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
 
   void destroy() {
     VkDevice d = info.device;
     const VkAllocationCallbacks* a = info.allocator;
-    for (VkPipeline p : {arc, lerp, copy})
+    for (VkPipeline p : {arc, lerp, copy, normals})
       if (p && vkDestroyPipeline) vkDestroyPipeline(d, p, a);
-    if (layout) vkDestroyPipelineLayout(d, layout, a);
-    if (set_layout) vkDestroyDescriptorSetLayout(d, set_layout, a);
+    for (VkPipelineLayout l : {layout, normals_layout})
+      if (l) vkDestroyPipelineLayout(d, l, a);
+    for (VkDescriptorSetLayout l : {set_layout, normals_set_layout})
+      if (l) vkDestroyDescriptorSetLayout(d, l, a);
   }
 
-  Status pipeline(const uint32_t* code, size_t bytes, const char* what, VkPipeline* out) {
+  // A push-descriptor set layout of `count` storage buffers and a pipeline
+  // layout with the PushConstants range.
+  Status layouts(uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings(count);
+    for (uint32_t i = 0; i < count; ++i) {
+      bindings[i] = {};
+      bindings[i].binding = i;
+      bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      bindings[i].descriptorCount = 1;
+      bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    }
+    VkDescriptorSetLayoutCreateInfo dl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    dl.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    dl.bindingCount = count;
+    dl.pBindings = bindings.data();
+    if (vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, set) != VK_SUCCESS)
+      return Status::failure(name + ": cannot create a descriptor set layout");
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
+    VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pl.setLayoutCount = 1;
+    pl.pSetLayouts = set;
+    pl.pushConstantRangeCount = 1;
+    pl.pPushConstantRanges = &range;
+    if (vkCreatePipelineLayout(info.device, &pl, info.allocator, pipeline_layout) != VK_SUCCESS)
+      return Status::failure(name + ": cannot create a pipeline layout");
+    return Status::success();
+  }
+
+  // Before writing [offset, offset + size) of `buffer`: earlier readers
+  // (vertex fetch, shaders) and writers (earlier dispatches) finish first.
+  void barrierBeforeWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+    VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.buffer = buffer;
+    b.offset = offset;
+    b.size = size;
+    vkCmdPipelineBarrier(cmd,
+                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &b, 0, nullptr);
+  }
+
+  // After the dispatches: the written range becomes visible to whoever reads
+  // it next — vertex fetch, shaders, transfers, or the host after a fence.
+  void barrierAfterWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+    VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                      VK_ACCESS_HOST_READ_BIT;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.buffer = buffer;
+    b.offset = offset;
+    b.size = size;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                             VK_PIPELINE_STAGE_HOST_BIT,
+                         0, 0, nullptr, 1, &b, 0, nullptr);
+  }
+
+  // Dispatches `count` invocations in pieces of at most max_groups workgroups.
+  void dispatchSplit(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, PushConstants pc, uint64_t count) const {
+    const uint64_t per_dispatch = uint64_t(max_groups) * MORPH_WORKGROUP_SIZE;
+    for (uint64_t first = 0; first < count; first += per_dispatch) {
+      pc.first = uint32_t(first);
+      pc.count = uint32_t(std::min<uint64_t>(per_dispatch, count - first));
+      vkCmdPushConstants(cmd, pipeline_layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
+      vkCmdDispatch(cmd, (pc.count + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
+    }
+  }
+
+  Status pipeline(const uint32_t* code, size_t bytes, const char* what, VkPipelineLayout pipeline_layout,
+                  VkPipeline* out) {
     VkShaderModuleCreateInfo m{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     m.codeSize = bytes;
     m.pCode = code;
@@ -77,7 +155,7 @@ struct Evaluator::Impl {
     c.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     c.stage.module = module;
     c.stage.pName = "main";
-    c.layout = layout;
+    c.layout = pipeline_layout;
     VkResult r = vkCreateComputePipelines(info.device, VK_NULL_HANDLE, 1, &c, info.allocator, out);
     vkDestroyShaderModule(info.device, module, info.allocator);
     if (r != VK_SUCCESS) return Status::failure(name + ": cannot create the " + what + " pipeline");
@@ -154,31 +232,13 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   m.max_groups = m.properties.limits.maxComputeWorkGroupCount[0];
   if (info.max_workgroups_per_dispatch) m.max_groups = std::min(m.max_groups, info.max_workgroups_per_dispatch);
 
-  VkDescriptorSetLayoutBinding bindings[4];
-  for (uint32_t i = 0; i < 4; ++i) {
-    bindings[i] = {};
-    bindings[i].binding = i;
-    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    bindings[i].descriptorCount = 1;
-    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-  }
-  VkDescriptorSetLayoutCreateInfo dl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dl.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-  dl.bindingCount = 4;
-  dl.pBindings = bindings;
-  if (m.vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, &m.set_layout) != VK_SUCCESS)
-    return Status::failure(m.name + ": cannot create the descriptor set layout");
-  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
-  VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  pl.setLayoutCount = 1;
-  pl.pSetLayouts = &m.set_layout;
-  pl.pushConstantRangeCount = 1;
-  pl.pPushConstantRanges = &range;
-  if (m.vkCreatePipelineLayout(info.device, &pl, info.allocator, &m.layout) != VK_SUCCESS)
-    return Status::failure(m.name + ": cannot create the pipeline layout");
-  if (Status s = m.pipeline(kArcComp, sizeof(kArcComp), "arc", &m.arc); !s) return s;
-  if (Status s = m.pipeline(kLerpComp, sizeof(kLerpComp), "lerp", &m.lerp); !s) return s;
-  if (Status s = m.pipeline(kCopyComp, sizeof(kCopyComp), "copy", &m.copy); !s) return s;
+  if (Status s = m.layouts(4, &m.set_layout, &m.layout); !s) return s;
+  if (Status s = m.layouts(5, &m.normals_set_layout, &m.normals_layout); !s) return s;
+  if (Status s = m.pipeline(kArcComp, sizeof(kArcComp), "arc", m.layout, &m.arc); !s) return s;
+  if (Status s = m.pipeline(kLerpComp, sizeof(kLerpComp), "lerp", m.layout, &m.lerp); !s) return s;
+  if (Status s = m.pipeline(kCopyComp, sizeof(kCopyComp), "copy", m.layout, &m.copy); !s) return s;
+  if (Status s = m.pipeline(kNormalsComp, sizeof(kNormalsComp), "normals", m.normals_layout, &m.normals); !s)
+    return s;
   *out = std::move(e);
   return Status::success();
 }
@@ -227,19 +287,7 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
   if (kernel != Kernel::Arc && !plan.initial_) return;
   const VkDeviceSize out_size = VkDeviceSize(n) * 16;
 
-  // Last frame's readers of the output (vertex fetch, shaders) and writers
-  // (an earlier dispatch) finish before it is overwritten.
-  VkBufferMemoryBarrier before{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-  before.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  before.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  before.srcQueueFamilyIndex = before.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  before.buffer = output;
-  before.offset = offset;
-  before.size = out_size;
-  m.vkCmdPipelineBarrier(cmd,
-                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
-                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &before, 0, nullptr);
+  m.barrierBeforeWrite(cmd, output, offset, out_size);
 
   const VkPipeline pipe = kernel == Kernel::Arc ? m.arc : kernel == Kernel::Lerp ? m.lerp : m.copy;
   m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
@@ -250,7 +298,6 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
   // largest binding being the 32-byte records.
   const uint64_t range = m.properties.limits.maxStorageBufferRange;
   const uint64_t chunk = std::max<uint64_t>(256, (range / sizeof(gpu::MorphArcRecord)) / 256 * 256);
-  const uint64_t per_dispatch = uint64_t(m.max_groups) * MORPH_WORKGROUP_SIZE;
   const VkBuffer first_binding = kernel == Kernel::Arc ? plan.records_ : plan.initial_;
   const VkDeviceSize first_stride = kernel == Kernel::Arc ? sizeof(gpu::MorphArcRecord) : 16;
   for (uint64_t base = 0; base < n; base += chunk) {
@@ -272,32 +319,68 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
     m.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.layout, 0, 4, writes);
     // Past maxComputeWorkGroupCount[0] workgroups, several dispatches, each
     // told its first vertex within the chunk.
-    for (uint64_t first = 0; first < count; first += per_dispatch) {
-      PushConstants pc;
-      pc.t = t;
-      pc.method = uint32_t(method);
-      pc.first = uint32_t(first);
-      pc.count = uint32_t(std::min<uint64_t>(per_dispatch, count - first));
-      m.vkCmdPushConstants(cmd, m.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
-      m.vkCmdDispatch(cmd, (pc.count + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
-    }
+    PushConstants pc{t, uint32_t(method), 0, 0};
+    m.dispatchSplit(cmd, m.layout, pc, count);
   }
 
-  // The positions, written by the dispatches, become visible to whoever reads
-  // them next: vertex fetch, shaders, transfers, or the host after a fence.
-  VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-  b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-  b.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT |
-                    VK_ACCESS_HOST_READ_BIT;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.buffer = output;
-  b.offset = offset;
-  b.size = out_size;
-  m.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
-                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
-                             VK_PIPELINE_STAGE_HOST_BIT,
-                         0, 0, nullptr, 1, &b, 0, nullptr);
+  m.barrierAfterWrite(cmd, output, offset, out_size);
+}
+
+GpuTopology::~GpuTopology() {
+  if (!owner_) return;
+  const Evaluator::Impl& m = *owner_->impl_;
+  for (VkBuffer b : {triangles_, offsets_, faces_})
+    if (b) m.vkDestroyBuffer(m.info.device, b, m.info.allocator);
+  for (VkDeviceMemory mem : memories_)
+    if (mem) m.vkFreeMemory(m.info.device, mem, m.info.allocator);
+}
+
+Status Evaluator::uploadTopology(size_t vertex_count, const std::vector<Triangle>& triangles,
+                                 std::unique_ptr<GpuTopology>* out) const {
+  const Impl& m = *impl_;
+  const VertexFaces vf = buildVertexFaces(vertex_count, triangles);
+  const uint64_t limit = m.properties.limits.maxStorageBufferRange;
+  const uint64_t largest = std::max<uint64_t>({uint64_t(vertex_count) * 16, triangles.size() * 12, vf.faces.size() * 4});
+  if (vertex_count > UINT32_MAX || largest > limit)
+    return Status::failure(m.name + ": a mesh of " + std::to_string(vertex_count) + " vertices and " +
+                           std::to_string(triangles.size()) + " triangles exceeds maxStorageBufferRange (" +
+                           std::to_string(limit) + " bytes) for the normals pass");
+  std::unique_ptr<GpuTopology> g(new GpuTopology());
+  g->owner_ = this;
+  g->count_ = uint32_t(vertex_count);
+  if (Status s = m.buffer(triangles.size() * 12, &g->triangles_, &g->memories_[0], triangles.data()); !s) return s;
+  if (Status s = m.buffer(vf.offsets.size() * 4, &g->offsets_, &g->memories_[1], vf.offsets.data()); !s) return s;
+  if (Status s = m.buffer(vf.faces.size() * 4, &g->faces_, &g->memories_[2], vf.faces.data()); !s) return s;
+  *out = std::move(g);
+  return Status::success();
+}
+
+void Evaluator::cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkBuffer positions,
+                           VkDeviceSize positions_offset, VkBuffer normals, VkDeviceSize normals_offset) const {
+  const Impl& m = *impl_;
+  const uint32_t n = topology.count_;
+  if (n == 0) return;
+  const VkDeviceSize size = VkDeviceSize(n) * 16;
+  m.barrierBeforeWrite(cmd, normals, normals_offset, size);
+  m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.normals);
+  VkDescriptorBufferInfo infos[5] = {
+      {positions, positions_offset, size},
+      {topology.triangles_, 0, VK_WHOLE_SIZE},
+      {topology.offsets_, 0, VK_WHOLE_SIZE},
+      {topology.faces_, 0, VK_WHOLE_SIZE},
+      {normals, normals_offset, size},
+  };
+  VkWriteDescriptorSet writes[5];
+  for (uint32_t i = 0; i < 5; ++i) {
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  m.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.normals_layout, 0, 5, writes);
+  m.dispatchSplit(cmd, m.normals_layout, PushConstants{0.0f, 0, 0, 0}, n);
+  m.barrierAfterWrite(cmd, normals, normals_offset, size);
 }
 
 }  // namespace morph::vk

@@ -14,6 +14,7 @@
 #include "morph/circle.h"
 #include "morph/evaluate.h"
 #include "morph/shapes.h"
+#include "morph/smooth_normals.h"
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
 #include "tolerance.h"
@@ -213,6 +214,63 @@ TEST_F(Gpu, MoreThan65535WorkgroupsAndMoreThanOneBindingRange) {
     plan.targets[i] = base.targets[i % 100000];
   }
   expectWithinTolerance(plan, run(plan, 0.45f, Method::Uniform), 0.45f, Method::Uniform);
+}
+
+TEST_F(Gpu, NormalsPassMatchesTheCpuReference) {
+  // Evaluate and normals in one command buffer, as a renderer would. The CPU
+  // reference takes the GPU's own positions (read back), so the comparison is
+  // of the normals pass alone. Bound per vertex, from the precision rules as in
+  // tolerance.h: each cross product is a few correctly rounded operations on
+  // edge vectors (≤ 3 ULP of |b − a|·|c − a| each), summed over the vertex's
+  // faces, then normalised (sqrt, divide: ≤ 6 ULP): |Δn| ≤ 2^-17 · Σ|b − a||c − a|
+  // / |Σ cross| + 2^-20.
+  const Mesh rod = capsuleMesh(24, 40, 8, 0.3, 4.0);
+  MeshPair pair;
+  ASSERT_TRUE(validatePair(rod, bent(twisted(rod, 1.0, 4.0), kPi / 2, 1.0, 4.0), &pair).ok());
+  Plan plan;
+  ASSERT_TRUE(buildPlan(pair, PlanOptions{}, &plan).ok());
+  const size_t n = plan.vertexCount();
+  std::unique_ptr<vk::GpuPlan> gp;
+  std::unique_ptr<vk::GpuTopology> topology;
+  ASSERT_TRUE(evaluator_->upload(plan, &gp).ok());
+  ASSERT_TRUE(evaluator_->uploadTopology(n, pair.triangles, &topology).ok());
+  vk::HostBuffer positions, normals;
+  ASSERT_TRUE(context_->createHostBuffer(n * 16, &positions).ok());
+  ASSERT_TRUE(context_->createHostBuffer(n * 16 + 64, &normals).ok());
+  uint32_t* sentinel = static_cast<uint32_t*>(normals.mapped) + n * 4;
+  for (int i = 0; i < 16; ++i) sentinel[i] = kSentinel;
+  ASSERT_TRUE(context_
+                  ->submitAndWait([&](VkCommandBuffer cmd) {
+                    evaluator_->cmdEvaluate(cmd, *gp, 0.5f, Method::Uniform, positions.buffer, 0);
+                    evaluator_->cmdNormals(cmd, *topology, positions.buffer, 0, normals.buffer, 0);
+                  })
+                  .ok());
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(sentinel[i], kSentinel);
+  const float* pf = static_cast<const float*>(positions.mapped);
+  const float* nf = static_cast<const float*>(normals.mapped);
+  std::vector<glm::vec3> p(n), want(n);
+  for (size_t i = 0; i < n; ++i) p[i] = glm::vec3(pf[4 * i], pf[4 * i + 1], pf[4 * i + 2]);
+  const VertexFaces vf = buildVertexFaces(n, pair.triangles);
+  smoothNormals(p.data(), pair.triangles, vf, want.data());
+  size_t failures = 0;
+  for (size_t v = 0; v < n; ++v) {
+    double spread = 0.0;
+    glm::dvec3 sum(0.0);
+    for (uint32_t i = vf.offsets[v]; i < vf.offsets[v + 1]; ++i) {
+      const Triangle& t = pair.triangles[vf.faces[i]];
+      const glm::dvec3 a(p[t[0]]), b(p[t[1]]), c(p[t[2]]);
+      spread += glm::length(b - a) * glm::length(c - a);
+      sum += glm::cross(b - a, c - a);
+    }
+    const double bound = std::ldexp(spread / glm::length(sum), -17) + std::ldexp(1.0, -20);
+    const glm::vec3 got(nf[4 * v], nf[4 * v + 1], nf[4 * v + 2]);
+    EXPECT_EQ(nf[4 * v + 3], 0.0f);
+    if (!(glm::length(glm::dvec3(got) - glm::dvec3(want[v])) <= bound) && failures++ < 5)
+      ADD_FAILURE() << "vertex " << v << ": " << glm::length(glm::dvec3(got) - glm::dvec3(want[v])) << " > " << bound;
+  }
+  EXPECT_EQ(failures, 0u);
+  context_->destroyHostBuffer(&positions);
+  context_->destroyHostBuffer(&normals);
 }
 
 TEST_F(Gpu, RealPlanMatchesTheCpuReference) {

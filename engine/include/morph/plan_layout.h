@@ -180,6 +180,15 @@ MORPH_FN vec3 morphArcPaper(MorphArcRecord rec, uint axis_word, float t) {
   return p + t * chord + k * q + axial;
 }
 
+/* Smooth normals (morph/smooth_normals.h and shaders/normals.comp): a face's
+ * contribution is its cross product (twice its area times its unit normal);
+ * the vertex normal is the normalised sum, or 0 where the sum is 0. */
+MORPH_FN vec3 morphFaceCross(vec3 a, vec3 b, vec3 c) { return cross(b - a, c - a); }
+MORPH_FN vec3 morphFinishNormal(vec3 sum) {
+  float len2 = dot(sum, sum);
+  return len2 > 0.0f ? sum * (1.0f / sqrt(len2)) : vec3(0.0f);
+}
+
 #ifdef __cplusplus
 static_assert(sizeof(MorphArcRecord) == 32, "the record must match std430: two vec4");
 }  // namespace gpu

@@ -46,6 +46,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "morph/plan.h"
 #include "morph/status.h"
@@ -75,6 +76,25 @@ enum class Kernel {
 };
 
 class Evaluator;
+
+/// A mesh's connectivity in device memory for the normals pass (triangles and
+/// the CSR vertex → face list of morph/smooth_normals.h). Created by
+/// Evaluator::uploadTopology; owns its buffers and memory.
+class GpuTopology {
+ public:
+  ~GpuTopology();
+  GpuTopology(const GpuTopology&) = delete;
+  GpuTopology& operator=(const GpuTopology&) = delete;
+  uint32_t vertexCount() const { return count_; }
+
+ private:
+  friend class Evaluator;
+  GpuTopology() = default;
+  const Evaluator* owner_ = nullptr;
+  uint32_t count_ = 0;
+  VkBuffer triangles_ = VK_NULL_HANDLE, offsets_ = VK_NULL_HANDLE, faces_ = VK_NULL_HANDLE;
+  VkDeviceMemory memories_[3] = {VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE};
+};
 
 /// A plan in device memory (host-visible, device-local where the device has
 /// such memory). Created by Evaluator::upload; owns its buffers and memory.
@@ -126,6 +146,24 @@ class Evaluator {
   void cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Method method,
                    VkBuffer output, VkDeviceSize offset, Kernel kernel = Kernel::Arc) const;
 
+  /// Copies a mesh's triangles and its vertex → face lists to the device, for
+  /// cmdNormals. Fails like upload, or when a buffer would exceed the
+  /// device's maxStorageBufferRange.
+  Status uploadTopology(size_t vertex_count, const std::vector<Triangle>& triangles,
+                        std::unique_ptr<GpuTopology>* out) const;
+
+  /// Records the smooth-normals pass: for every vertex the normalised sum of
+  /// its triangles' cross products, computed from the vec4 positions at
+  /// `positions` + `positions_offset` (e.g. cmdEvaluate's output) and written
+  /// as vec4 (xyz, w = 0) to `normals` + `normals_offset` (offsets as for
+  /// cmdEvaluate). Synchronisation: the positions must be visible to
+  /// COMPUTE_SHADER reads (cmdEvaluate leaves them so); on the normals range
+  /// the call records the same two barriers as cmdEvaluate does on its output,
+  /// and leaves the normals ready for vertex-attribute, shader, transfer and
+  /// host reads.
+  void cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkBuffer positions,
+                  VkDeviceSize positions_offset, VkBuffer normals, VkDeviceSize normals_offset) const;
+
   /// The device's name, as reported by the driver.
   const std::string& deviceName() const;
 
@@ -133,6 +171,7 @@ class Evaluator {
 
  private:
   friend class GpuPlan;
+  friend class GpuTopology;
   Evaluator() = default;
   std::unique_ptr<Impl> impl_;
 };

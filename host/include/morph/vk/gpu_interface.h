@@ -20,6 +20,19 @@
 #define MORPH_BINDING_TARGETS 2
 #define MORPH_BINDING_OUTPUT 3
 
+/* Descriptor set 0 of the normals pipeline:
+ *   binding 0  readonly  vec4 positions[]   (the evaluation's output)
+ *   binding 1  readonly  uint triangles[]   (3 indices per triangle)
+ *   binding 2  readonly  uint face_offsets[] (CSR: vertex v's faces are
+ *                                            faces[face_offsets[v] … face_offsets[v+1]))
+ *   binding 3  readonly  uint faces[]
+ *   binding 4  writeonly vec4 normals[]     (xyz, w = 0) */
+#define MORPH_NORMALS_BINDING_POSITIONS 0
+#define MORPH_NORMALS_BINDING_TRIANGLES 1
+#define MORPH_NORMALS_BINDING_OFFSETS 2
+#define MORPH_NORMALS_BINDING_FACES 3
+#define MORPH_NORMALS_BINDING_OUTPUT 4
+
 #ifdef __cplusplus
 #include <cstdint>
 namespace morph::vk {
