@@ -52,9 +52,10 @@ void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint
   const double b = n.x * n.y * a;
   const glm::dvec3 b1(1.0 + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
   const glm::dvec3 b2(b, sgn + n.y * n.y * a, -n.y);
-  const double psi = std::atan2(glm::dot(arc.axis, b2), glm::dot(arc.axis, b1));
-  const double unit = psi / (2.0 * 3.14159265358979323846) + 0.5;  // [0, 1]
-  const uint32_t q = uint32_t(std::llround(unit * 16777216.0)) & gpu::MORPH_AXIS_MASK;
+  const double psi = std::atan2(glm::dot(arc.axis, b2), glm::dot(arc.axis, b1));  // [−π, π]
+  // tan(ψ/4) in [−1, 1]; 1 (ψ = π) is the same axis as −1 and wraps to code 0.
+  const double quarter_tan = std::tan(0.25 * psi);
+  const uint32_t q = uint32_t(std::llround((quarter_tan + 1.0) * 8388608.0)) & gpu::MORPH_AXIS_MASK;
   record->origin_angle.w = theta;
   record->radius_axial = glm::vec4(e1, float(arc.axial));
   *axis_word = q | (kind << gpu::MORPH_KIND_SHIFT);

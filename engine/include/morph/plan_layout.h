@@ -17,10 +17,12 @@
  *                            t = 1 (the paper's linear motion along the
  *                            transformation plane's normal); θ == 0: 0.
  * plus one 32-bit axis word per vertex, in a second array (4 bytes per vertex):
- *   bits 0–23   ψ, the rotation axis w as an angle in the plane perpendicular
+ *   bits 0–23   q, the rotation axis w as an angle ψ in the plane perpendicular
  *               to e1: w = cos ψ·b1 + sin ψ·b2 with (b1, b2) the orthonormal
- *               basis that morphFrame builds from e1, ψ = (q / 2^24 − 1/2)·2π. The
- *               quantisation step, 3.7e-7 rad, is below float resolution.
+ *               basis that morphFrame builds from e1, coded as
+ *               tan(ψ/4) = q / 2^23 − 1 in [−1, 1) (ψ in [−π, π)), which decodes
+ *               with one division and no trigonometry. The step in ψ is at
+ *               most 4·2^-23 rad = 4.8e-7 rad.
  *               The vertex turns by +θ about w (right-hand rule). Unused (0)
  *               when θ == 0.
  *   bits 24–25  kind: MORPH_KIND_* below (how the arc was found; for reports
@@ -127,10 +129,15 @@ MORPH_FN MorphFrame morphFrame(vec3 e1, uint axis_word) {
   float b = n.x * n.y * a;
   vec3 b1 = vec3(1.0f + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
   vec3 b2 = vec3(b, sgn + n.y * n.y * a, -n.y);
-  float psi = (float(axis_word & MORPH_AXIS_MASK) * (1.0f / 16777216.0f) - 0.5f) * MORPH_TWO_PI;
-  vec2 sc = morphSinCos(0.5f * psi);
-  float cos_psi = 1.0f - 2.0f * sc.x * sc.x;
-  float sin_psi = 2.0f * sc.x * sc.y;
+  /* s = tan(ψ/4) in [−1, 1), exact from the 24-bit code; then the half angle
+   * by the rational parametrisation (no trigonometry): cos(ψ/2) = (1 − s²)/(1 + s²),
+   * sin(ψ/2) = 2s/(1 + s²). */
+  float s = float(axis_word & MORPH_AXIS_MASK) * (1.0f / 8388608.0f) - 1.0f;
+  float inv = 1.0f / (1.0f + s * s);
+  float ch = (1.0f - s * s) * inv;
+  float sh = 2.0f * s * inv;
+  float cos_psi = 1.0f - 2.0f * sh * sh;
+  float sin_psi = 2.0f * sh * ch;
   MorphFrame f;
   f.w = cos_psi * b1 + sin_psi * b2;
   f.r = r2 * inv_r;
