@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(morph VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -11,6 +11,8 @@ endif()
 option(MORPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORPH_BUILD_TOOLS "Build the morph command line" ON)
 option(MORPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Off by default when morph is added to another project with add_subdirectory.
+option(MORPH_INSTALL "Generate install rules and the morph package config" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(glm REQUIRED)
 
@@ -25,4 +27,7 @@ endif()
 if(MORPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MORPH_INSTALL)
+  include(cmake/install.cmake)
 endif()

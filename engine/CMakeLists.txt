@@ -14,3 +14,15 @@ target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF Th
 target_compile_options(morph_engine PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(MORPH_INSTALL)
+# Install: the static library (exported as morph::engine, see cmake/install.cmake
+# for the package config) and its headers.
+include(GNUInstallDirs)
+set_target_properties(morph_engine PROPERTIES EXPORT_NAME engine)
+install(TARGETS morph_engine EXPORT morphTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/morph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+endif()

@@ -43,9 +43,10 @@ target_compile_options(morph_vk PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -We
 set_target_properties(morph_vk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_path(VOLK_INCLUDE_DIR volk.h volk.c REQUIRED)
-add_library(morph_vk_context STATIC src/context.cpp ${VOLK_INCLUDE_DIR}/volk.c)
+add_library(morph_vk_context STATIC src/context.cpp src/conformance.cpp ${VOLK_INCLUDE_DIR}/volk.c)
 target_link_libraries(morph_vk_context PUBLIC morph_vk Vulkan::Headers ${CMAKE_DL_LIBS})
 
+if(MORPH_INSTALL)
 # Install: the embeddable library (exported as morph::vk) and its headers. The
 # shaders are compiled into it, so no SPIR-V is installed. morph_vk_context
 # (volk) is for this project's executables only: neither installed nor exported.
@@ -53,7 +54,9 @@ include(GNUInstallDirs)
 set_target_properties(morph_vk PROPERTIES EXPORT_NAME vk)
 install(TARGETS morph_vk EXPORT morphTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# context.h and conformance.h belong to morph_vk_context (volk; the project's
+# own executables), which is not installed.
 install(DIRECTORY include/morph/vk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/morph
-  FILES_MATCHING PATTERN "*.h")
+  FILES_MATCHING PATTERN "*.h" PATTERN "context.h" EXCLUDE PATTERN "conformance.h" EXCLUDE)
+endif()

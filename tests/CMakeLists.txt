@@ -15,3 +15,29 @@ if(TARGET morph)
   add_subdirectory(cli)
 endif()
 add_subdirectory(gpu)
+
+# Label "install": a consumer project (tests/consumer) built against this tree
+# both ways — the installed package (`cmake --install` of this build into
+# consumer/install/prefix, then find_package(morph)) and add_subdirectory — and
+# run: it creates its own device and checks GPU against CPU. Exit 77 (no Vulkan
+# device) is a skip, unless MORPH_REQUIRE_GPU is set. Each build uses 2 jobs
+# (PROCESSORS 2, so ctest -j2 runs nothing beside it).
+find_program(MORPH_BASH bash REQUIRED)
+string(REPLACE ";" "$<SEMICOLON>" morph_prefix_path "${CMAKE_PREFIX_PATH}")
+set(morph_consumer_args
+  source=${PROJECT_SOURCE_DIR} build=${PROJECT_BINARY_DIR} cmake=${CMAKE_COMMAND}
+  "generator=${CMAKE_GENERATOR}" make=${CMAKE_MAKE_PROGRAM}
+  cc=${CMAKE_C_COMPILER} cxx=${CMAKE_CXX_COMPILER} config=$<CONFIG> nm=${CMAKE_NM}
+  "prefix_path=${morph_prefix_path}" toolchain=${CMAKE_TOOLCHAIN_FILE})
+foreach(mode install subdir)
+  if(mode STREQUAL "install")
+    set(name install.consumer_find_package)
+  else()
+    set(name install.consumer_add_subdirectory)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${MORPH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.sh mode=${mode}
+            work=${CMAKE_CURRENT_BINARY_DIR}/consumer/${mode} ${morph_consumer_args})
+  set_tests_properties(${name} PROPERTIES LABELS "install" SKIP_RETURN_CODE 77
+                       PROCESSORS 2 TIMEOUT 400)
+endforeach()

@@ -1,16 +1,147 @@
-// tools/conformance.cpp — `morph conformance` (being written in this session).
+// tools/conformance.cpp — `morph conformance`: the GPU conformance suite
+// (morph/vk/conformance.h) against any installed Vulkan driver.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "morph/io.h"
+#include "morph/vk/conformance.h"
+#include "morph/vk/context.h"
 
 namespace morph::tools {
+namespace {
+
+struct ConformanceCli {
+  std::string device;
+  std::string cases;
+  std::string json;
+  size_t records = 100000;
+  uint32_t seed = 1;
+  bool validation = false;
+};
+
+// --cases, else the source tree's tests/cases (compiled in) while it exists,
+// else $MORPH_CASES.
+std::string casesDir(const ConformanceCli& o) {
+  if (!o.cases.empty()) return o.cases;
+#ifdef MORPH_CASES_DIR
+  std::error_code ec;
+  if (std::filesystem::is_directory(MORPH_CASES_DIR, ec)) return MORPH_CASES_DIR;
+#endif
+  if (const char* env = std::getenv("MORPH_CASES")) return env;
+  return {};
+}
+
+// JSON numbers cannot be inf or NaN: such values are written as strings.
+nlohmann::json number(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+}
+
+int run(const ConformanceCli& o) {
+  vk::ContextOptions options;
+  options.device = o.device;
+  options.validation = o.validation;
+  options.sync_validation = o.validation;
+  std::unique_ptr<vk::Context> context;
+  if (Status s = vk::Context::create(options, &context); !s) {
+    std::fprintf(stderr, "morph conformance: %s\n", s.message.c_str());
+    return 2;
+  }
+  vk::ConformanceOptions conf;
+  conf.cases_dir = casesDir(o);
+  conf.random_records = o.records;
+  conf.seed = o.seed;
+  if (conf.cases_dir.empty())
+    std::fprintf(stderr, "morph conformance: no case directory (--cases DIR or MORPH_CASES): random records only\n");
+  std::vector<vk::CaseResult> results;
+  if (Status s = vk::runConformance(*context, conf, &results); !s) {
+    std::fprintf(stderr, "morph conformance: %s\n", s.message.c_str());
+    return 2;
+  }
+
+  size_t passed = 0, failed = 0;
+  std::printf("%-18s %-8s %9s %12s %16s  %s\n", "case", "method", "vertices", "max error", "max error/bound",
+              "result");
+  for (const vk::CaseResult& r : results) {
+    (r.passed ? passed : failed) += 1;
+    const char* verdict = r.skipped ? "SKIP" : r.passed ? "PASS" : "FAIL";
+    if (r.name == "invocations")
+      std::printf("%-18s %-8s %9zu %12s %16s  %s\n", r.name.c_str(), r.method.c_str(), r.vertices, "-", "-", verdict);
+    else
+      std::printf("%-18s %-8s %9zu %12.3g %16.3g  %s\n", r.name.c_str(), r.method.c_str(), r.vertices, r.max_error,
+                  r.max_ratio, verdict);
+    if (!r.passed || r.skipped || r.expected_nonfinite || r.name == "invocations")
+      std::printf("    %s\n", r.detail.c_str());
+  }
+  std::printf("device: %s\ndriver: %s\n", context->deviceName().c_str(), context->driverInfo().c_str());
+  if (o.validation) std::printf("validation messages: %u\n", context->validationMessages());
+  std::printf("%zu passed, %zu failed\n", passed, failed);
+
+  if (!o.json.empty()) {
+    nlohmann::json doc;
+    const VkPhysicalDeviceProperties& p = context->properties();
+    doc["device"] = context->deviceName();
+    doc["driver"] = context->driverInfo();
+    doc["api_version"] = std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
+                         std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + "." +
+                         std::to_string(VK_API_VERSION_PATCH(p.apiVersion));
+    doc["cases_dir"] = conf.cases_dir;
+    doc["random_records"] = conf.random_records;
+    doc["seed"] = conf.seed;
+    doc["validation"] = o.validation;
+    doc["validation_messages"] = context->validationMessages();
+    doc["passed"] = passed;
+    doc["failed"] = failed;
+    nlohmann::json cases = nlohmann::json::array();
+    for (const vk::CaseResult& r : results) {
+      cases.push_back({{"name", r.name},
+                       {"method", r.method},
+                       {"vertices", r.vertices},
+                       {"max_error", number(r.max_error)},
+                       {"max_error_over_bound", number(r.max_ratio)},
+                       {"bound_at_worst", number(r.bound_at_max)},
+                       {"worst_vertex", r.worst_vertex},
+                       {"worst_t", r.worst_t},
+                       {"expected_nonfinite", r.expected_nonfinite},
+                       {"passed", r.passed},
+                       {"skipped", r.skipped},
+                       {"detail", r.detail}});
+    }
+    doc["cases"] = cases;
+    if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) {
+      std::fprintf(stderr, "morph conformance: %s\n", s.message.c_str());
+      return 2;
+    }
+  }
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
 
 void registerConformance(CLI::App& app, int* exit_code) {
-  CLI::App* cmd = app.add_subcommand("conformance", "(not yet available)");
-  cmd->callback([exit_code] {
-    std::fprintf(stderr, "morph conformance: not yet available in this build\n");
-    *exit_code = 2;
-  });
+  auto o = std::make_shared<ConformanceCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "conformance",
+      "check the GPU kernel against the CPU reference on the edge corpus and random records: per case the "
+      "max error against the bound of morph/vk/tolerance.h, bit-exact endpoints, sentinels, repeat runs, "
+      "invocation counts");
+  cmd->add_option("--device", o->device,
+                  "Vulkan device: 0-based index or name substring (default: $MORPH_DEVICE, else lavapipe, else 0)");
+  cmd->add_option("--cases", o->cases,
+                  "directory of *.json edge cases (default: the source tree's tests/cases, else $MORPH_CASES)");
+  cmd->add_option("--json", o->json, "also write the results, device and driver to this JSON file");
+  cmd->add_option("--records", o->records, "random plan records per method")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the random records")->capture_default_str();
+  cmd->add_flag("--validation", o->validation,
+                "enable VK_LAYER_KHRONOS_validation with synchronisation validation (any message fails the case)");
+  cmd->callback([o, exit_code] { *exit_code = run(*o); });
 }
 
 }  // namespace morph::tools

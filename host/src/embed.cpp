@@ -1,4 +1,6 @@
 // The embeddable evaluator: a private function table over the host's device.
+// No prototypes: every call goes through the table loaded from the host.
+#define VK_NO_PROTOTYPES
 #include "morph/vk/embed.h"
 
 #include <algorithm>

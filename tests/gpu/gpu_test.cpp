@@ -17,7 +17,7 @@
 #include "morph/smooth_normals.h"
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
-#include "tolerance.h"
+#include "morph/vk/tolerance.h"
 
 namespace morph {
 namespace {
@@ -122,7 +122,7 @@ void expectWithinTolerance(const Plan& plan, const std::vector<glm::vec3>& got, 
   size_t failures = 0;
   for (size_t i = 0; i < got.size(); ++i) {
     const double err = glm::length(glm::dvec3(got[i]) - glm::dvec3(want[i]));
-    const double bound = test::gpuTolerance(plan.records[i], plan.targets[i], m);
+    const double bound = vk::gpuTolerance(plan.records[i], plan.targets[i], m, t);
     worst_ratio = std::max(worst_ratio, bound > 0 ? err / bound : (err > 0 ? 1e30 : 0.0));
     if (!(err <= bound) && failures++ < 5)
       ADD_FAILURE() << toString(m) << " t=" << t << " vertex " << i << ": error " << err << " > bound " << bound;

@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+// volk first: it needs Vulkan's header without prototypes.
+#include <volk.h>
+
 #include "morph/vk/embed.h"
 
 namespace morph::vk {

@@ -38,9 +38,8 @@
 // synchronised with recording that uses the same plan.
 #pragma once
 
-#ifndef VK_NO_PROTOTYPES
-#define VK_NO_PROTOTYPES
-#endif
+// Vulkan's types only: the library calls no vk* prototype (embed.cpp defines
+// VK_NO_PROTOTYPES). A host using volk includes volk.h before this header.
 #include <vulkan/vulkan.h>
 
 #include <cstdint>

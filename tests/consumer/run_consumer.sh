@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Builds and runs the consumer project (tests/consumer) the way a user would,
+# for the ctest tests of label "install" (tests/CMakeLists.txt):
+#
+#   run_consumer.sh mode=install|subdir work=DIR source=MORPH_SOURCE_DIR
+#                   build=MORPH_BUILD_DIR cmake=CMAKE generator=GEN
+#                   [make=PROGRAM] [cc=C_COMPILER] [cxx=CXX_COMPILER]
+#                   [config=BUILD_TYPE] [nm=NM] [prefix_path=LIST] [toolchain=FILE]
+#
+# mode=install: `cmake --install` of the morph build tree BUILD into WORK/prefix,
+#   checks what was installed (morphConfig.cmake; no SPIR-V, no volk, no
+#   morph_vk_context; no global vk* symbol in libmorph_vk.a), then configures
+#   the consumer with CMAKE_PREFIX_PATH=WORK/prefix (find_package(morph)).
+# mode=subdir: configures the consumer with -DMORPH_SOURCE_DIR=SOURCE
+#   (add_subdirectory; the engine is compiled again, inside the consumer).
+# Both build with 2 jobs and run the consumer, whose exit status is this
+# script's: 0 pass, 77 no Vulkan device (skip; the consumer itself fails instead
+# when MORPH_REQUIRE_GPU is set), anything else a failure.
+set -euo pipefail
+
+mode= work= source= build= cmake=cmake generator= make= cc= cxx= config=Release nm=nm prefix_path= toolchain=
+for arg in "$@"; do
+  case $arg in
+    mode=*) mode=${arg#*=} ;;
+    work=*) work=${arg#*=} ;;
+    source=*) source=${arg#*=} ;;
+    build=*) build=${arg#*=} ;;
+    cmake=*) cmake=${arg#*=} ;;
+    generator=*) generator=${arg#*=} ;;
+    make=*) make=${arg#*=} ;;
+    cc=*) cc=${arg#*=} ;;
+    cxx=*) cxx=${arg#*=} ;;
+    config=*) config=${arg#*=} ;;
+    nm=*) nm=${arg#*=} ;;
+    prefix_path=*) prefix_path=${arg#*=} ;;
+    toolchain=*) toolchain=${arg#*=} ;;
+    *) echo "run_consumer.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
+[ -n "$mode" ] && [ -n "$work" ] && [ -n "$source" ] || { echo "run_consumer.sh: mode, work and source are required" >&2; exit 2; }
+[ -n "$config" ] || config=Release
+
+die() { echo "run_consumer.sh ($mode): $*" >&2; exit 1; }
+# step NAME COMMAND…: runs it with its output in WORK/NAME.log, shown on failure.
+step() {
+  local name=$1 start=$SECONDS
+  shift
+  if ! "$@" >"$work/$name.log" 2>&1; then
+    tail -n 60 "$work/$name.log" >&2
+    die "$name failed: $*"
+  fi
+  echo "$name: $((SECONDS - start)) s"
+}
+
+rm -rf "$work"
+mkdir -p "$work"
+args=(-S "$source/tests/consumer" -B "$work/build" -DCMAKE_BUILD_TYPE="$config")
+[ -n "$generator" ] && args+=(-G "$generator")
+[ -n "$make" ] && args+=(-DCMAKE_MAKE_PROGRAM="$make")
+[ -n "$cc" ] && args+=(-DCMAKE_C_COMPILER="$cc")
+[ -n "$cxx" ] && args+=(-DCMAKE_CXX_COMPILER="$cxx")
+[ -n "$toolchain" ] && args+=(-DCMAKE_TOOLCHAIN_FILE="$toolchain")
+
+case $mode in
+  install)
+    [ -n "$build" ] || die "build= is required"
+    prefix=$work/prefix
+    step install "$cmake" --install "$build" --prefix "$prefix" --config "$config"
+    # What must and must not be there.
+    [ -n "$(find "$prefix" -name morphConfig.cmake)" ] || die "no morphConfig.cmake under $prefix"
+    [ -n "$(find "$prefix" -path '*/morph/vk/embed.h')" ] || die "no morph/vk/embed.h under $prefix"
+    bad=$(find "$prefix" \( -name '*.spv' -o -iname '*volk*' -o -name '*morph_vk_context*' \))
+    [ -z "$bad" ] || die "installed but should not be: $bad"
+    libs=$(find "$prefix" -name 'libmorph_vk.a')
+    [ "$(echo "$libs" | grep -c .)" = 1 ] || die "expected one libmorph_vk.a under $prefix, found: '$libs'"
+    syms=$("$nm" "$libs" | grep -E ' [A-Zvw] vk[A-Z]' || true)
+    [ -z "$syms" ] || die "libmorph_vk.a has global vk* symbols:"$'\n'"$syms"
+    syms=$(find "$prefix" -name '*.a' -exec "$nm" {} + | grep -iE ' [A-Zvw] _?volk' || true)
+    [ -z "$syms" ] || die "installed libraries have volk symbols:"$'\n'"$syms"
+    echo "installed tree: no SPIR-V, no volk, no global vk* symbol in $(basename "$libs")"
+    path=$prefix
+    [ -n "$prefix_path" ] && path="$prefix;$prefix_path"
+    step configure "$cmake" "${args[@]}" -DCMAKE_PREFIX_PATH="$path"
+    # It must have used the installed package, not some other morph.
+    grep -q "^morph_DIR:PATH=$prefix/" "$work/build/CMakeCache.txt" ||
+      die "find_package(morph) did not find $prefix: $(grep '^morph_DIR' "$work/build/CMakeCache.txt")"
+    ;;
+  subdir)
+    [ -n "$prefix_path" ] && args+=(-DCMAKE_PREFIX_PATH="$prefix_path")
+    step configure "$cmake" "${args[@]}" -DMORPH_SOURCE_DIR="$source"
+    ;;
+  *) die "mode must be install or subdir" ;;
+esac
+
+step build "$cmake" --build "$work/build" --config "$config" --parallel 2
+exe=$(find "$work/build" -maxdepth 2 -type f -name morph_consumer | head -n 1)
+[ -n "$exe" ] || die "no morph_consumer executable under $work/build"
+set +e
+"$exe"
+exit $?
