@@ -41,10 +41,19 @@ void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint
   };
   if (!arc.isArc()) return packLine();
   const float theta = std::min(float(arc.theta), kBelowPi);
-  const glm::vec3 e1 = glm::vec3(glm::dvec3(p) - arc.centre);
-  if (!(theta > 0.0f) || (e1.x == 0.0f && e1.y == 0.0f && e1.z == 0.0f) ||
-      !std::isfinite(e1.x + e1.y + e1.z))
-    return packLine();
+  // The float evaluation squares |e1|: outside [2^-60, 2^60] that leaves
+  // float's normal range (and a GPU may flush denormals to zero, which Vulkan
+  // allows), so such an arc — a radius below 1e-18 moves the vertex by less
+  // than that, one above 1e18 is straight to float precision at any sensible
+  // size — is packed as a line. Components below 2^-60 of the radius are
+  // zeroed for the same reason (a denormal e1.z would pick the other branch
+  // of the basis on such a GPU).
+  const glm::dvec3 e1d = glm::dvec3(p) - arc.centre;
+  const double radius = glm::length(e1d);
+  if (!(theta > 0.0f) || !(radius >= 0x1p-60) || !(radius <= 0x1p60)) return packLine();
+  glm::vec3 e1 = glm::vec3(e1d);
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(double(e1[k])) < 0x1p-60 * radius) e1[k] = 0.0f;
   // ψ: the axis in the basis the decoder builds from the stored (float) e1.
   const glm::dvec3 n = glm::normalize(glm::dvec3(e1));
   const double sgn = n.z >= 0.0 ? 1.0 : -1.0;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `morph run --device gpu` writes the same frames as the CPU path, within the
-# GPU tolerance (morph/vk/tolerance.h: 2^-17 of the coordinates' magnitude; a
-# looser 1e-5 relative check is used here on the printed values), and a device
+# GPU tolerance (morph/vk/tolerance.h: 2^-16 of the records' magnitude for the
+# default uniform method; a looser 1e-5 relative check is used here on the
+# printed values), and a device
 # that does not exist gets a one-line error and no output. Exit 77 (skip) when
 # there is no Vulkan device, unless MORPH_REQUIRE_GPU is set.
 set -u

@@ -104,7 +104,10 @@ struct Plan {
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 
 /// Packs one vertex's arc into its record and axis word. `p` is the vertex's
-/// initial position (copied bit for bit), `p_target` its target.
+/// initial position (copied bit for bit), `p_target` its target. A linear arc,
+/// θ rounding to 0 in float, or a radius outside [2^-60, 2^60] (where the
+/// float evaluation would leave float's normal range) becomes a line
+/// (MORPH_KIND_LINE); θ is clamped below π in float.
 void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint32_t kind,
              gpu::MorphArcRecord* record, uint32_t* axis_word);
 

@@ -175,7 +175,9 @@ MORPH_FN vec3 morphArcPaper(MorphArcRecord rec, uint axis_word, float t) {
   MorphFrame f = morphFrame(e1, axis_word);
   vec2 sc = morphSinCos(0.5f * theta);
   vec3 chord = (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1);
-  vec3 q = e1 + t * chord;
+  /* q = e1 + t·chord, written as (c² + (1 − 2t)s²)·e1 + 2tsc·e2 so that near
+   * θ = π, t = 0.5 (where q → 0) it does not come from a cancellation. */
+  vec3 q = (sc.y * sc.y + (1.0f - 2.0f * t) * sc.x * sc.x) * e1 + (2.0f * t * sc.x * sc.y) * f.e2;
   float r = f.r;
   float ql = sqrt(dot(q, q));
   vec3 axial = (t * rec.radius_axial.w) * f.w;

@@ -30,8 +30,9 @@
 //   morphSinCos, |x| ≤ π/2 (Horner, every level fusable)   δ ≤ 4.0u (sin), 3.8u (cos)
 //   r² = dot(e1, e1); 1/sqrt(r²)                           relative δ ≤ 19u
 //   n = e1/r, then Duff's basis b1, b2 (|a| ≤ 1)           |δb| ≤ 76u each
-//   w, e2/r from b1, b2 and sin ψ, cos ψ (ψ itself is exact: a 24-bit
-//     integer times 2^-24, minus 1/2, times 2π, one rounding on both sides)
+//   w, e2/r from b1, b2 and sin ψ, cos ψ: s = tan(ψ/4) is exact (a 24-bit
+//     integer times 2^-23, minus 1), then 1/(1 + s²) (a division) and a few
+//     products give cos ψ, sin ψ within about 8u
 //   uniform: P + 2 sin·(cos·e2 − sin·e1) + t·h·w
 //   paper:   P + t·chord + k·q + t·h·w, whose k·q = (r − |q|)·q/|q| carries
 //            the errors of q amplified by r/|q|, where q is the chord point
