@@ -61,9 +61,18 @@ void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint
   const double b = n.x * n.y * a;
   const glm::dvec3 b1(1.0 + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
   const glm::dvec3 b2(b, sgn + n.y * n.y * a, -n.y);
-  const double psi = std::atan2(glm::dot(arc.axis, b2), glm::dot(arc.axis, b1));  // [−π, π]
-  // tan(ψ/4) in [−1, 1]; 1 (ψ = π) is the same axis as −1 and wraps to code 0.
-  const double quarter_tan = std::tan(0.25 * psi);
+  // ψ is the angle of the axis in (b1, b2): cos ψ = w·b1, sin ψ = w·b2. The
+  // code is tan(ψ/4) in [−1, 1], by half angles without trigonometry:
+  // T = tan(ψ/2) = sin ψ/(1 + cos ψ), tan(ψ/4) = T/(1 + sqrt(1 + T²)); at ψ = ±π
+  // it is ±1, and 1 is the same axis as −1 (code 0).
+  const double x = glm::dot(arc.axis, b1), y = glm::dot(arc.axis, b2);
+  const double norm = std::sqrt(x * x + y * y);
+  const double cos_psi = x / norm, sin_psi = y / norm;
+  double quarter_tan = -1.0;
+  if (1.0 + cos_psi > 1e-300) {
+    const double half_tan = sin_psi / (1.0 + cos_psi);
+    quarter_tan = half_tan / (1.0 + std::sqrt(1.0 + half_tan * half_tan));
+  }
   const uint32_t q = uint32_t(std::llround((quarter_tan + 1.0) * 8388608.0)) & gpu::MORPH_AXIS_MASK;
   record->origin_angle.w = theta;
   record->radius_axial = glm::vec4(e1, float(arc.axial));
