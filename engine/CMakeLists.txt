@@ -1,6 +1,7 @@
 # The CPU engine: mesh pair → plan → CPU reference evaluation. No Vulkan.
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 file(GLOB MORPH_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
@@ -10,7 +11,8 @@ target_include_directories(morph_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
-target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF Threads::Threads)
+target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF Threads::Threads
+  $<BUILD_INTERFACE:Eigen3::Eigen>)  # header-only: nothing for consumers to link
 target_compile_options(morph_engine PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -23,6 +23,8 @@ std::vector<DemoCase> demoCases() {
   cases.push_back({"rod", "square rod twisted by 90° (Fig. 6)", rod, twisted(rod, kPi / 2, 6.0)});
   const Mesh cube = cubeMesh(4);
   cases.push_back({"cube", "cube turned by 90° about z (Fig. 1)", cube, rotated(cube, {0, 0, 1}, kPi / 2)});
+  cases.push_back({"tilted", "cube turned by 120° about (1, 2, 3)", cube,
+                   rotated(cube, {1, 2, 3}, 2.0 * kPi / 3.0)});
   const Mesh tongue = capsuleMesh(16, 34, 6, 0.3, 3.0);
   cases.push_back({"tongue", "capsule bent by 90° in XOZ (Fig. 7)", tongue, bent(tongue, kPi / 2, 0.5, 3.0)});
   return cases;
@@ -32,20 +34,22 @@ std::vector<DemoCase> demoCases() {
 
 int demoCommand(const std::string& out_dir, bool quiet) {
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
-  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
-              "uniform");
+  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
+              "uniform", "axis");
   for (DemoCase& c : demoCases()) {
     MeshPair pair;
     if (Status s = validatePair(c.from, c.to, &pair); !s) {
       std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
       return 1;
     }
-    PlanOptions plan_options;
-    double deviation[3] = {0, 0, 0};
+    double deviation[4] = {0, 0, 0, 0};
     std::string plane;
-    const Method methods[3] = {Method::Linear, Method::Paper, Method::Uniform};
-    for (int m = 0; m < 3; ++m) {
-      const std::string dir = (std::filesystem::path(out_dir) / c.name / toString(methods[m])).string();
+    const Method methods[4] = {Method::Linear, Method::Paper, Method::Uniform, Method::Uniform};
+    const char* names[4] = {"linear", "paper", "uniform", "axis"};
+    for (int m = 0; m < 4; ++m) {
+      PlanOptions plan_options;
+      if (m == 3) plan_options.centres = Centres::VertexAxis;
+      const std::string dir = (std::filesystem::path(out_dir) / c.name / names[m]).string();
       MorphResult result;
       nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
       if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result); !s) {
@@ -53,10 +57,10 @@ int demoCommand(const std::string& out_dir, bool quiet) {
         return 1;
       }
       deviation[m] = result.max_deviation_method;
-      plane = result.plan.chosenTrial().plane.name;
+      if (m < 3) plane = result.plan.chosenTrial().plane.name;
     }
-    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what, pair.triangles.size(),
-                plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2]);
+    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what, pair.triangles.size(),
+                plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2], 100 * deviation[3]);
   }
   if (!quiet)
     std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",

@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-n,--frames", run.frames, "number of frames, t = k/(N-1)")->capture_default_str();
   run_cmd->add_option("--method", method,
                       "paper (the paper as written: central projection), uniform (the same arcs at constant "
-                      "angular speed; default: what the paper means, exact for rigid turns in the plane), linear")
+                      "angular speed; default: what the paper means, exact for rigid turns in the plane), linear, "
+                      "axis (beyond the paper: each vertex's best-fit rotation axis and a screw motion; exact "
+                      "for rigid turns about any axis)")
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
@@ -55,8 +57,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (run_cmd->parsed()) {
-    if (!parseMethod(method, &run.method)) {
-      std::fprintf(stderr, "morph run: --method must be paper, uniform or linear (got '%s')\n", method.c_str());
+    if (method == "axis") {
+      run.centres = Centres::VertexAxis;
+      run.method = Method::Uniform;
+    } else if (!parseMethod(method, &run.method)) {
+      std::fprintf(stderr, "morph run: --method must be paper, uniform, linear or axis (got '%s')\n", method.c_str());
       return 2;
     }
     if (!parseNormalWeighting(normals, &run.normals)) {

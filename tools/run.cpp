@@ -138,7 +138,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
     volumes.push_back({{"t", r->t[k]}, {"method", r->volume_method[k]}, {"linear", r->volume_linear[k]}});
   r->report = {
       {"inputs", inputs},
-      {"method", toString(method)},
+      {"method", plan_options.centres == Centres::VertexAxis ? std::string("axis") : std::string(toString(method))},
       {"device", gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu")},
       {"normals", toString(plan_options.normals)},
       {"frames", frames},
@@ -181,6 +181,7 @@ int runCommand(const RunOptions& o) {
   }
   PlanOptions plan_options;
   plan_options.normals = o.normals;
+  plan_options.centres = o.centres;
   if (!o.plane.empty()) {
     Plane plane;
     std::string error;
@@ -207,12 +208,13 @@ int runCommand(const RunOptions& o) {
     return 1;
   }
   if (!o.quiet) {
+    const std::string method = result.report["method"].get<std::string>();
     std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s on %s: %d frames and report.json in %s (%.0f ms)\n",
                 pair.vertexCount(), pair.triangles.size(), result.plan.chosenTrial().plane.name.c_str(),
-                result.plan.trials.size(), toString(o.method), result.report["device"].get<std::string>().c_str(),
+                result.plan.trials.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
                 o.frames, o.out_dir.c_str(), msSince(start));
     std::printf("  max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
-                toString(o.method), 100.0 * result.max_deviation_method, 100.0 * result.max_deviation_linear,
+                method.c_str(), 100.0 * result.max_deviation_method, 100.0 * result.max_deviation_linear,
                 result.preprocess_ms, result.evaluate_ms_mean);
   }
   return 0;

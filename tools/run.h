@@ -19,6 +19,7 @@ struct RunOptions {
   std::string out_dir;
   int frames = 30;
   Method method = Method::Uniform;
+  Centres centres = Centres::Paper;  ///< `--method axis`: VertexAxis with Uniform
   int plane_count = 12;     ///< used when `plane` is empty
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
   NormalWeighting normals = NormalWeighting::Paper;

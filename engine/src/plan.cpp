@@ -8,6 +8,7 @@
 
 #include "morph/evaluate.h"
 #include "morph/topology.h"
+#include "morph/vertex_axis.h"
 #include "morph/volume.h"
 
 namespace morph {
@@ -282,6 +283,7 @@ Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const
 }
 
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
+  if (options.centres == Centres::VertexAxis) return buildVertexAxisPlan(pair, out);
   if (options.planes.empty()) return Status::failure("no candidate planes");
   const Stage s = makeStage(pair, options);
   const size_t k_count = options.planes.size();

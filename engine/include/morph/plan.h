@@ -53,8 +53,19 @@ enum class Method : uint32_t {
 bool parseMethod(const std::string& name, Method* out);
 const char* toString(Method method);
 
+/// Where the circles' centres come from.
+enum class Centres {
+  /// The paper's pipeline (this header): own circles, directory vertices,
+  /// θ stealing, plane-specific centres, the plane chosen by volume.
+  Paper,
+  /// Beyond the paper: every vertex's own best-fit rotation axis and a screw
+  /// motion about it (morph/vertex_axis.h); normals and planes are not used.
+  VertexAxis,
+};
+
 /// What buildPlan uses.
 struct PlanOptions {
+  Centres centres = Centres::Paper;
   NormalWeighting normals = NormalWeighting::Paper;
   /// Candidate planes; buildPlan fails on an empty list.
   std::vector<Plane> planes = candidatePlanes(12);

@@ -1,0 +1,38 @@
+// morph/vertex_axis.h — beyond the paper: centres that follow any turn.
+//
+// The paper's centres come from one global transformation plane, so a turn
+// about an oblique axis, or different turns in different parts, defeat them
+// (../shared/paper/NOTES.md, last section). This builder gives every vertex
+// its own rotation axis instead:
+//  1. the best-fit rotation R of the vertex's neighbourhood — the vertex and
+//     its 1- and 2-ring in edge hops — from the initial to the target shape
+//     (Kabsch: the rotation minimising Σ |R(a_j − ā) − (b_j − b̄)|² over the
+//     neighbourhood's points, a and b their initial and target positions, ā
+//     and b̄ their centroids; via the SVD of the 3×3 covariance, with the
+//     reflection case excluded);
+//  2. R's axis w and angle θ (0 ≤ θ ≤ π);
+//  3. a screw motion: the circle about the axis parallel to w that turns P by
+//     θ onto P'' = P' − ((P' − P)·w) w, plus the linear motion along w
+//     (morph/circle.h planeCircle with u = w, turning counter-clockwise about
+//     w, as R does).
+// The result is an ordinary plan (morph/plan.h): the same record, the same
+// CPU and GPU evaluators (at constant angular speed, Method::Uniform). A rigid
+// motion of the whole mesh — a screw about any axis — is followed exactly at
+// every t. It is invariant under moving, turning and scaling the input: it
+// uses only differences of positions and a rotation fit.
+// Vertices whose neighbourhood does not determine a rotation (fewer than two
+// non-parallel edge directions), or whose turn is below 1e-9 rad, move on a
+// straight line. Cost: O(Σ |2-ring|) ≈ O(V) on meshes of bounded degree.
+#pragma once
+
+#include "morph/mesh.h"
+#include "morph/plan.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// Builds the per-vertex-axis plan. Its single trial is named
+/// "per-vertex axes" (normal (0, 0, 0)); arcs count as own circles.
+Status buildVertexAxisPlan(const MeshPair& pair, Plan* out);
+
+}  // namespace morph

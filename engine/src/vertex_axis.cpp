@@ -1,0 +1,116 @@
+#include "morph/vertex_axis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <glm/geometric.hpp>
+
+#include "morph/circle.h"
+#include "morph/evaluate.h"
+#include "morph/topology.h"
+#include "morph/volume.h"
+
+namespace morph {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Axis and angle of a rotation matrix; near π the antisymmetric part vanishes
+// and the axis comes from the symmetric part R + Rᵀ = 2cosθ·I + 2(1 − cosθ)·wwᵀ.
+bool axisAngle(const Eigen::Matrix3d& r, glm::dvec3* axis, double* angle) {
+  const glm::dvec3 v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sinθ·w
+  const double s2 = glm::length(v), c2 = r.trace() - 1.0;                       // 2 sinθ, 2 cosθ
+  *angle = std::atan2(s2, c2);
+  if (*angle < 1e-9) return false;
+  if (*angle < kPi - 1e-3) {
+    *axis = v / s2;
+    return true;
+  }
+  const double cos_t = 0.5 * c2;
+  Eigen::Matrix3d b = 0.5 * (r + r.transpose());
+  b.diagonal().array() -= cos_t;  // (1 − cosθ)·wwᵀ
+  int k = 0;
+  b.diagonal().maxCoeff(&k);
+  glm::dvec3 w(b(0, k), b(1, k), b(2, k));
+  const double len = glm::length(w);
+  if (!(len > 0.0)) return false;
+  w /= len;
+  if (glm::dot(w, v) < 0.0) w = -w;  // the sense sinθ·w still carries
+  *axis = w;
+  return true;
+}
+
+}  // namespace
+
+Status buildVertexAxisPlan(const MeshPair& pair, Plan* out) {
+  const size_t n = pair.vertexCount();
+  const Adjacency adj = buildAdjacency(n, pair.triangles);
+  const double tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
+  Plan plan;
+  plan.records.resize(n);
+  plan.axes.resize(n);
+  plan.targets = pair.to;
+  PlaneTrial trial;
+  trial.plane = Plane{"per-vertex axes", glm::dvec3(0.0)};
+
+  std::vector<uint32_t> ring;   // the neighbourhood of one vertex
+  std::vector<uint32_t> mark(n, UINT32_MAX);
+  for (uint32_t v = 0; v < n; ++v) {
+    ring.clear();
+    auto add = [&](uint32_t x) {
+      if (mark[x] != v) {
+        mark[x] = v;
+        ring.push_back(x);
+      }
+    };
+    add(v);
+    for (uint32_t i = adj.offsets[v]; i < adj.offsets[v + 1]; ++i) {
+      const uint32_t a = adj.neighbours[i];
+      add(a);
+      for (uint32_t j = adj.offsets[a]; j < adj.offsets[a + 1]; ++j) add(adj.neighbours[j]);
+    }
+    const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
+    Arc arc;
+    arc.linear = LinearReason::ZeroAngle;
+    if (ring.size() >= 3) {
+      glm::dvec3 ca(0.0), cb(0.0);
+      for (uint32_t x : ring) {
+        ca += glm::dvec3(pair.from[x]);
+        cb += glm::dvec3(pair.to[x]);
+      }
+      ca /= double(ring.size());
+      cb /= double(ring.size());
+      Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+      for (uint32_t x : ring) {
+        const glm::dvec3 a = glm::dvec3(pair.from[x]) - ca, b = glm::dvec3(pair.to[x]) - cb;
+        h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+      }
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Eigen::Vector3d sigma = svd.singularValues();
+      // A rotation is determined when the neighbourhood spans a plane.
+      if (sigma(1) > 1e-12 * std::max(sigma(0), 1e-300)) {
+        Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+        d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+        const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+        glm::dvec3 axis;
+        double angle = 0.0;
+        if (axisAngle(r, &axis, &angle)) arc = planeCircle(p, q, axis, angle, nullptr, 1.0, tiny);
+      }
+    }
+    packArc(arc, pair.from[v], pair.to[v], gpu::MORPH_KIND_OWN, &plan.records[v], &plan.axes[v]);
+    if (gpu::morphKind(plan.axes[v]) == gpu::MORPH_KIND_OWN) ++trial.counts.own;
+    else ++trial.counts.linear;
+  }
+  const Boundary boundary = findBoundary(adj, pair.triangles);
+  plan.volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
+  plan.volume_target = cappedVolume(pair.to, pair.triangles, boundary);
+  trial.volume_half = cappedVolume(evaluate(plan, 0.5f, Method::Uniform), pair.triangles, boundary);
+  trial.deviation = std::abs(0.5 * (plan.volume_initial + plan.volume_target) - trial.volume_half);
+  plan.trials = {trial};
+  plan.chosen = 0;
+  *out = std::move(plan);
+  return Status::success();
+}
+
+}  // namespace morph

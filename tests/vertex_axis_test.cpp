@@ -1,0 +1,126 @@
+// The per-vertex-axis plan (beyond the paper): rigid motions about any axis.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "morph/evaluate.h"
+#include "morph/shapes.h"
+#include "morph/vertex_axis.h"
+#include "morph/volume.h"
+
+namespace morph {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+MeshPair pairOf(const Mesh& a, const Mesh& b) {
+  MeshPair pair;
+  EXPECT_TRUE(validatePair(a, b, &pair).ok());
+  return pair;
+}
+
+// Largest distance from the exact rigid path (the mesh turned by t·angle about
+// the axis through `origin`), over t = 0, 0.05, …, 1, relative to the diagonal.
+double pathError(const Mesh& mesh, const glm::dvec3& axis, double angle, const glm::dvec3& origin,
+                 const Plan& plan, const MeshPair& pair) {
+  double worst = 0.0;
+  for (int k = 0; k <= 20; ++k) {
+    const float t = float(k) / 20.0f;
+    const std::vector<glm::vec3> got = evaluate(plan, t, Method::Uniform);
+    const Mesh want = rotated(mesh, axis, double(t) * angle, origin);
+    for (size_t i = 0; i < got.size(); ++i)
+      worst = std::max(worst, glm::length(glm::dvec3(got[i]) - glm::dvec3(want.positions[i])));
+  }
+  return worst / boundingDiagonal(pair);
+}
+
+struct Turn {
+  glm::dvec3 axis;
+  double degrees;
+};
+
+class VertexAxisRigid : public ::testing::TestWithParam<Turn> {};
+
+// The target: rigid turns about any axis up to 175° followed to
+// ≤ 1e-4 of the bounding-box diagonal. The axis passes through a point off
+// the origin, so the motion is not a turn about the origin.
+TEST_P(VertexAxisRigid, FollowsTheExactTurn) {
+  const Turn turn = GetParam();
+  const glm::dvec3 origin(0.3, -0.7, 1.1);
+  for (const Mesh& mesh : {cubeMesh(3), capsuleMesh(12, 10, 4, 0.4, 2.0)}) {
+    const MeshPair pair = pairOf(mesh, rotated(mesh, turn.axis, turn.degrees * kPi / 180.0, origin));
+    Plan plan;
+    ASSERT_TRUE(buildVertexAxisPlan(pair, &plan).ok());
+    EXPECT_LE(pathError(mesh, turn.axis, turn.degrees * kPi / 180.0, origin, plan, pair), 1e-4);
+    EXPECT_EQ(plan.chosenTrial().counts.own, pair.vertexCount());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Axes, VertexAxisRigid,
+                         ::testing::Values(Turn{{0, 0, 1}, 90}, Turn{{1, 1, 0}, 90}, Turn{{1, 2, 3}, 30},
+                                           Turn{{1, 2, 3}, 120}, Turn{{-2, 1, 0.5}, 175}, Turn{{0, 1, 0}, 170}));
+
+TEST(VertexAxis, ObliqueTurnDefeatsThePaperButNotTheAxes) {
+  // A cube turned 90° about (1, 2, 3): no candidate plane is perpendicular
+  // to that axis (the 12 include (1, 1, 0)/√2, which the paper's method then
+  // follows exactly), so the paper's method loses volume; the axes do not.
+  const Mesh cube = cubeMesh(3);
+  const MeshPair pair = pairOf(cube, rotated(cube, {1, 2, 3}, kPi / 2));
+  PlanOptions paper;
+  Plan a, b;
+  ASSERT_TRUE(buildPlan(pair, paper, &a).ok());
+  PlanOptions axes;
+  axes.centres = Centres::VertexAxis;
+  ASSERT_TRUE(buildPlan(pair, axes, &b).ok());
+  const Boundary none = findBoundary(pair.vertexCount(), pair.triangles);
+  double worst_paper = 0.0, worst_axes = 0.0;
+  for (float t : {0.25f, 0.5f, 0.75f}) {
+    worst_paper = std::max(worst_paper, std::abs(cappedVolume(evaluate(a, t, Method::Uniform), pair.triangles, none) - 8.0));
+    worst_axes = std::max(worst_axes, std::abs(cappedVolume(evaluate(b, t, Method::Uniform), pair.triangles, none) - 8.0));
+  }
+  EXPECT_GT(worst_paper, 0.08);  // more than 1 % of the volume
+  EXPECT_LT(worst_axes, 8e-5);
+}
+
+TEST(VertexAxis, ScaledTurnedAndMovedInputGivesTheSameShapeTransformed) {
+  const Mesh rod = capsuleMesh(12, 16, 4, 0.25, 3.0);
+  const Mesh target = bent(twisted(rod, 0.8, 3.0), 1.2, 1.0, 3.0);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(1, -2, 0.5));
+  auto transform = [&](const Mesh& m) {
+    Mesh out = rotated(m, axis, 0.7);
+    for (glm::vec3& p : out.positions) p = p * 250.0f + glm::vec3(-400.0f, 90.0f, 1000.0f);
+    return out;
+  };
+  const MeshPair a = pairOf(rod, target), b = pairOf(transform(rod), transform(target));
+  Plan pa, pb;
+  ASSERT_TRUE(buildVertexAxisPlan(a, &pa).ok());
+  ASSERT_TRUE(buildVertexAxisPlan(b, &pb).ok());
+  for (float t : {0.2f, 0.5f, 0.8f}) {
+    Mesh shape;
+    shape.positions = evaluate(pa, t, Method::Uniform);
+    const Mesh mapped = transform(shape);
+    const std::vector<glm::vec3> y = evaluate(pb, t, Method::Uniform);
+    double worst = 0.0;
+    for (size_t i = 0; i < y.size(); ++i)
+      worst = std::max(worst, glm::length(glm::dvec3(mapped.positions[i]) - glm::dvec3(y[i])));
+    EXPECT_LT(worst, 1e-5 * boundingDiagonal(b)) << "t = " << t;
+  }
+}
+
+TEST(VertexAxis, EndpointsAreExactAndAStillMeshStaysStill) {
+  const Mesh rod = capsuleMesh(8, 6, 3, 0.3, 1.5);
+  const MeshPair moved = pairOf(rod, bent(rod, 1.0, 0.5, 1.5));
+  Plan plan;
+  ASSERT_TRUE(buildVertexAxisPlan(moved, &plan).ok());
+  EXPECT_EQ(evaluate(plan, 0.0f, Method::Uniform), moved.from);
+  EXPECT_EQ(evaluate(plan, 1.0f, Method::Uniform), moved.to);
+  const MeshPair still = pairOf(rod, rod);
+  ASSERT_TRUE(buildVertexAxisPlan(still, &plan).ok());
+  EXPECT_EQ(plan.chosenTrial().counts.linear, still.vertexCount());
+  EXPECT_EQ(evaluate(plan, 0.5f, Method::Uniform), still.from);
+}
+
+}  // namespace
+}  // namespace morph
