@@ -13,4 +13,7 @@ void registerBench(CLI::App& app, int* exit_code);
 /// Adds `morph conformance` likewise.
 void registerConformance(CLI::App& app, int* exit_code);
 
+/// Adds `morph plot` likewise.
+void registerPlot(CLI::App& app, int* exit_code);
+
 }  // namespace morph::tools

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   registerBench(app, &exit_code);
   registerConformance(app, &exit_code);
+  registerPlot(app, &exit_code);
 
   try {
     app.parse(argc, argv);
