@@ -106,12 +106,15 @@ struct Stage {
   Boundary boundary;
   double tiny = 0.0;
   double volume_initial = 0.0, volume_target = 0.0;
+  glm::dvec3 apex{0.0};  // the initial shape's mean position, for trial volumes
 };
 
 Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   Stage s;
   const size_t n = pair.vertexCount();
   s.tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
+  for (const glm::vec3& p : pair.from) s.apex += glm::dvec3(p);
+  s.apex /= double(std::max<size_t>(n, 1));
   // Two independent chains, one per core when there are two: normals → own
   // circles, and adjacency → boundary → end volumes.
   auto circles = [&] {
@@ -246,7 +249,7 @@ PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stag
     }
     half[v] = glm::vec3(h);
   }
-  trial.volume_half = cappedVolume(half, pair.triangles, s.boundary);
+  trial.volume_half = cappedVolume(half, pair.triangles, s.boundary, s.apex);
   trial.deviation = std::abs(0.5 * (s.volume_initial + s.volume_target) - trial.volume_half);
   return trial;
 }

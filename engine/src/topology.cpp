@@ -61,16 +61,18 @@ NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8
   }
   // FIFO order processes the whole of layer d before any of layer d + 1, so a
   // vertex's source is final (the best over its layer-d neighbours) before it
-  // is expanded itself. With positions, each vertex keeps the squared distance
-  // to its current source; squared distances within a relative 2e-6 (distances
-  // within 1e-6) tie, so that rounding (a shape scaled or moved) does not flip
-  // the choice on symmetric meshes.
-  std::vector<double> best;
-  if (positions) best.assign(n, 0.0);
+  // is expanded itself. With positions, a vertex's squared distance to its
+  // current source is computed when a tie first needs it (−1: not yet), in
+  // float; squared distances within a relative 2e-6 (distances within 1e-6,
+  // well above float's rounding) tie, so that rounding (a shape scaled or
+  // moved) does not flip the choice on symmetric meshes.
+  std::vector<float> best;
+  if (positions) best.assign(n, -1.0f);
   auto dist2 = [&](uint32_t v, uint32_t src) {
-    const glm::dvec3 d = glm::dvec3((*positions)[src]) - glm::dvec3((*positions)[v]);
+    const glm::vec3 d = (*positions)[src] - (*positions)[v];
     return glm::dot(d, d);
   };
+  const float keep = 1.0f - 2e-6f;
   for (size_t head = 0; head < queue.size(); ++head) {
     const uint32_t u = queue[head];
     const uint32_t next = out.hops[u] + 1;
@@ -80,14 +82,14 @@ NearestSource nearestSources(const Adjacency& adjacency, const std::vector<uint8
       if (out.hops[v] == NearestSource::kNoSource) {
         out.hops[v] = next;
         out.source[v] = candidate;
-        if (positions) best[v] = dist2(v, candidate);
         queue.push_back(v);
       } else if (out.hops[v] == next && out.source[v] != candidate) {
         bool take = candidate < out.source[v];
         if (positions) {
-          const double d = dist2(v, candidate);
-          if (d < best[v] * (1.0 - 2e-6)) take = true;
-          else if (best[v] < d * (1.0 - 2e-6)) take = false;
+          if (best[v] < 0.0f) best[v] = dist2(v, out.source[v]);
+          const float d = dist2(v, candidate);
+          if (d < best[v] * keep) take = true;
+          else if (best[v] < d * keep) take = false;
           if (take) best[v] = d;
         }
         if (take) out.source[v] = candidate;

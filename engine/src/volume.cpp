@@ -169,6 +169,11 @@ double cappedVolume(const std::vector<glm::vec3>& positions,
   glm::dvec3 o(0.0);
   for (const glm::vec3& p : positions) o += glm::dvec3(p);
   if (!positions.empty()) o /= double(positions.size());
+  return cappedVolume(positions, triangles, boundary, o);
+}
+
+double cappedVolume(const std::vector<glm::vec3>& positions, const std::vector<Triangle>& triangles,
+                    const Boundary& boundary, const glm::dvec3& o) {
   double sum = 0.0;
   for (const Triangle& t : triangles)
     sum += tet(glm::dvec3(positions[t[0]]) - o, glm::dvec3(positions[t[1]]) - o,

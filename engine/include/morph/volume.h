@@ -57,4 +57,10 @@ Boundary findBoundary(const Adjacency& adjacency, const std::vector<Triangle>& t
 double cappedVolume(const std::vector<glm::vec3>& positions,
                     const std::vector<Triangle>& triangles, const Boundary& boundary);
 
+/// The same with the tetrahedra taken from `apex` (any point gives the same
+/// value in exact arithmetic; one near the shape keeps the double sum
+/// precise): for callers that measure many shapes of one pair.
+double cappedVolume(const std::vector<glm::vec3>& positions, const std::vector<Triangle>& triangles,
+                    const Boundary& boundary, const glm::dvec3& apex);
+
 }  // namespace morph
