@@ -133,6 +133,20 @@ struct Evaluator::Impl {
                          0, 0, nullptr, 1, &b, 0, nullptr);
   }
 
+  // Binds storage buffers 0 … count−1 of set 0 by push descriptors.
+  void pushBuffers(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, const VkDescriptorBufferInfo* infos,
+                   uint32_t count) const {
+    VkWriteDescriptorSet writes[8];
+    for (uint32_t i = 0; i < count; ++i) {
+      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &infos[i];
+    }
+    vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, count, writes);
+  }
+
   // Dispatches `count` invocations in pieces of at most max_groups workgroups.
   void dispatchSplit(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, PushConstants pc, uint64_t count) const {
     const uint64_t per_dispatch = uint64_t(max_groups) * MORPH_WORKGROUP_SIZE;
@@ -310,15 +324,7 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
         {plan.targets_, base * 16, count * 16},
         {output, offset + base * 16, count * 16},
     };
-    VkWriteDescriptorSet writes[4];
-    for (uint32_t i = 0; i < 4; ++i) {
-      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &infos[i];
-    }
-    m.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.layout, 0, 4, writes);
+    m.pushBuffers(cmd, m.layout, infos, 4);
     // Past maxComputeWorkGroupCount[0] workgroups, several dispatches, each
     // told its first vertex within the chunk.
     PushConstants pc{t, uint32_t(method), 0, 0};
@@ -372,15 +378,7 @@ void Evaluator::cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkB
       {topology.faces_, 0, VK_WHOLE_SIZE},
       {normals, normals_offset, size},
   };
-  VkWriteDescriptorSet writes[5];
-  for (uint32_t i = 0; i < 5; ++i) {
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  m.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.normals_layout, 0, 5, writes);
+  m.pushBuffers(cmd, m.normals_layout, infos, 5);
   m.dispatchSplit(cmd, m.normals_layout, PushConstants{0.0f, 0, 0, 0}, n);
   m.barrierAfterWrite(cmd, normals, normals_offset, size);
 }
