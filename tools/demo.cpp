@@ -4,12 +4,14 @@
 #include <filesystem>
 
 #include "morph/shapes.h"
+#include "plot.h"
 #include "run.h"
 
 namespace morph::tools {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kPlotFrames = 61;  // odd, so that t = 0.5 is one of them
 
 struct DemoCase {
   const char* name;
@@ -61,10 +63,26 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     }
     std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what, pair.triangles.size(),
                 plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2], 100 * deviation[3]);
+
+    // The volume over t of all four methods, as a picture (Fig. 4).
+    VolumeCurves curves;
+    if (Status s = volumeCurves(pair, PlanOptions{}, kPlotFrames, &curves); !s) {
+      std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
+      return 1;
+    }
+    const std::filesystem::path case_dir = std::filesystem::path(out_dir) / c.name;
+    const PlotChart chart = volumeChart(curves, std::string(c.name) + ": " + c.what);
+    if (Status s = writeChart(chart, (case_dir / "volume.png").string(), (case_dir / "volume.svg").string()); !s) {
+      std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+      return 1;
+    }
   }
   if (!quiet)
     std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",
                 out_dir.c_str());
+  if (!quiet)
+    std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of every method (%d frames)\n",
+                out_dir.c_str(), kPlotFrames);
   return 0;
 }
 
