@@ -20,6 +20,27 @@ install_packages() {
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# Test tools from the npm registry, into the build tree (never the source tree):
+# the Khronos glTF Validator for tests/cli/gltf_validator.sh. Pinned; quick
+# (one package, no dependencies); skipped when already there. Without npm, or
+# when the install fails, the test that needs it skips — or fails under CI=true.
+npm_tools="gltf-validator@2.0.0-dev.3.10"
+install_npm_tools() {
+  local dir="$build_dir/npm"
+  if [ -f "$dir/node_modules/gltf-validator/package.json" ] &&
+     grep -q '"version": "2.0.0-dev.3.10"' "$dir/node_modules/gltf-validator/package.json"; then
+    return 0
+  fi
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "npm not found: the glTF validator test will skip (or fail under CI=true)" >&2
+    return 0
+  fi
+  mkdir -p "$dir"
+  timeout 180 npm install --prefix "$dir" --no-audit --no-fund --loglevel=error --prefer-offline \
+      --fetch-retries=1 --fetch-timeout=60000 $npm_tools >/dev/null ||
+    echo "npm install $npm_tools failed: the glTF validator test will skip (or fail under CI=true)" >&2
+}
+
 build() {
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$build_dir" -j"$(nproc)"
@@ -34,6 +55,7 @@ case "${1:-}" in
   test)
     install_packages
     build
+    install_npm_tools
     ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
     ;;
   build)

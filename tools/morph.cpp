@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--vk-device", run.vk_device,
                       "with --device gpu: Vulkan device index or name substring (default: MORPH_DEVICE, else "
                       "lavapipe if present, else device 0)");
+  run_cmd->add_option("--gltf", run.gltf,
+                      "also write a glTF 2.0 asset (.glb or .gltf) that plays the morph in any viewer: the base "
+                      "mesh, K in-between shapes as morph targets and a weights animation");
+  run_cmd->add_option("--gltf-tolerance", run.gltf_tolerance,
+                      "with --gltf: largest chord error of the baked arcs, relative to the bounding diagonal "
+                      "(chooses K, at most 64)")
+      ->capture_default_str();
+  run_cmd->add_flag("--gltf-plan", run.gltf_plan,
+                    "with --gltf: also store the plan as _MORPH_* vertex attributes (lossless round trip)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
 
   std::string demo_dir = "morph-demo";

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "morph/evaluate.h"
+#include "morph/gltf_export.h"
 #include "morph/io.h"
 #include "morph/volume.h"
 #include "gpu_frames.h"
@@ -68,7 +69,7 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
 
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
-                 const std::string& device, const std::string& vk_device) {
+                 const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
   if (device != "cpu" && device != "gpu")
     return Status::failure("--device must be cpu or gpu (got '" + device + "')");
@@ -163,6 +164,9 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
         {"evaluate_per_frame_max", r->evaluate_ms_max},
         {"linear_per_frame_mean", r->linear_ms_mean}}},
   };
+  if (before_commit) {
+    if (Status s = before_commit(plan, &r->report); !s) return s;
+  }
   if (!out_dir.empty()) {
     std::string path;
     if (Status s = out.stagedPath("report.json", &path); !s) return s;
@@ -197,22 +201,73 @@ int runCommand(const RunOptions& o) {
       return 2;
     }
   }
+  GltfExportOptions gltf_options;
+  gltf_options.tolerance = o.gltf_tolerance;
+  gltf_options.method = o.method;
+  gltf_options.plan_attributes = o.gltf_plan;
+  if (!o.gltf.empty()) {
+    // Checked before the work, so that a bad option costs nothing.
+    if (!endsWithGltf(o.gltf)) {
+      std::fprintf(stderr, "morph run: %s: --gltf needs a .glb or .gltf file name\n", o.gltf.c_str());
+      return 2;
+    }
+    if (!(o.gltf_tolerance > 0.0) || !std::isfinite(o.gltf_tolerance)) {
+      std::fprintf(stderr, "morph run: %s: --gltf-tolerance must be a positive number (got %g)\n", o.gltf.c_str(),
+                   o.gltf_tolerance);
+      return 2;
+    }
+  }
   nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
   MorphResult result;
+  GltfExportReport gltf;
+  bool gltf_written = false;
+  BeforeCommit export_gltf;
+  if (!o.gltf.empty()) {
+    // Written after everything else is ready and before the frames are moved
+    // into place; a later failure removes it again.
+    export_gltf = [&](const Plan& plan, nlohmann::ordered_json* report) {
+      if (Status s = exportGltf(plan, pair.triangles, gltf_options, o.gltf, &gltf); !s) return s;
+      gltf_written = true;
+      (*report)["gltf"] = {{"path", o.gltf},
+                           {"method", toString(gltf_options.method)},
+                           {"targets", gltf.targets},
+                           {"targets_needed", gltf.targets_needed},
+                           {"capped", gltf.capped},
+                           {"tolerance", gltf_options.tolerance},
+                           {"tolerance_abs", gltf.tolerance_abs},
+                           {"chord_error_bound", gltf.bound_error},
+                           {"measured_error", gltf.measured_error},
+                           {"plan_attributes", gltf_options.plan_attributes},
+                           {"bytes", gltf.bytes}};
+      return Status::success();
+    };
+  }
   auto start = Clock::now();
-  if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device);
+  if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device,
+                           export_gltf);
       !s) {
+    if (gltf_written) std::remove(o.gltf.c_str());
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
     return 1;
   }
   if (!o.quiet) {
     const std::string method = result.report["method"].get<std::string>();
-    std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s on %s: %d frames and report.json in %s (%.0f ms)\n",
+    std::string gltf_note;
+    if (!o.gltf.empty()) {
+      char note[512];
+      std::snprintf(note, sizeof note, ", %s with %d morph target%s (chord error %.3g = %.3g x diagonal%s)",
+                    o.gltf.c_str(), gltf.targets, gltf.targets == 1 ? "" : "s", gltf.bound_error,
+                    gltf.diagonal > 0.0 ? gltf.bound_error / gltf.diagonal : 0.0,
+                    gltf.capped ? ("; capped: the tolerance needs " + std::to_string(gltf.targets_needed)).c_str()
+                                : "");
+      gltf_note = note;
+    }
+    std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s on %s: %d frames and report.json in %s%s (%.0f ms)\n",
                 pair.vertexCount(), pair.triangles.size(), result.plan.chosenTrial().plane.name.c_str(),
                 result.plan.trials.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
-                o.frames, o.out_dir.c_str(), msSince(start));
+                o.frames, o.out_dir.c_str(), gltf_note.c_str(), msSince(start));
     std::printf("  max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
                 method.c_str(), 100.0 * result.max_deviation_method, 100.0 * result.max_deviation_linear,
                 result.preprocess_ms, result.evaluate_ms_mean);

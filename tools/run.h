@@ -2,6 +2,7 @@
 // mesh pair → plan → frames + report.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,13 @@ struct RunOptions {
   /// With "gpu": which Vulkan device (index or name substring; empty: the
   /// default of morph/vk/context.h, lavapipe if present).
   std::string vk_device;
+  /// `--gltf OUT.glb|OUT.gltf`: also bake the morph into a glTF asset
+  /// (morph/gltf_export.h); empty: none.
+  std::string gltf;
+  /// `--gltf-tolerance`: chord error relative to the bounding diagonal.
+  double gltf_tolerance = 1e-3;
+  /// `--gltf-plan`: also store the plan as `_MORPH_*` vertex attributes.
+  bool gltf_plan = false;
 };
 
 /// The numbers of one morph, as written to report.json.
@@ -46,9 +54,15 @@ struct MorphResult {
 /// measuring volumes and times; writes frame_NNNN.obj files of `method` and
 /// report.json under `out_dir` when it is not empty (atomically: all or none).
 /// `device` is "cpu" or "gpu" (then `vk_device` picks the Vulkan device).
+/// `before_commit`, when given, runs after the frames and the report are built
+/// and before report.json is written and the frames are moved into place; it
+/// may add to the report, and its failure fails the whole run (nothing of
+/// `out_dir` is committed then).
+using BeforeCommit = std::function<Status(const Plan& plan, nlohmann::ordered_json* report)>;
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result,
-                 const std::string& device = "cpu", const std::string& vk_device = {});
+                 const std::string& device = "cpu", const std::string& vk_device = {},
+                 const BeforeCommit& before_commit = {});
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them).

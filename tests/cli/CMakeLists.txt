@@ -8,3 +8,9 @@ set_tests_properties(cli.gpu_run PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RE
 # `morph plot`: PNG (signature, size) and SVG (a polyline per series, labels); bad input leaves no picture.
 add_test(NAME cli.plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
+# `morph run --gltf` checked by the Khronos glTF Validator (npm gltf-validator,
+# installed into BUILD/npm by `scripts/dev.sh test`): any error fails. Skips
+# (77) without node or the validator, except under CI=true.
+add_test(NAME cli.gltf_validator
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm)
+set_tests_properties(cli.gltf_validator PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
