@@ -14,6 +14,17 @@ option(MORPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # Off by default when morph is added to another project with add_subdirectory.
 option(MORPH_INSTALL "Generate install rules and the morph package config" ${PROJECT_IS_TOP_LEVEL})
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for the whole tree (GCC or
+# Clang): every finding aborts the test that hit it. See README "Hardening".
+option(MORPH_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(MORPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets in fuzz/ (Clang only: CC=clang CXX=clang++). See README "Hardening".
+option(MORPH_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (Clang only)" OFF)
+
 find_package(glm REQUIRED)
 
 add_subdirectory(engine)
@@ -30,4 +41,23 @@ if(MORPH_BUILD_TESTS)
 endif()
 if(MORPH_INSTALL)
   include(cmake/install.cmake)
+endif()
+if(MORPH_SANITIZE)
+  # ctest gives every test the sanitizer options and LeakSanitizer suppressions
+  # of tests/sanitizers/; the executables that create Vulkan instances keep the
+  # layer and the driver loaded so that leak reports can name them.
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${PROJECT_SOURCE_DIR}/tests/sanitizers/environment.cmake)
+  foreach(exe morph_gpu_tests morph)
+    if(TARGET ${exe})
+      target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_vulkan_libraries.cpp)
+    endif()
+  endforeach()
+endif()
+if(MORPH_BUILD_FUZZERS)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_subdirectory(fuzz)
+  else()
+    message(WARNING "MORPH_BUILD_FUZZERS needs Clang (CXX=clang++): no fuzzers built")
+  endif()
 endif()

@@ -1,0 +1,19 @@
+// libFuzzer target: readPly on arbitrary bytes (ascii and binary bodies; see
+// fuzz_common.h for what is checked). Seeds: fuzz/corpus/ply/.
+#include "fuzz_common.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace morph;
+  const std::string path = fuzz::Scratch::get().write("input.ply", data, size);
+  Mesh mesh;
+  const Status status = readPly(path, &mesh);
+  if (!status) {
+    fuzz::checkFailure(status, path);
+    return 0;
+  }
+  fuzz::checkAcceptedMesh(mesh);
+  Mesh again;
+  MORPH_FUZZ_CHECK(readMesh(path, &again).ok());
+  MORPH_FUZZ_CHECK(fuzz::sameMesh(mesh, again));
+  return 0;
+}
