@@ -5,6 +5,10 @@
 
 #include "morph/status.h"
 
+namespace tinygltf {
+class Model;
+}
+
 namespace morph::io_detail {
 
 /// Reads the whole file; fails with "PATH: cannot open (reason)".
@@ -13,5 +17,8 @@ Status readWholeFile(const std::string& path, std::string* contents);
 std::string lowerExtension(const std::string& path);
 /// Parses one finite float from [begin, end); returns why not, or "".
 std::string parseFloat(const char* begin, const char* end, float* out);
+/// Loads a .gltf or .glb file (images skipped); fails with "PATH: reason"
+/// (defined in gltf.cpp).
+Status loadGltfModel(const std::string& path, tinygltf::Model* model);
 
 }  // namespace morph::io_detail

@@ -272,7 +272,7 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
   return true;  // images are not needed for geometry
 }
 
-Status loadModel(const std::string& path, tinygltf::Model* model) {
+Status loadModelImpl(const std::string& path, tinygltf::Model* model) {
   const std::string extension = io_detail::lowerExtension(path);
   if (extension != ".gltf" && extension != ".glb")
     return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
@@ -388,9 +388,13 @@ Status addPrimitive(const std::string& path, const tinygltf::Model& model, Acces
 
 }  // namespace
 
+Status io_detail::loadGltfModel(const std::string& path, tinygltf::Model* model) {
+  return loadModelImpl(path, model);
+}
+
 Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
   tinygltf::Model model;
-  if (Status s = loadModel(path, &model); !s) return s;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
 
   const tinygltf::Mesh* mesh = nullptr;
   size_t meshIndex = 0;

@@ -180,35 +180,6 @@ Status checkOptions(const GltfExportOptions& o) {
 
 // ---- reading the plan back -------------------------------------------------
 
-Status loadModel(const std::string& path, tinygltf::Model* model) {
-  const std::string extension = io_detail::lowerExtension(path);
-  if (extension != ".gltf" && extension != ".glb")
-    return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
-  std::string bytes;
-  if (Status s = io_detail::readWholeFile(path, &bytes); !s) return s;
-  if (bytes.size() > std::numeric_limits<unsigned int>::max())
-    return Status::failure(path + ": file too large for the glTF reader");
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  bool loaded = false;
-  try {
-    const auto length = static_cast<unsigned int>(bytes.size());
-    loaded = extension == ".glb"
-                 ? loader.LoadBinaryFromMemory(model, &err, &warn,
-                                               reinterpret_cast<const unsigned char*>(bytes.data()), length, "")
-                 : loader.LoadASCIIFromString(model, &err, &warn, bytes.data(), length, "");
-  } catch (const std::exception& e) {
-    err = e.what();
-  }
-  if (!loaded) {
-    for (char& c : err)
-      if (c == '\n' || c == '\r') c = ' ';
-    while (!err.empty() && (err.back() == ' ' || err.back() == '.')) err.pop_back();
-    return Status::failure(path + ": " + (err.empty() ? std::string("invalid glTF") : err));
-  }
-  return Status::success();
-}
-
 // The bytes of a dense accessor of exactly this component type and type, every
 // offset checked. `what` names it in messages.
 Status denseAccessor(const std::string& path, const tinygltf::Model& model, int index, int component_type,
@@ -449,7 +420,7 @@ Status exportGltf(const Plan& plan, const std::vector<Triangle>& triangles, cons
 
 Status importGltfPlan(const std::string& path, Plan* out) {
   tinygltf::Model model;
-  if (Status s = loadModel(path, &model); !s) return s;
+  if (Status s = io_detail::loadGltfModel(path, &model); !s) return s;
   const tinygltf::Mesh* mesh = nullptr;
   for (const tinygltf::Mesh& candidate : model.meshes) {
     if (!candidate.primitives.empty() && candidate.primitives.front().attributes.count(kOriginAngle)) {
