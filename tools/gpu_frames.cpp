@@ -24,7 +24,7 @@ Status GpuFrames::create(const Plan& plan, const std::string& device, std::uniqu
   Impl& m = *g->impl_;
   vk::ContextOptions options;
   options.device = device;
-  if (Status s = vk::Context::create(options, &m.context); !s) return Status::failure("no Vulkan device: " + s.message);
+  if (Status s = vk::Context::create(options, &m.context); !s) return s;
   if (Status s = vk::Evaluator::create(m.context->embedInfo(), &m.evaluator); !s) return s;
   if (Status s = m.evaluator->upload(plan, &m.plan); !s) return s;
   m.count = plan.vertexCount();

@@ -33,11 +33,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--target", run.target, "glTF morph target: name (extras.targetNames) or 0-based index");
   run_cmd->add_option("--device", run.device,
                       "where frames are evaluated: cpu (default: the reference, always available, and writing "
-                      "the frames costs far more than evaluating them) or gpu (the Vulkan compute kernel; "
-                      "frames equal the CPU's within the tolerance of morph/vk/tolerance.h)")
+                      "the frames costs far more than evaluating them), gpu (the Vulkan compute kernel; "
+                      "frames equal the CPU's within the tolerance of morph/vk/tolerance.h; any device error "
+                      "fails the run) or auto (gpu when a device works, else the CPU with a one-line notice)")
       ->capture_default_str();
   run_cmd->add_option("--vk-device", run.vk_device,
-                      "with --device gpu: Vulkan device index or name substring (default: MORPH_DEVICE, else "
+                      "with --device gpu|auto: Vulkan device index or name substring (default: MORPH_DEVICE, else "
                       "lavapipe if present, else device 0)");
   run_cmd->add_option("--gltf", run.gltf,
                       "also write a glTF 2.0 asset (.glb or .gltf) that plays the morph in any viewer: the base "

@@ -1,5 +1,6 @@
 #include "output.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -40,7 +41,8 @@ Status StagedDirectory::stagedPath(const std::string& relative, std::string* pat
   std::error_code ec;
   fs::create_directories(p.parent_path(), ec);
   if (ec) return Status::failure(dir_ + ": cannot write (" + ec.message() + ")");
-  files_.push_back(relative);
+  // A path asked for again (a run that starts its frames over) is one file.
+  if (std::find(files_.begin(), files_.end(), relative) == files_.end()) files_.push_back(relative);
   *path = p.string();
   return Status::success();
 }

@@ -3,13 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+
+#include <unistd.h>
 
 #include "morph/evaluate.h"
 #include "morph/gltf_export.h"
 #include "morph/io.h"
 #include "morph/volume.h"
 #include "gpu_frames.h"
+#include "interrupt.h"
 #include "output.h"
 
 namespace morph::tools {
@@ -71,8 +76,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
                  const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
-  if (device != "cpu" && device != "gpu")
-    return Status::failure("--device must be cpu or gpu (got '" + device + "')");
+  if (device != "cpu" && device != "gpu" && device != "auto")
+    return Status::failure("--device must be cpu, gpu or auto (got '" + device + "')");
   StagedDirectory out;
   if (!out_dir.empty()) {
     if (Status s = out.open(out_dir); !s) return s;
@@ -81,10 +86,22 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   auto start = Clock::now();
   if (Status s = buildPlan(pair, plan_options, &r->plan); !s) return s;
   r->preprocess_ms = msSince(start);
+  if (Status s = checkInterrupted(); !s) return s;
   const Plan& plan = r->plan;
   std::unique_ptr<GpuFrames> gpu;
-  if (device == "gpu") {
-    if (Status s = GpuFrames::create(plan, vk_device, &gpu); !s) return Status::failure("--device gpu: " + s.message);
+  // --device gpu fails on any device error; --device auto says so in one line
+  // on stderr and evaluates every frame on the CPU instead.
+  std::string fallback;
+  auto fallBack = [&](const std::string& why) {
+    fallback = why;
+    gpu.reset();
+    std::fprintf(stderr, "morph run: --device auto: %s; evaluating on the CPU\n", why.c_str());
+  };
+  if (device != "cpu") {
+    if (Status s = GpuFrames::create(plan, vk_device, &gpu); !s) {
+      if (device == "gpu") return Status::failure("--device gpu: " + s.message);
+      fallBack(s.message);
+    }
   }
 
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
@@ -93,10 +110,22 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
   double eval_total = 0.0, eval_max = 0.0, linear_total = 0.0;
   for (int k = 0; k < frames; ++k) {
+    if (Status s = checkInterrupted(); !s) return s;
     const float t = float(k) / float(frames - 1);
     auto t0 = Clock::now();
     if (gpu) {
-      if (Status s = gpu->evaluate(t, method, shape.data()); !s) return s;
+      if (Status s = gpu->evaluate(t, method, shape.data()); !s) {
+        if (device == "gpu") return s;
+        // All frames then come from one device: start again on the CPU.
+        fallBack(s.message);
+        r->t.clear();
+        r->volume_method.clear();
+        r->volume_linear.clear();
+        r->max_deviation_method = r->max_deviation_linear = 0.0;
+        eval_total = eval_max = linear_total = 0.0;
+        k = -1;
+        continue;
+      }
     } else {
       evaluate(plan, t, method, shape.data());
     }
@@ -140,7 +169,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   r->report = {
       {"inputs", inputs},
       {"method", plan_options.centres == Centres::VertexAxis ? std::string("axis") : std::string(toString(method))},
-      {"device", gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu")},
+      {"device", gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")"
+                     : fallback.empty() ? std::string("cpu") : "cpu (--device auto: " + fallback + ")"},
       {"normals", toString(plan_options.normals)},
       {"frames", frames},
       {"vertices", pair.vertexCount()},
@@ -164,6 +194,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
         {"evaluate_per_frame_max", r->evaluate_ms_max},
         {"linear_per_frame_mean", r->linear_ms_mean}}},
   };
+  if (Status s = checkInterrupted(); !s) return s;
   if (before_commit) {
     if (Status s = before_commit(plan, &r->report); !s) return s;
   }
@@ -172,12 +203,14 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
     if (Status s = out.stagedPath("report.json", &path); !s) return s;
     if (Status s = writeFileAtomic(path, r->report.dump(2) + "\n"); !s)
       return Status::failure(out_dir + "/report.json: cannot write");
+    if (Status s = checkInterrupted(); !s) return s;
     if (Status s = out.commit(); !s) return s;
   }
   return Status::success();
 }
 
 int runCommand(const RunOptions& o) {
+  InterruptScope interrupt_scope;
   MeshPair pair;
   if (Status s = loadPair(o, &pair); !s) {
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
@@ -224,11 +257,21 @@ int runCommand(const RunOptions& o) {
   GltfExportReport gltf;
   bool gltf_written = false;
   BeforeCommit export_gltf;
+  // The glTF is written under a hidden name beside its destination after
+  // everything else is ready, and renamed into place after the frames: a
+  // failure or an interrupt before that removes it and leaves an existing
+  // file of that name as it was.
+  std::string staged_gltf;
   if (!o.gltf.empty()) {
-    // Written after everything else is ready and before the frames are moved
-    // into place; a later failure removes it again.
+    const size_t slash = o.gltf.find_last_of('/');
+    const size_t dot = o.gltf.find_last_of('.');
+    staged_gltf = o.gltf.substr(0, slash + 1) + ".morph-partial-" + std::to_string(::getpid()) + "-" +
+                  o.gltf.substr(slash + 1, dot - slash - 1) + o.gltf.substr(dot);
     export_gltf = [&](const Plan& plan, nlohmann::ordered_json* report) {
-      if (Status s = exportGltf(plan, pair.triangles, gltf_options, o.gltf, &gltf); !s) return s;
+      if (Status s = exportGltf(plan, pair.triangles, gltf_options, staged_gltf, &gltf); !s) {
+        if (s.message.rfind(staged_gltf, 0) == 0) s.message = o.gltf + s.message.substr(staged_gltf.size());
+        return s;
+      }
       gltf_written = true;
       (*report)["gltf"] = {{"path", o.gltf},
                            {"method", toString(gltf_options.method)},
@@ -248,8 +291,13 @@ int runCommand(const RunOptions& o) {
   if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device,
                            export_gltf);
       !s) {
-    if (gltf_written) std::remove(o.gltf.c_str());
+    if (gltf_written) std::remove(staged_gltf.c_str());
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
+    return exitCodeAfterFailure(1);
+  }
+  if (gltf_written && std::rename(staged_gltf.c_str(), o.gltf.c_str()) != 0) {
+    std::fprintf(stderr, "morph run: %s: cannot write (%s)\n", o.gltf.c_str(), std::strerror(errno));
+    std::remove(staged_gltf.c_str());
     return 1;
   }
   if (!o.quiet) {

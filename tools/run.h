@@ -25,7 +25,9 @@ struct RunOptions {
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
   NormalWeighting normals = NormalWeighting::Paper;
   bool quiet = false;
-  /// Where frames are evaluated: "cpu" (the reference; the default) or "gpu".
+  /// Where frames are evaluated: "cpu" (the reference; the default), "gpu"
+  /// (any device error fails the run) or "auto" (the GPU when it works, else
+  /// the CPU after a one-line notice on stderr).
   std::string device = "cpu";
   /// With "gpu": which Vulkan device (index or name substring; empty: the
   /// default of morph/vk/context.h, lavapipe if present).
@@ -53,7 +55,9 @@ struct MorphResult {
 /// Builds the plan and evaluates `frames` frames with `method` and linear,
 /// measuring volumes and times; writes frame_NNNN.obj files of `method` and
 /// report.json under `out_dir` when it is not empty (atomically: all or none).
-/// `device` is "cpu" or "gpu" (then `vk_device` picks the Vulkan device).
+/// `device` is "cpu", "gpu" or "auto" (see RunOptions::device; `vk_device`
+/// picks the Vulkan device). Fails with "interrupted by SIGINT …" when a
+/// signal arrives inside an InterruptScope (tools/interrupt.h).
 /// `before_commit`, when given, runs after the frames and the report are built
 /// and before report.json is written and the frames are moved into place; it
 /// may add to the report, and its failure fails the whole run (nothing of

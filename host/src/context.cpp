@@ -29,7 +29,7 @@ bool hasLayer(const char* name) {
 
 const char* resultName(VkResult r) {
   switch (r) {
-    case VK_ERROR_DEVICE_LOST: return "VK_ERROR_DEVICE_LOST";
+    case VK_ERROR_DEVICE_LOST: return "VK_ERROR_DEVICE_LOST: the device was lost";
     case VK_ERROR_OUT_OF_DEVICE_MEMORY: return "VK_ERROR_OUT_OF_DEVICE_MEMORY";
     case VK_ERROR_OUT_OF_HOST_MEMORY: return "VK_ERROR_OUT_OF_HOST_MEMORY";
     case VK_ERROR_INITIALIZATION_FAILED: return "VK_ERROR_INITIALIZATION_FAILED";
@@ -41,13 +41,23 @@ const char* resultName(VkResult r) {
 
 }  // namespace
 
+int chooseComputeQueueFamily(const std::vector<VkQueueFamilyProperties>& families) {
+  // A family that computes without graphics is a dedicated (async) compute
+  // queue; any compute family will do, the first of those is taken.
+  for (size_t i = 0; i < families.size(); ++i)
+    if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && families[i].queueCount > 0) return int(i);
+  return -1;
+}
+
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                   VkDebugUtilsMessageTypeFlagsEXT,
                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   if (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) {
     auto* self = static_cast<Context*>(user);
     ++self->messages_;
-    std::fprintf(stderr, "vulkan validation: %s\n", data->pMessage);
+    const std::string id = data->pMessageIdName ? data->pMessageIdName : "";
+    self->log_.push_back({id, data->pMessage ? data->pMessage : ""});
+    std::fprintf(stderr, "vulkan validation: [%s] %s\n", id.c_str(), self->log_.back().text.c_str());
   }
   return VK_FALSE;
 }
@@ -112,6 +122,9 @@ Status Context::create(const ContextOptions& options, std::unique_ptr<Context>* 
     ci.pNext = &messenger;
   }
   VkResult r = vkCreateInstance(&ci, nullptr, &c->instance_);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
+    return Status::failure("no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER; install "
+                           "mesa-vulkan-drivers for lavapipe, or check VK_DRIVER_FILES / VK_ICD_FILENAMES)");
   if (r != VK_SUCCESS) return Status::failure(std::string("cannot create a Vulkan instance (") + resultName(r) + ")");
   volkLoadInstance(c->instance_);
   if (options.validation) {
@@ -171,9 +184,21 @@ Status Context::create(const ContextOptions& options, std::unique_ptr<Context>* 
   vkGetPhysicalDeviceQueueFamilyProperties(c->physical_, &families, nullptr);
   std::vector<VkQueueFamilyProperties> fp(families);
   vkGetPhysicalDeviceQueueFamilyProperties(c->physical_, &families, fp.data());
-  int family = -1;
-  for (uint32_t i = 0; i < families && family < 0; ++i)
-    if (fp[i].queueFlags & VK_QUEUE_COMPUTE_BIT) family = int(i);
+  std::string fault = options.fault;
+  if (fault.empty()) {
+    if (const char* env = std::getenv("MORPH_VK_FAULT")) fault = env;
+  }
+  if (fault == "no-compute-queue") {
+    for (auto& f : fp) f.queueFlags &= ~VkQueueFlags(VK_QUEUE_COMPUTE_BIT);
+  } else if (fault == "device-lost") {
+    c->lost_after_ = 0;
+  } else if (fault.rfind("device-lost:", 0) == 0 && fault.size() > 12 &&
+             std::all_of(fault.begin() + 12, fault.end(), [](unsigned char ch) { return std::isdigit(ch); })) {
+    c->lost_after_ = std::strtol(fault.c_str() + 12, nullptr, 10);
+  } else if (!fault.empty()) {
+    return Status::failure("MORPH_VK_FAULT must be device-lost, device-lost:N or no-compute-queue (got '" + fault + "')");
+  }
+  const int family = chooseComputeQueueFamily(fp);
   if (family < 0) return Status::failure(c->device_name_ + ": no queue family supports compute");
   c->family_ = uint32_t(family);
 
@@ -252,7 +277,9 @@ Status Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record
     VkFenceCreateInfo f{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     r = vkCreateFence(device_, &f, nullptr, &fence);
   }
-  if (r == VK_SUCCESS) {
+  if (r == VK_SUCCESS && lost_after_ >= 0 && submissions_++ >= lost_after_) {
+    r = VK_ERROR_DEVICE_LOST;  // injected (MORPH_VK_FAULT): nothing is submitted
+  } else if (r == VK_SUCCESS) {
     VkSubmitInfo s{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     s.commandBufferCount = 1;
     s.pCommandBuffers = &cmd;

@@ -5,6 +5,8 @@ add_test(NAME cli.run_and_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_and_
 set_tests_properties(cli.bad_input cli.run_and_demo PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.gpu_run PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME cli.device_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device_faults.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.device_faults PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # `morph plot`: PNG (signature, size) and SVG (a polyline per series, labels); bad input leaves no picture.
 add_test(NAME cli.plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)

@@ -21,7 +21,7 @@ awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
 awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 5; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' a.obj > b.obj
 
 if ! "$morph" run a.obj b.obj -o gpu --device gpu -n 7 -q 2>err.txt; then
-  if grep -q "no Vulkan device" err.txt && [ -z "${MORPH_REQUIRE_GPU:-}" ]; then echo "skipped: $(cat err.txt)"; exit 77; fi
+  if grep -qE "no Vulkan (device|driver)|cannot create a Vulkan instance" err.txt && [ -z "${MORPH_REQUIRE_GPU:-}" ]; then echo "skipped: $(cat err.txt)"; exit 77; fi
   echo "FAIL gpu run: $(cat err.txt)"; exit 1
 fi
 check "cpu run" '"$morph" run a.obj b.obj -o cpu --device cpu -n 7 -q'

@@ -27,7 +27,19 @@ struct ContextOptions {
   std::string device;           ///< index or name substring; empty: see above
   bool validation = false;      ///< enable VK_LAYER_KHRONOS_validation
   bool sync_validation = false; ///< … with synchronisation validation
+  /// Fault injection for tests of the error paths (empty: the environment
+  /// variable MORPH_VK_FAULT, else none): "device-lost" makes every
+  /// submitAndWait() report VK_ERROR_DEVICE_LOST without submitting,
+  /// "device-lost:N" lets N submissions through first, "no-compute-queue"
+  /// hides the compute bit of every queue family. Anything else fails
+  /// create() with a message.
+  std::string fault;
 };
+
+/// The first queue family with VK_QUEUE_COMPUTE_BIT and at least one queue,
+/// or −1 when there is none (Context::create then fails with "DEVICE: no queue
+/// family supports compute").
+int chooseComputeQueueFamily(const std::vector<VkQueueFamilyProperties>& families);
 
 /// A host-visible buffer the context owns (for outputs and readbacks).
 struct HostBuffer {
@@ -50,7 +62,9 @@ class Context {
   EmbedCreateInfo embedInfo() const;
 
   /// Records with `record` into a fresh command buffer, submits it and waits.
-  /// Fails on VK_ERROR_DEVICE_LOST and other errors, naming the device.
+  /// Fails on VK_ERROR_DEVICE_LOST and other errors with one line naming the
+  /// device: "llvmpipe (…): the submission failed (VK_ERROR_DEVICE_LOST: the
+  /// device was lost)". After a loss the context is unusable: destroy it.
   Status submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
   /// A host-visible, host-coherent storage buffer, mapped.
@@ -62,6 +76,13 @@ class Context {
   /// Validation messages (warnings and errors) seen so far; each is also
   /// printed to stderr.
   uint32_t validationMessages() const { return messages_; }
+  /// One message of the debug messenger: the layer's VUID (or the driver's
+  /// source location, when a driver reports an error it returns) and text.
+  struct Message {
+    std::string id, text;
+  };
+  /// Every message counted by validationMessages(), in order.
+  const std::vector<Message>& messageLog() const { return log_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   VkDevice device() const { return device_; }
   VkPhysicalDevice physicalDevice() const { return physical_; }
@@ -89,7 +110,10 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   std::string device_name_, driver_info_;
   uint32_t messages_ = 0;
+  std::vector<Message> log_;
   bool pipeline_statistics_ = false;
+  long lost_after_ = -1;  ///< injected device loss after this many submissions; −1: none
+  long submissions_ = 0;
 };
 
 }  // namespace morph::vk
