@@ -5,6 +5,7 @@
 
 #include "morph/shapes.h"
 #include "plot.h"
+#include "interrupt.h"
 #include "run.h"
 
 namespace morph::tools {
@@ -35,6 +36,7 @@ std::vector<DemoCase> demoCases() {
 }  // namespace
 
 int demoCommand(const std::string& out_dir, bool quiet) {
+  InterruptScope interrupt_scope;  // a case being written is removed; finished ones stay
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
   std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
               "uniform", "axis");
@@ -56,7 +58,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
       nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
       if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result); !s) {
         std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
-        return 1;
+        return exitCodeAfterFailure(1);
       }
       deviation[m] = result.max_deviation_method;
       if (m < 3) plane = result.plan.chosenTrial().plane.name;

@@ -2,7 +2,8 @@
 # a non-zero exit and no output; good input writes every frame and the report.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:morph>)
 add_test(NAME cli.run_and_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_and_demo.sh $<TARGET_FILE:morph>)
-set_tests_properties(cli.bad_input cli.run_and_demo PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
+add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.bad_input cli.run_and_demo cli.interrupt PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.gpu_run PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME cli.device_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device_faults.sh $<TARGET_FILE:morph>)

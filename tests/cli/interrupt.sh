@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Nothing lost (README "Hostile input and faults"): a `morph run` stopped by
+# SIGINT or SIGTERM while it writes frames exits with 128 + the signal after
+# one line on stderr, leaves no half-written or staged file behind, creates no
+# output directory, and leaves an existing output directory and an existing
+# glTF exactly as they were.
+set -u
+morph=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+pass=0 fail=0
+check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1 (stderr: $(cat err.txt 2>/dev/null))"; fi; }
+
+# A tube of 160 × 120 quads (19,200 vertices), twisted by 90°: each frame is
+# about 1 MB, so thousands of frames take far longer than the test waits.
+awk 'BEGIN { pi = atan2(0, -1); n = 160; r = 120
+  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j / 10 }
+  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
+    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > a.obj
+awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 12; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' a.obj > b.obj
+
+# interrupt SIGNAL DIR ARGS... : starts a long run into DIR, waits until at
+# least two frames are staged, sends SIGNAL, and sets $rc to the exit status.
+interrupt() {
+  local sig=$1 dir=$2 waited=0; shift 2
+  "$morph" run a.obj b.obj -o "$dir" -n 5000 -q "$@" >out.txt 2>err.txt &
+  local pid=$!
+  while [ "$(ls "$dir"/.morph-partial-*/ 2>/dev/null | grep -c frame_)" -lt 2 ]; do
+    sleep 0.05; waited=$((waited + 1))
+    if [ $waited -gt 1200 ] || ! kill -0 $pid 2>/dev/null; then echo "FAIL: the run did not start writing frames"; kill -9 $pid 2>/dev/null; rc=-1; return; fi
+  done
+  kill -s "$sig" $pid
+  local t=0
+  while kill -0 $pid 2>/dev/null && [ $t -lt 600 ]; do sleep 0.05; t=$((t + 1)); done
+  if kill -0 $pid 2>/dev/null; then echo "FAIL: the run did not stop within 30 s of $sig"; kill -9 $pid; fi
+  wait $pid
+  rc=$?
+}
+
+# A new directory: none is left.
+interrupt INT fresh
+check "SIGINT: exit 130" '[ $rc -eq 130 ]'
+check "SIGINT: one line saying so" '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "interrupted by SIGINT" err.txt && [ ! -s out.txt ]'
+check "SIGINT: no output directory" '[ ! -e fresh ]'
+
+# An existing directory with earlier results: untouched, no staging left.
+mkdir kept && printf 'old frame\n' > kept/frame_0000.obj && printf '{"old": true}\n' > kept/report.json && echo keep > kept/notes.txt
+printf 'old glTF\n' > kept.glb
+before=$(cd kept && ls -A | sort && cat frame_0000.obj report.json notes.txt; cat ../kept.glb)
+interrupt TERM kept --gltf kept.glb
+check "SIGTERM: exit 143" '[ $rc -eq 143 ]'
+check "SIGTERM: one line saying so" '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "interrupted by SIGTERM" err.txt'
+after=$(cd kept && ls -A | sort && cat frame_0000.obj report.json notes.txt; cat ../kept.glb)
+check "SIGTERM: existing directory and glTF unchanged, nothing staged left" '[ "$before" = "$after" ]'
+check "SIGTERM: no hidden partial files beside the glTF" '[ -z "$(ls -A | grep morph-partial)" ]'
+
+# The same run, not interrupted, does replace them (so the check above could fail).
+"$morph" run a.obj b.obj -o kept -n 2 -q --gltf kept.glb 2>err.txt
+check "uninterrupted run replaces the results" '[ "$(head -c 9 kept/frame_0000.obj)" != "old frame" ] && [ "$(head -c 4 kept.glb)" = "glTF" ]'
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
