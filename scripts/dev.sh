@@ -21,24 +21,26 @@ install_packages() {
 }
 
 # Test tools from the npm registry, into the build tree (never the source tree):
-# the Khronos glTF Validator for tests/cli/gltf_validator.sh. Pinned; quick
-# (one package, no dependencies); skipped when already there. Without npm, or
-# when the install fails, the test that needs it skips — or fails under CI=true.
-npm_tools="gltf-validator@2.0.0-dev.3.10"
+# the Khronos glTF Validator for tests/cli/gltf_validator.sh; three.js and
+# playwright-core (which drives Debian's chromium: it downloads no browser) for
+# tests/cli/gltf_viewer.sh. Pinned; quick (three packages, no dependencies,
+# about 40 MB); skipped when already there. Without npm, or when the install
+# fails, the tests that need them skip — or fail under CI=true.
+npm_tools="gltf-validator@2.0.0-dev.3.10 three@0.187.0 playwright-core@1.66.0"
 install_npm_tools() {
-  local dir="$build_dir/npm"
-  if [ -f "$dir/node_modules/gltf-validator/package.json" ] &&
-     grep -q '"version": "2.0.0-dev.3.10"' "$dir/node_modules/gltf-validator/package.json"; then
-    return 0
-  fi
+  local dir="$build_dir/npm" tool have=1
+  for tool in $npm_tools; do
+    grep -q "\"version\": \"${tool##*@}\"" "$dir/node_modules/${tool%@*}/package.json" 2>/dev/null || have=0
+  done
+  [ $have -eq 1 ] && return 0
   if ! command -v npm >/dev/null 2>&1; then
-    echo "npm not found: the glTF validator test will skip (or fail under CI=true)" >&2
+    echo "npm not found: the glTF validator and viewer tests will skip (or fail under CI=true)" >&2
     return 0
   fi
   mkdir -p "$dir"
   timeout 180 npm install --prefix "$dir" --no-audit --no-fund --loglevel=error --prefer-offline \
       --fetch-retries=1 --fetch-timeout=60000 $npm_tools >/dev/null ||
-    echo "npm install $npm_tools failed: the glTF validator test will skip (or fail under CI=true)" >&2
+    echo "npm install $npm_tools failed: the glTF validator and viewer tests will skip (or fail under CI=true)" >&2
 }
 
 build() {

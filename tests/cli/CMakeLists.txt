@@ -14,3 +14,13 @@ set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gltf_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm)
 set_tests_properties(cli.gltf_validator PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# `morph run --gltf` in a real viewer: three.js's GLTFLoader in headless
+# Chromium (Debian's chromium; three and playwright-core from npm in
+# BUILD/npm) plays the animation; the positions and a screenshot's silhouette
+# at mid-animation match the engine's t = 0.5 frame. The pictures stay in
+# BUILD/tests/cli/gltf_viewer/. Skips (77) without chromium, node or the npm
+# tools, except under CI=true.
+add_test(NAME cli.gltf_viewer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_viewer.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm
+          ${CMAKE_CURRENT_BINARY_DIR}/gltf_viewer)
+set_tests_properties(cli.gltf_viewer PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -10,14 +10,7 @@ morph=$1
 npm_dir=$2
 here=$(cd "$(dirname "$0")" && pwd)
 
-missing() {
-  if [ "${CI:-}" = true ] || [ "${MORPH_REQUIRE_NPM:-}" = 1 ]; then
-    echo "FAIL: $1 (required under CI)"
-    exit 1
-  fi
-  echo "SKIP: $1"
-  exit 77
-}
+. "$here/missing_tool.sh"
 command -v node >/dev/null 2>&1 || missing "node is not installed"
 [ -f "$npm_dir/node_modules/gltf-validator/package.json" ] ||
   missing "the glTF validator is not in $npm_dir (scripts/dev.sh test installs it: npm install --prefix $npm_dir gltf-validator)"
