@@ -5,7 +5,7 @@
 # BUILD_DIR: a Clang build with -DMORPH_BUILD_FUZZERS=ON (target morph_fuzzers).
 # New inputs go to BUILD_DIR/fuzz-work/<target>/corpus (kept between runs, so a
 # longer run continues where the last stopped); the seeds in
-# fuzz/corpus/<target>/ are only read. A finding is saved as
+# fuzz/corpus/<target>/ and the matching files of tests/bad_input/ are only read. A finding is saved as
 # BUILD_DIR/fuzz-work/<target>/crash-… (rerun it: BUILD_DIR/fuzz/fuzz_<target> FILE).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,9 +20,15 @@ for t in "${targets[@]}"; do
   [ -x "$exe" ] || { echo "fuzz/run.sh: $exe not built" >&2; exit 2; }
   work=$build/fuzz-work/$t
   mkdir -p "$work/corpus"
+  # The bad-input corpus of the tests (tests/bad_input/) seeds the readers too.
+  rm -rf "$work/bad-input" && mkdir -p "$work/bad-input"
+  case $t in
+    obj) exts="obj" ;; ply) exts="ply" ;; gltf) exts="gltf glb" ;; *) exts="" ;;
+  esac
+  for e in $exts; do cp "$here"/../tests/bad_input/*."$e" "$work/bad-input/" 2>/dev/null || true; done
   echo "== fuzz_$t: ${seconds}s"
   if ! "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix="$work/" "$work/corpus" "$here/corpus/$t" </dev/null >"$work/log" 2>&1; then
+       -artifact_prefix="$work/" "$work/corpus" "$here/corpus/$t" "$work/bad-input" </dev/null >"$work/log" 2>&1; then
     echo "fuzz_$t: FAILED (log: $work/log)" >&2
     tail -n 40 "$work/log" >&2
     status=1

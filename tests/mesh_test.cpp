@@ -207,6 +207,30 @@ TEST(MeshValidation, IsolatedVerticesAreCountedAndKept) {
   EXPECT_EQ(out.diagnostics.degenerate_triangles, 0u);
 }
 
+TEST(MeshValidation, DuplicateTrianglesAndNonManifoldEdgesAreCountedAndKept) {
+  // The quad (0,1,2), (0,2,3) plus: (2,0,1) and (1,0,2) — the first triangle
+  // again, rotated and flipped: 2 duplicates; edges 0-1, 1-2 and 0-2 now have
+  // 3, 3 and 4 triangles: 3 non-manifold edges. A fin (0,2,4) off the
+  // diagonal adds a 5th triangle to 0-2, which stays one edge.
+  Mesh a = quad();
+  a.positions.push_back({0.5f, 0.5f, 1});
+  a.triangles.push_back({2, 0, 1});
+  a.triangles.push_back({1, 0, 2});
+  a.triangles.push_back({0, 2, 4});
+  Mesh b = a;
+  MeshPair out;
+  ASSERT_TRUE(validatePair(a, b, &out).ok());
+  EXPECT_EQ(out.triangles.size(), 5u);
+  EXPECT_EQ(out.diagnostics.duplicate_triangles, 2u);
+  EXPECT_EQ(out.diagnostics.non_manifold_edges, 3u);
+  // Removing the duplicates leaves only the diagonal 0-2 with 3 triangles.
+  a.triangles.erase(a.triangles.begin() + 2, a.triangles.begin() + 4);
+  b = a;
+  ASSERT_TRUE(validatePair(a, b, &out).ok());
+  EXPECT_EQ(out.diagnostics.duplicate_triangles, 0u);
+  EXPECT_EQ(out.diagnostics.non_manifold_edges, 1u);
+}
+
 TEST(MeshValidation, BoundingDiagonalCoversBothShapes) {
   // from spans [0,1]x[0,1]x{0}; to is the same square moved to z = 2 and
   // x + 3. Box of both: [0,4]x[0,1]x[0,2] → diagonal √(16 + 1 + 4) = √21.

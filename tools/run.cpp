@@ -177,6 +177,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
       {"triangles", pair.triangles.size()},
       {"degenerate_triangles", pair.diagnostics.degenerate_triangles},
       {"isolated_vertices", pair.diagnostics.isolated_vertices},
+      {"duplicate_triangles", pair.diagnostics.duplicate_triangles},
+      {"non_manifold_edges", pair.diagnostics.non_manifold_edges},
       {"missing_normals", plan.missing_normals},
       {"closed", boundary.closed()},
       {"boundary_components", boundary.componentCount()},

@@ -1,6 +1,7 @@
 #include "morph/mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -43,6 +44,41 @@ Status validateMesh(const Mesh& mesh) {
   return Status::success();
 }
 
+namespace {
+
+// Duplicate triangles (sorted index triples seen before) and edges of more
+// than two triangles, by sorting packed keys: O(T log T), no hash tables.
+void countRepeats(const std::vector<Triangle>& triangles, PairDiagnostics* d) {
+  struct Key {
+    uint32_t a, b, c;
+    bool operator<(const Key& o) const { return a != o.a ? a < o.a : b != o.b ? b < o.b : c < o.c; }
+    bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c; }
+  };
+  std::vector<Key> keys(triangles.size());
+  std::vector<uint64_t> edges;
+  edges.reserve(3 * triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    std::array<uint32_t, 3> v = triangles[i];
+    std::sort(v.begin(), v.end());
+    keys[i] = {v[0], v[1], v[2]};
+    if (v[0] == v[1] || v[1] == v[2]) continue;
+    edges.push_back(uint64_t(v[0]) << 32 | v[1]);
+    edges.push_back(uint64_t(v[1]) << 32 | v[2]);
+    edges.push_back(uint64_t(v[0]) << 32 | v[2]);
+  }
+  std::sort(keys.begin(), keys.end());
+  for (size_t i = 1; i < keys.size(); ++i) d->duplicate_triangles += keys[i] == keys[i - 1];
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    d->non_manifold_edges += j - i > 2;
+    i = j;
+  }
+}
+
+}  // namespace
+
 Status validatePair(const Mesh& from, const Mesh& to, MeshPair* out) {
   if (Status s = validateMesh(from); !s) return Status::failure("initial mesh: " + s.message);
   if (Status s = validateMesh(to); !s) return Status::failure("target mesh: " + s.message);
@@ -75,6 +111,7 @@ Status validatePair(const Mesh& from, const Mesh& to, MeshPair* out) {
     used[t[0]] = used[t[1]] = used[t[2]] = 1;
   }
   d.isolated_vertices = size_t(std::count(used.begin(), used.end(), uint8_t(0)));
+  countRepeats(from.triangles, &d);
   out->diagnostics = d;
   return Status::success();
 }

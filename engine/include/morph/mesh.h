@@ -31,6 +31,15 @@ struct PairDiagnostics {
   size_t degenerate_triangles = 0;
   /// Vertices used by no triangle. They are kept and move linearly.
   size_t isolated_vertices = 0;
+  /// Triangles with the same three vertices as an earlier one (in any order
+  /// or orientation). They are kept and count as often as they appear in
+  /// normals and volume: the file says the surface is there twice.
+  size_t duplicate_triangles = 0;
+  /// Edges shared by more than two triangles (counted once each; triangles
+  /// with a repeated index have no edges here). Allowed: the method needs no
+  /// manifold; the capped volume of such a mesh is the sum over its
+  /// triangles as given, and the boundary (edges used once) is as for any mesh.
+  size_t non_manifold_edges = 0;
 };
 
 /// Two meshes with one connectivity: the initial shape (`from`) and the

@@ -294,9 +294,9 @@ Status loadModelImpl(const std::string& path, tinygltf::Model* model) {
                                                baseDir)
                  : loader.LoadASCIIFromString(model, &err, &warn, bytes.data(), length, baseDir);
   } catch (const std::exception& e) {
-    return Status::failure(path + ": " + oneLine(e.what()));
+    return Status::failure(path + ": is not valid glTF (" + io_detail::printable(oneLine(e.what()), 200) + ")");
   }
-  if (!loaded) return Status::failure(path + ": " + oneLine(err));
+  if (!loaded) return Status::failure(path + ": is not valid glTF (" + io_detail::printable(oneLine(err), 200) + ")");
   return Status::success();
 }
 

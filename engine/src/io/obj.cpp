@@ -56,6 +56,22 @@ Status readWholeFile(const std::string& path, std::string* contents) {
   return Status::success();
 }
 
+std::string printable(const std::string& text, size_t max) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : text) {
+    if (out.size() >= max) return out + "…";
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
 std::string parseFloat(const char* begin, const char* end, float* out) {
   const auto quoted = [&] { return "'" + std::string(begin, end) + "'"; };
   const char* p = begin;
@@ -235,6 +251,10 @@ class ObjParser {
 Status readObj(const std::string& path, Mesh* out) {
   std::string text;
   if (Status s = io_detail::readWholeFile(path, &text); !s) return s;
+  // OBJ is text: a NUL byte means binary data (a wrong file or a wrong name).
+  if (const size_t nul = text.find('\0'); nul != std::string::npos)
+    return Status::failure(path + ": binary data (a NUL byte at offset " + std::to_string(nul) +
+                           "): not an OBJ text file");
   Mesh mesh;
   // A rough guess that avoids most regrowth.
   mesh.positions.reserve(text.size() / 80);

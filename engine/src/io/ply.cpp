@@ -116,6 +116,18 @@ class AsciiBody {
 
   bool skip(Type, std::string*) { return token(); }
 
+  // An ascii element is one line: false, with *why set, when more values
+  // follow on the line of the element just read (the header's count and the
+  // body disagree, or a property is missing from the header).
+  bool endElement(const std::string& element, uint64_t index, size_t properties, std::string* why) {
+    const char* q = p_;
+    while (q != end_ && (*q == ' ' || *q == '\t' || *q == '\r')) ++q;
+    if (q == end_ || *q == '\n') return true;
+    *why = at() + element + " " + std::to_string(index) + " has more values on its line than the header's " +
+           std::to_string(properties) + " propert" + (properties == 1 ? "y" : "ies");
+    return false;
+  }
+
  private:
   bool token() {
     while (p_ != end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r' || *p_ == '\n')) {
@@ -144,6 +156,8 @@ class BinaryBody {
  public:
   BinaryBody(const unsigned char* begin, const unsigned char* end, bool bigEndian)
       : p_(begin), end_(end), bigEndian_(bigEndian) {}
+
+  bool endElement(const std::string&, uint64_t, size_t, std::string*) { return true; }
 
   bool read(Type type, Value* out, std::string*) {
     const size_t size = typeSize(type);
@@ -264,7 +278,7 @@ Status parseHeader(const std::string& path, const std::string& text, Header* hea
       property.name = words.back();
       header->elements.back().properties.push_back(std::move(property));
     } else {
-      return error("unknown header line '" + keyword + "'");
+      return error("unknown header line '" + io_detail::printable(keyword, 40) + "'");
     }
   }
 }
@@ -377,6 +391,7 @@ class BodyReader {
                                                    : " has a non-finite coordinate"));
         xyz[slot] = static_cast<float>(d);
       }
+      if (!body_->endElement(element.name, v, element.properties.size(), &why_)) return failed(element, v);
       mesh->positions.emplace_back(xyz[0], xyz[1], xyz[2]);
     }
     return Status::success();
@@ -419,6 +434,7 @@ class BodyReader {
         for (size_t k = 1; k + 1 < corners.size(); ++k)
           mesh->triangles.push_back({corners[0], corners[k], corners[k + 1]});
       }
+      if (!body_->endElement(element.name, f, element.properties.size(), &why_)) return failed(element, f);
     }
     return Status::success();
   }
