@@ -11,6 +11,8 @@ add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.s
 set_tests_properties(cli.bad_input cli.run_and_demo cli.interrupt PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.gpu_run PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME cli.determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.determinism PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME cli.device_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device_faults.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.device_faults PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # `morph plot`: PNG (signature, size) and SVG (a polyline per series, labels); bad input leaves no picture.
