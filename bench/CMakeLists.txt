@@ -1,3 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(morph_bench plan_bench.cpp)
 target_link_libraries(morph_bench PRIVATE morph_engine benchmark::benchmark)
+# Peak memory per vertex at 1M vertices (README "Memory").
+add_executable(morph_memory_bench memory_bench.cpp)
+target_link_libraries(morph_memory_bench PRIVATE morph_engine morph_vk_context benchmark::benchmark)
