@@ -9,27 +9,51 @@ set(MORPH_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${MORPH_GENERATED}/shaders)
 set(MORPH_SPIRV_FILES "")
 set(MORPH_SHADER_HEADERS "")
-foreach(name arc lerp copy normals)
+set(MORPH_GRAPHICS_SHADER_HEADERS "")
+# NAME.comp → NAME_comp.h (const uint32_t kNameComp[]) and NAME.spv; the
+# graphics stages NAME.vert|.frag → NAME_vert.h (kNameVert) and NAME_vert.spv.
+foreach(file arc.comp lerp.comp copy.comp normals.comp raster.vert raster.frag)
+  get_filename_component(name ${file} NAME_WE)
+  get_filename_component(stage ${file} LAST_EXT)
+  string(SUBSTRING ${stage} 1 -1 stage)
   string(SUBSTRING ${name} 0 1 first)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${name} 1 -1 rest)
-  set(header ${MORPH_GENERATED}/shaders/${name}_comp.h)
-  set(spv ${MORPH_GENERATED}/shaders/${name}.spv)
+  string(SUBSTRING ${stage} 0 1 stage_first)
+  string(TOUPPER ${stage_first} stage_first)
+  string(SUBSTRING ${stage} 1 -1 stage_rest)
+  set(header ${MORPH_GENERATED}/shaders/${name}_${stage}.h)
+  if(stage STREQUAL "comp")
+    set(spv ${MORPH_GENERATED}/shaders/${name}.spv)
+  else()
+    set(spv ${MORPH_GENERATED}/shaders/${name}_${stage}.spv)
+  endif()
   add_custom_command(
     OUTPUT ${header} ${spv}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/engine/include
-            -I${CMAKE_CURRENT_SOURCE_DIR}/include --depfile ${spv}.d --vn k${first}${rest}Comp
-            -o ${header} ${MORPH_SHADER_DIR}/${name}.comp
+            -I${CMAKE_CURRENT_SOURCE_DIR}/include --depfile ${spv}.d
+            --vn k${first}${rest}${stage_first}${stage_rest}
+            -o ${header} ${MORPH_SHADER_DIR}/${file}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/engine/include
-            -I${CMAKE_CURRENT_SOURCE_DIR}/include -o ${spv} ${MORPH_SHADER_DIR}/${name}.comp
-    DEPENDS ${MORPH_SHADER_DIR}/${name}.comp
+            -I${CMAKE_CURRENT_SOURCE_DIR}/include -o ${spv} ${MORPH_SHADER_DIR}/${file}
+    DEPENDS ${MORPH_SHADER_DIR}/${file}
     DEPFILE ${spv}.d
-    COMMENT "glslangValidator ${name}.comp"
+    COMMENT "glslangValidator ${file}"
     VERBATIM)
-  list(APPEND MORPH_SHADER_HEADERS ${header})
+  if(stage STREQUAL "comp")
+    list(APPEND MORPH_SHADER_HEADERS ${header})
+  else()
+    list(APPEND MORPH_GRAPHICS_SHADER_HEADERS ${header})
+  endif()
   list(APPEND MORPH_SPIRV_FILES ${spv})
 endforeach()
 add_custom_target(morph_shaders DEPENDS ${MORPH_SHADER_HEADERS})
+# The surface shaders of `morph render` (tools/raster.cpp): an interface
+# target giving their generated headers and shaders/raster_interface.h.
+add_custom_target(morph_graphics_shader_headers DEPENDS ${MORPH_GRAPHICS_SHADER_HEADERS})
+add_library(morph_graphics_shaders INTERFACE)
+target_include_directories(morph_graphics_shaders INTERFACE ${MORPH_GENERATED} ${MORPH_SHADER_DIR})
+add_dependencies(morph_graphics_shaders morph_graphics_shader_headers)
 set(MORPH_SPIRV_FILES ${MORPH_SPIRV_FILES} PARENT_SCOPE)
 
 add_library(morph_vk STATIC src/embed.cpp ${MORPH_SHADER_HEADERS})

@@ -13,6 +13,7 @@ gtest_discover_tests(morph_tests PROPERTIES LABELS "cpu" DISCOVERY_TIMEOUT 60)
 
 if(TARGET morph)
   add_subdirectory(cli)
+  add_subdirectory(tools)
 endif()
 add_subdirectory(gpu)
 

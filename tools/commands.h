@@ -16,4 +16,7 @@ void registerConformance(CLI::App& app, int* exit_code);
 /// Adds `morph plot` likewise.
 void registerPlot(CLI::App& app, int* exit_code);
 
+/// Adds `morph render` likewise.
+void registerRender(CLI::App& app, int* exit_code);
+
 }  // namespace morph::tools

@@ -3,7 +3,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "filmstrip.h"
+#include "morph/io.h"
 #include "morph/shapes.h"
+#include "morph/vk/context.h"
 #include "plot.h"
 #include "run.h"
 
@@ -32,12 +35,30 @@ std::vector<DemoCase> demoCases() {
   return cases;
 }
 
+/// The morph of one case as a picture (tools/filmstrip.h): DIR/<case>/render.png.
+Status writeRender(vk::Context& context, const DemoCase& c, const MeshPair& pair, const std::string& path) {
+  FilmstripOptions options;
+  options.width = 960;
+  options.height = 650;
+  // The tongue bends in XOZ: seen along y, the bend is in the picture's plane.
+  options.view = std::string(c.name) == "tongue" ? View::Top : View::Iso;
+  options.title = std::string(c.name) + ": " + c.what;
+  Filmstrip picture;
+  if (Status s = renderFilmstrip(context, pair, PlanOptions{}, options, &picture); !s)
+    return Status::failure(path + ": " + s.message);
+  return writeFileAtomic(path, picture.png);
+}
+
 }  // namespace
 
 int demoCommand(const std::string& out_dir, bool quiet) {
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
   std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
               "uniform", "axis");
+  // The pictures of the morphs need a Vulkan device; without one the rest still runs.
+  std::unique_ptr<vk::Context> context;
+  if (Status s = vk::Context::create(vk::ContextOptions{}, &context); !s)
+    std::fprintf(stderr, "morph demo: no Vulkan device (%s): no render.png\n", s.message.c_str());
   for (DemoCase& c : demoCases()) {
     MeshPair pair;
     if (Status s = validatePair(c.from, c.to, &pair); !s) {
@@ -76,6 +97,12 @@ int demoCommand(const std::string& out_dir, bool quiet) {
       std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
       return 1;
     }
+    if (context) {
+      if (Status s = writeRender(*context, c, pair, (case_dir / "render.png").string()); !s) {
+        std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+        return 1;
+      }
+    }
   }
   if (!quiet)
     std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",
@@ -83,6 +110,10 @@ int demoCommand(const std::string& out_dir, bool quiet) {
   if (!quiet)
     std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of every method (%d frames)\n",
                 out_dir.c_str(), kPlotFrames);
+  if (!quiet && context)
+    std::printf("          %s/<case>/render.png, the morph drawn on %s: one row per method, 5 frames and all "
+                "superimposed\n",
+                out_dir.c_str(), context->deviceName().c_str());
   return 0;
 }
 

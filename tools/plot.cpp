@@ -8,70 +8,18 @@
 #include <cstring>
 #include <memory>
 
+#include "canvas.h"
 #include "commands.h"
+#include "options.h"
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/volume.h"
 #include "run.h"
 
-// The PNG encoder and the bitmap font, both from Debian's libstb-dev. Static,
-// so nothing clashes with a libstb linked elsewhere; warnings are theirs.
-#if !__has_include(<stb/stb_image_write.h>) || !__has_include(<stb/stb_easy_font.h>)
-#error "stb headers not found: install libstb-dev (listed in packages.txt)"
-#endif
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#include <stb/stb_image_write.h>
-#include <stb/stb_easy_font.h>
-#pragma GCC diagnostic pop
-
 namespace morph::tools {
 namespace {
 
-using Rgb = std::array<uint8_t, 3>;
 constexpr Rgb kBlack{0, 0, 0}, kText{30, 30, 30}, kAxis{70, 70, 70}, kGrid{228, 228, 228}, kMuted{95, 95, 95};
-
-// --- text -----------------------------------------------------------------
-
-/// What stb_easy_font can draw: printable ASCII, with a few common symbols
-/// spelled out.
-std::string asciiText(const std::string& s) {
-  std::string out;
-  for (size_t i = 0; i < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c < 0x80) {
-      out += (c >= 32 && c < 127) ? char(c) : ' ';
-      ++i;
-      continue;
-    }
-    size_t n = (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 1;
-    const std::string seq = s.substr(i, n);
-    if (seq == "\xC2\xB0") out += " deg";
-    else if (seq == "\xE2\x88\x92" || seq == "\xE2\x80\x93" || seq == "\xE2\x80\x94") out += '-';
-    else if (seq == "\xC3\x97") out += 'x';
-    else if (seq == "\xC2\xB7") out += '*';
-    else if (seq == "\xE2\x80\xA6") out += "...";
-    else if (seq.size() == 3 && seq[0] == '\xE2' && seq[1] == '\x82' && (unsigned char)seq[2] >= 0x80 &&
-             (unsigned char)seq[2] <= 0x89)
-      out += char('0' + ((unsigned char)seq[2] - 0x80));  // subscript digits
-    else out += '?';
-    i += n;
-  }
-  return out;
-}
-
-/// Width of ASCII text in font units (stb_easy_font: digits advance 6, caps are 7 high).
-double fontWidth(const std::string& ascii) {
-  if (ascii.empty()) return 0.0;
-  std::vector<char> buf(ascii.begin(), ascii.end());
-  buf.push_back('\0');
-  return std::max(0, stb_easy_font_width(buf.data()) - 1);  // no trailing gap
-}
 
 std::string xmlEscape(const std::string& s) {
   std::string out;
@@ -94,8 +42,6 @@ std::string hex(const Rgb& c) {
 }
 
 // --- layout: one for both formats -----------------------------------------
-
-enum class Align { Left, Centre, Right };
 
 struct Text {
   std::string text;     // UTF-8 (SVG); ascii for the PNG is derived
@@ -398,81 +344,6 @@ std::string svgOf(const Scene& s) {
 
 // --- PNG ------------------------------------------------------------------
 
-class Canvas {
- public:
-  Canvas(int w, int h) : w_(w), h_(h), rgb_(size_t(w) * h * 3, 255.0f), mask_(size_t(w) * h, 0.0f) {}
-
-  /// Axis-aligned rectangle with exact area coverage at its edges.
-  void fillRect(double x0, double y0, double x1, double y1, const Rgb& c, double alpha = 1.0) {
-    if (x1 < x0) std::swap(x0, x1);
-    if (y1 < y0) std::swap(y0, y1);
-    const int ix0 = std::max(0, int(std::floor(x0))), ix1 = std::min(w_ - 1, int(std::ceil(x1)) - 1);
-    const int iy0 = std::max(0, int(std::floor(y0))), iy1 = std::min(h_ - 1, int(std::ceil(y1)) - 1);
-    for (int y = iy0; y <= iy1; ++y) {
-      const double cy = std::min(y1, y + 1.0) - std::max(y0, double(y));
-      if (cy <= 0) continue;
-      for (int x = ix0; x <= ix1; ++x) {
-        const double cx = std::min(x1, x + 1.0) - std::max(x0, double(x));
-        if (cx > 0) blend(x, y, c, alpha * cx * cy);
-      }
-    }
-  }
-
-  /// One stroke (round caps and joins) of connected segments, drawn through a
-  /// coverage mask so that overlapping segments of one stroke blend once.
-  void stroke(const std::vector<std::array<double, 4>>& segments, double width, const Rgb& c,
-              double clip_x0 = -1e30, double clip_y0 = -1e30, double clip_x1 = 1e30, double clip_y1 = 1e30) {
-    if (segments.empty()) return;
-    clip_x0 = std::max(clip_x0, 0.0), clip_y0 = std::max(clip_y0, 0.0);
-    clip_x1 = std::min(clip_x1, double(w_)), clip_y1 = std::min(clip_y1, double(h_));
-    const double hw = 0.5 * std::max(width, 0.5);
-    int bx0 = w_, by0 = h_, bx1 = -1, by1 = -1;
-    for (const auto& sg : segments) {
-      const int x0 = std::max({0, int(std::floor(std::min(sg[0], sg[2]) - hw - 1)), int(std::floor(clip_x0))});
-      const int x1 = std::min({w_ - 1, int(std::ceil(std::max(sg[0], sg[2]) + hw + 1)), int(std::ceil(clip_x1))});
-      const int y0 = std::max({0, int(std::floor(std::min(sg[1], sg[3]) - hw - 1)), int(std::floor(clip_y0))});
-      const int y1 = std::min({h_ - 1, int(std::ceil(std::max(sg[1], sg[3]) + hw + 1)), int(std::ceil(clip_y1))});
-      if (x0 > x1 || y0 > y1) continue;
-      bx0 = std::min(bx0, x0), by0 = std::min(by0, y0), bx1 = std::max(bx1, x1), by1 = std::max(by1, y1);
-      const double dx = sg[2] - sg[0], dy = sg[3] - sg[1], len2 = dx * dx + dy * dy;
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const double qx = x + 0.5 - sg[0], qy = y + 0.5 - sg[1];
-          double t = len2 > 0 ? (qx * dx + qy * dy) / len2 : 0.0;
-          t = std::clamp(t, 0.0, 1.0);
-          const double ex = qx - t * dx, ey = qy - t * dy;
-          const double d = std::sqrt(ex * ex + ey * ey);
-          const float cov = float(std::clamp(hw + 0.5 - d, 0.0, 1.0)) * (width < 1.0 ? float(width) : 1.0f);
-          float& m = mask_[size_t(y) * w_ + x];
-          m = std::max(m, cov);
-        }
-    }
-    for (int y = by0; y <= by1; ++y)
-      for (int x = bx0; x <= bx1; ++x) {
-        float& m = mask_[size_t(y) * w_ + x];
-        if (m > 0 && x + 0.5 >= clip_x0 && x + 0.5 <= clip_x1 && y + 0.5 >= clip_y0 && y + 0.5 <= clip_y1)
-          blend(x, y, c, m);
-        m = 0.0f;
-      }
-  }
-
-  std::vector<unsigned char> bytes() const {
-    std::vector<unsigned char> out(rgb_.size());
-    for (size_t i = 0; i < rgb_.size(); ++i) out[i] = (unsigned char)std::lround(std::clamp(rgb_[i], 0.0f, 255.0f));
-    return out;
-  }
-  int width() const { return w_; }
-  int height() const { return h_; }
-
- private:
-  void blend(int x, int y, const Rgb& c, double a) {
-    float* p = &rgb_[(size_t(y) * w_ + x) * 3];
-    for (int k = 0; k < 3; ++k) p[k] = float(p[k] + (c[k] - p[k]) * std::min(a, 1.0));
-  }
-  int w_, h_;
-  std::vector<float> rgb_, mask_;
-};
-
 /// Segments of a polyline, split into dashes when asked.
 std::vector<std::array<double, 4>> segmentsOf(const std::vector<std::array<double, 2>>& pts, bool dashed,
                                               std::array<double, 2> pattern) {
@@ -503,38 +374,6 @@ std::vector<std::array<double, 4>> segmentsOf(const std::vector<std::array<doubl
   return out;
 }
 
-void drawText(Canvas& canvas, const Text& t) {
-  const std::string ascii = asciiText(t.text);
-  if (ascii.empty()) return;
-  std::vector<char> text(ascii.begin(), ascii.end());
-  text.push_back('\0');
-  std::vector<char> buffer(ascii.size() * 64 * 24 + 64);
-  const int quads = stb_easy_font_print(0, 0, text.data(), nullptr, buffer.data(), int(buffer.size()));
-  const double s = t.scale, w = fontWidth(ascii) * s;
-  const double start = t.align == Align::Left ? 0.0 : t.align == Align::Centre ? 0.5 * w : w;
-  const int passes = t.bold ? 2 : 1;  // bold: the same glyphs again, a fraction of a unit to the right
-  for (int pass = 0; pass < passes; ++pass) {
-    const double dx = pass * 0.45 * s;
-    for (int q = 0; q < quads; ++q) {
-      float qx0 = 1e9f, qy0 = 1e9f, qx1 = -1e9f, qy1 = -1e9f;
-      for (int v = 0; v < 4; ++v) {
-        float xy[2];
-        std::memcpy(xy, buffer.data() + (q * 4 + v) * 16, sizeof xy);
-        qx0 = std::min(qx0, xy[0]), qx1 = std::max(qx1, xy[0]);
-        qy0 = std::min(qy0, xy[1]), qy1 = std::max(qy1, xy[1]);
-      }
-      if (!t.vertical) {
-        const double ox = t.x - start + dx, oy = t.y - 3.5 * s;
-        canvas.fillRect(ox + qx0 * s, oy + qy0 * s, ox + qx1 * s, oy + qy1 * s, t.colour);
-      } else {
-        // Glyph right → screen up, glyph down → screen right.
-        const double ox = t.x - 3.5 * s, oy = t.y + start - dx;
-        canvas.fillRect(ox + qy0 * s, oy - qx1 * s, ox + qy1 * s, oy - qx0 * s, t.colour);
-      }
-    }
-  }
-}
-
 void drawLine(Canvas& canvas, const Line& l, double unit) {
   const bool axis_aligned = !l.dashed && (l.x0 == l.x1 || l.y0 == l.y1);
   if (axis_aligned) {
@@ -552,10 +391,6 @@ void drawLine(Canvas& canvas, const Line& l, double unit) {
   canvas.stroke(segmentsOf({{l.x0, l.y0}, {l.x1, l.y1}}, l.dashed, dashPattern(l.width, unit)), l.width, l.colour);
 }
 
-void appendBytes(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
-}
-
 Status pngOf(const Scene& s, std::string* png) {
   Canvas canvas(s.width, s.height);
   for (const Line& l : s.grid) drawLine(canvas, l, s.unit);
@@ -564,12 +399,8 @@ Status pngOf(const Scene& s, std::string* png) {
                   s.right, s.bottom + 1);
   for (const Line& l : s.axes) drawLine(canvas, l, s.unit);
   for (const Line& l : s.swatches) drawLine(canvas, l, s.unit);
-  for (const Text& t : s.texts) drawText(canvas, t);
-  const std::vector<unsigned char> rgb = canvas.bytes();
-  png->clear();
-  if (stbi_write_png_to_func(appendBytes, png, s.width, s.height, 3, rgb.data(), s.width * 3) == 0)
-    return Status::failure("cannot encode the PNG");
-  return Status::success();
+  for (const Text& t : s.texts) canvas.text(t.text, t.x, t.y, t.scale, t.align, t.vertical, t.colour, t.bold);
+  return canvas.png(png);
 }
 
 }  // namespace
@@ -701,10 +532,9 @@ PlotChart volumeChart(const VolumeCurves& c, const std::string& title, int width
 namespace {
 
 struct PlotCli {
-  RunOptions input;  // from, to, target
-  std::string png, svg, size = "960x600", plane, normals = "paper";
+  PairCli pair;
+  std::string png, svg, size = "960x600";
   int frames = 61;
-  int planes = 12;
 };
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -723,31 +553,16 @@ int runPlot(const PlotCli& o) {
   if (o.frames < 2 || o.frames > 100000)
     return fail(2, "-n must be between 2 and 100000 (got " + std::to_string(o.frames) + ")");
   int width = 0, height = 0;
-  {
-    char x = 0, extra = 0;
-    if (std::sscanf(o.size.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || (x != 'x' && x != 'X') ||
-        width < 480 || height < 300 || width > 8192 || height > 8192)
-      return fail(2, "--size must be WxH with 480 <= W <= 8192 and 300 <= H <= 8192 (got '" + o.size + "')");
-  }
+  if (Status s = parseSize(o.size, 480, 300, 8192, 8192, &width, &height); !s) return fail(2, s.message);
   PlanOptions plan_options;
-  if (!parseNormalWeighting(o.normals, &plan_options.normals))
-    return fail(2, "--normals must be paper, gouraud, angle or area (got '" + o.normals + "')");
-  if (!o.plane.empty()) {
-    Plane plane;
-    std::string error;
-    if (!parsePlane(o.plane, &plane, &error)) return fail(2, "--plane: " + error);
-    plan_options.planes = {plane};
-  } else {
-    plan_options.planes = candidatePlanes(o.planes);
-    if (plan_options.planes.empty()) return fail(2, "--planes must be 3, 9 or 12 (got " + std::to_string(o.planes) + ")");
-  }
+  if (Status s = planOptionsFrom(o.pair, &plan_options); !s) return fail(2, s.message);
 
   MeshPair pair;
-  if (Status s = loadPair(o.input, &pair); !s) return fail(1, s.message);
+  if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
   VolumeCurves curves;
   if (Status s = volumeCurves(pair, plan_options, o.frames, &curves); !s) return fail(1, s.message);
-  std::string title = "Volume over time: " + o.input.from;
-  title += o.input.to.empty() ? " (target " + o.input.target + ")" : " -> " + o.input.to;
+  std::string title = "Volume over time: " + o.pair.input.from;
+  title += o.pair.input.to.empty() ? " (target " + o.pair.input.target + ")" : " -> " + o.pair.input.to;
   if (Status s = writeChart(volumeChart(curves, title, width, height), o.png, o.svg); !s) return fail(1, s.message);
 
   std::printf("morph plot: %s%s%s: %d frames, plane %s; max volume deviation", o.png.c_str(),
@@ -766,15 +581,10 @@ void registerPlot(CLI::App& app, int* exit_code) {
       "plot",
       "chart the capped volume over t of linear, paper, uniform and axis against lerp(V0, V1, t), "
       "in % of the mean of V0 and V1 (the paper's Fig. 4), as PNG and optionally SVG");
-  cmd->add_option("FROM", o->input.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();
-  cmd->add_option("TO", o->input.to, "target mesh with FROM's vertices and triangles (.obj, .ply)");
+  addPairOptions(cmd, &o->pair);
   cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
   cmd->add_option("--svg", o->svg, "also write the chart as SVG to this file");
   cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
-  cmd->add_option("--planes", o->planes, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
-  cmd->add_option("--plane", o->plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
-  cmd->add_option("--normals", o->normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
-  cmd->add_option("--target", o->input.target, "glTF morph target: name (extras.targetNames) or 0-based index");
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
   cmd->callback([o, exit_code] { *exit_code = runPlot(*o); });
 }

@@ -268,8 +268,8 @@ Status Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record
 Status Context::createHostBuffer(VkDeviceSize size, HostBuffer* out) {
   VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   b.size = std::max<VkDeviceSize>(size, 16);
-  b.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-            VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  b.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+            VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
   VkResult r = vkCreateBuffer(device_, &b, nullptr, &out->buffer);
   if (r != VK_SUCCESS) return Status::failure(device_name_ + ": cannot create a buffer (" + resultName(r) + ")");
   VkMemoryRequirements req;

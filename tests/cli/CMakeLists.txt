@@ -14,3 +14,6 @@ set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gltf_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm)
 set_tests_properties(cli.gltf_validator PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# `morph render`: PNG size, no validation messages, bad input leaves no picture.
+add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.render PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -4,36 +4,8 @@
 # naming the file, a non-zero exit and no picture.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
-
-# A cube and the same cube turned by 90° about z: (x, y) → (−y, x).
-cat > a.obj <<'OBJ'
-v -1 -1 -1
-v 1 -1 -1
-v 1 1 -1
-v -1 1 -1
-v -1 -1 1
-v 1 -1 1
-v 1 1 1
-v -1 1 1
-f 1 4 3 2
-f 5 6 7 8
-f 1 2 6 5
-f 2 3 7 6
-f 3 4 8 7
-f 4 1 5 8
-OBJ
-awk '/^v /{print "v", -$3, $2, $4; next} {print}' a.obj > b.obj
-
-# Bytes of a file as decimal numbers: bytes FILE OFFSET COUNT.
-bytes() { od -An -tu1 -j "$2" -N "$3" "$1" | tr -s ' \n' ' ' | sed 's/^ //; s/ $//'; }
-# Big-endian 32-bit integer at OFFSET.
-u32() { local b; read -r -a b <<< "$(bytes "$1" "$2" 4)"; echo $(( (b[0] << 24) | (b[1] << 16) | (b[2] << 8) | b[3] )); }
-is_png() { [ "$(bytes "$1" 0 8)" = "137 80 78 71 13 10 26 10" ] && [ "$(bytes "$1" 12 4)" = "73 72 68 82" ]; }  # IHDR
+subcommand=plot
+source "$(dirname "$0")/picture_lib.sh"
 
 check "plot exits 0" '"$morph" plot a.obj b.obj -o v.png --svg v.svg -n 21 >stdout 2>stderr'
 check "nothing on stderr" '[ ! -s stderr ]'
@@ -56,17 +28,6 @@ check "demo writes a picture pair per case" '"$morph" demo -q -o demo >/dev/null
 rm -rf demo
 
 # Bad input: one line naming the file, non-zero exit, no picture.
-bad() {  # bad NAME EXPECTED_IN_MESSAGE ARGS…
-  local name=$1 expect=$2
-  shift 2
-  rm -f out.png out.svg
-  "$morph" plot "$@" >bad.out 2>bad.err
-  local rc=$?
-  check "$name: non-zero exit" '[ $rc -ne 0 ]'
-  check "$name: one line on stderr naming it" '[ "$(wc -l < bad.err)" -eq 1 ] && grep -qF -- "$expect" bad.err'
-  check "$name: nothing on stdout" '[ ! -s bad.out ]'
-  check "$name: no picture" '[ ! -e out.png ] && [ ! -e out.svg ] && [ -z "$(ls -A | grep -E "^out|\.tmp|morph-partial")" ]'
-}
 bad "missing file" "missing.obj" missing.obj b.obj -o out.png --svg out.svg
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > tri.obj
 bad "different vertex counts" "tri.obj" a.obj tri.obj -o out.png --svg out.svg

@@ -17,3 +17,10 @@ endforeach()
 add_test(NAME morph_vk.no_global_vk_symbols
          COMMAND sh -c "! nm -C $<TARGET_FILE:morph_vk> | grep -E ' [TUDBW] vk[A-Z]'")
 set_tests_properties(morph_vk.no_global_vk_symbols PROPERTIES LABELS "gpu")
+
+# `morph render`'s picture and rasteriser (tools/filmstrip.h, tools/raster.h).
+if(TARGET morph_pictures)
+  add_executable(morph_render_tests render_test.cpp)
+  target_link_libraries(morph_render_tests PRIVATE morph_pictures GTest::gtest_main)
+  gtest_discover_tests(morph_render_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
+endif()

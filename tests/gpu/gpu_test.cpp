@@ -18,6 +18,7 @@
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
 #include "morph/vk/tolerance.h"
+#include "validated_context.h"
 
 namespace morph {
 namespace {
@@ -28,14 +29,8 @@ constexpr uint32_t kSentinel = 0x7fbadbadu;  // a NaN pattern no evaluation writ
 class Gpu : public ::testing::Test {
  protected:
   void SetUp() override {
-    vk::ContextOptions options;
-    options.validation = true;
-    options.sync_validation = true;
-    Status s = vk::Context::create(options, &context_);
-    if (!s) {
-      if (std::getenv("MORPH_REQUIRE_GPU")) FAIL() << "MORPH_REQUIRE_GPU is set: " << s.message;
-      GTEST_SKIP() << "no Vulkan device: " << s.message;
-    }
+    openValidatedContext(&context_);
+    if (!context_) return;
     ASSERT_TRUE(vk::Evaluator::create(context_->embedInfo(), &evaluator_).ok());
   }
   void TearDown() override {

@@ -53,7 +53,8 @@ class Context {
   /// Fails on VK_ERROR_DEVICE_LOST and other errors, naming the device.
   Status submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
-  /// A host-visible, host-coherent storage buffer, mapped.
+  /// A host-visible, host-coherent buffer, mapped, usable as a storage,
+  /// vertex or index buffer and as a transfer source or destination.
   Status createHostBuffer(VkDeviceSize size, HostBuffer* out);
   void destroyHostBuffer(HostBuffer* buffer);
 

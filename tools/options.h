@@ -1,0 +1,37 @@
+// tools/options.h — options shared by the subcommands that take a mesh pair
+// (`morph plot`, `morph render`): the inputs, the plan options and picture
+// sizes.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "morph/plan.h"
+#include "morph/status.h"
+#include "run.h"
+
+namespace morph::tools {
+
+/// The inputs and plan options of a pair subcommand, as given.
+struct PairCli {
+  RunOptions input;  ///< from, to, target
+  int planes = 12;
+  std::string plane, normals = "paper";
+};
+
+/// Adds FROM, TO, --target, --planes, --plane and --normals to `cmd`, bound
+/// to *o (which must outlive the parse).
+void addPairOptions(CLI::App* cmd, PairCli* o);
+
+/// Plan options from --planes (3, 9 or 12; used when --plane is empty),
+/// --plane ("X,Y,Z": one plane by its normal) and --normals (paper, gouraud,
+/// angle, area); the rest of *out is kept. Fails with a one-line message
+/// naming the option, leaving *out untouched.
+Status planOptionsFrom(const PairCli& cli, PlanOptions* out);
+
+/// "WxH" (or "WXH") with min_w ≤ W ≤ max_w and min_h ≤ H ≤ max_h → *w, *h.
+/// Fails with a one-line message naming --size and the bounds.
+Status parseSize(const std::string& text, int min_w, int min_h, int max_w, int max_h, int* w, int* h);
+
+}  // namespace morph::tools

@@ -1,0 +1,94 @@
+// tools/render.cpp — `morph render`: the morph rasterised into a PNG on a
+// Vulkan device (tools/filmstrip.h), one row per method.
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "filmstrip.h"
+#include "morph/io.h"
+#include "morph/vk/context.h"
+#include "options.h"
+#include "run.h"
+
+namespace morph::tools {
+namespace {
+
+struct RenderCli {
+  PairCli pair;
+  std::string png, methods = "linear,paper,uniform,axis", view = "iso", size = "1280x860";
+  std::string vk_device;
+  int frames = 5;
+  bool validation = false, quiet = false;
+};
+
+int runRender(const RenderCli& o) {
+  auto fail = [](int code, const std::string& message) {
+    std::fprintf(stderr, "morph render: %s\n", message.c_str());
+    return code;
+  };
+  FilmstripOptions options;
+  if (Status s = parseMethods(o.methods, &options.methods); !s) return fail(2, s.message);
+  if (o.frames < 2 || o.frames > 16) return fail(2, "-n must be between 2 and 16 (got " + std::to_string(o.frames) + ")");
+  options.frames = o.frames;
+  if (!parseView(o.view, &options.view))
+    return fail(2, "--view must be front, side, top or iso (got '" + o.view + "')");
+  if (Status s = parseSize(o.size, 160, 120, 8192, 8192, &options.width, &options.height); !s)
+    return fail(2, s.message);
+  PlanOptions plan_options;
+  if (Status s = planOptionsFrom(o.pair, &plan_options); !s) return fail(2, s.message);
+  FilmstripLayout layout;
+  if (Status s = filmstripLayout(options.width, options.height, int(options.methods.size()), options.frames, &layout);
+      !s)
+    return fail(2, s.message);
+
+  MeshPair pair;
+  if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
+  const RunOptions& in = o.pair.input;
+  options.title = in.from + (in.to.empty() ? " (target " + in.target + ")" : " -> " + in.to);
+
+  vk::ContextOptions context_options;
+  context_options.device = o.vk_device;
+  context_options.validation = o.validation;
+  context_options.sync_validation = o.validation;
+  std::unique_ptr<vk::Context> context;
+  if (Status s = vk::Context::create(context_options, &context); !s) return fail(1, "no Vulkan device: " + s.message);
+  Filmstrip picture;
+  if (Status s = renderFilmstrip(*context, pair, plan_options, options, &picture); !s) return fail(1, s.message);
+  if (context->validationMessages() != 0)
+    return fail(1, o.png + ": not written: " + std::to_string(context->validationMessages()) +
+                       " Vulkan validation messages (printed above)");
+  if (Status s = writeFileAtomic(o.png, picture.png); !s) return fail(1, s.message);
+  if (!o.quiet)
+    std::printf("morph render: %s: %dx%d, %zu rows x %d frames + superimposed, view %s, plane %s, on %s\n",
+                o.png.c_str(), picture.width, picture.height, options.methods.size(), options.frames,
+                toString(options.view), picture.plane.c_str(), context->deviceName().c_str());
+  return 0;
+}
+
+}  // namespace
+
+void registerRender(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<RenderCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "rasterise the morph into a PNG on a Vulkan device (lavapipe by default): one row per method, N frames "
+      "across, and all frames superimposed in a last column; positions from the CPU reference evaluator");
+  addPairOptions(cmd, &o->pair);
+  cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
+  cmd->add_option("--method", o->methods, "rows: comma-separated list of linear, paper, uniform, axis")
+      ->capture_default_str();
+  cmd->add_option("-n,--frames", o->frames, "frames per row (2 to 16), t = k/(N-1)")->capture_default_str();
+  cmd->add_option("--view", o->view, "camera direction: front (along -z), side (along -x), top (along -y), iso")
+      ->capture_default_str();
+  cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
+  cmd->add_option("--vk-device", o->vk_device,
+                  "Vulkan device index or name substring (default: MORPH_DEVICE, else lavapipe if present, else "
+                  "device 0)");
+  cmd->add_flag("--validation", o->validation,
+                "enable the Khronos validation layer (with synchronisation validation); any message fails the "
+                "command and writes nothing");
+  cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  cmd->callback([o, exit_code] { *exit_code = runRender(*o); });
+}
+
+}  // namespace morph::tools
