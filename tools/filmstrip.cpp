@@ -72,24 +72,21 @@ Status filmstripLayout(int width, int height, int rows, int frames, FilmstripLay
   FilmstripLayout l;
   const int columns = frames + 1;
   const int top = 84, left = 104, pad = 12, gap = 6;
-  const int cell = std::min((width - left - pad - (columns - 1) * gap) / std::max(columns, 1),
+  // The superimposed column sits one gap further right than the others.
+  const int gaps = columns * gap;
+  const int cell = std::min((width - left - pad - gaps) / std::max(columns, 1),
                             (height - top - pad - (rows - 1) * gap) / std::max(rows, 1));
   if (rows < 1 || frames < 1 || cell < kMinCell)
     return Status::failure("--size " + std::to_string(width) + "x" + std::to_string(height) + " is too small for " +
                            std::to_string(rows) + " rows of " + std::to_string(columns) + " cells of at least " +
                            std::to_string(kMinCell) + " pixels");
-  const int grid_w = columns * cell + (columns - 1) * gap, grid_h = rows * cell + (rows - 1) * gap;
-  // Centred in what is left beside the labels and under the headings.
-  const int x0 = left + (width - left - pad - grid_w) / 2, y0 = top + (height - top - pad - grid_h) / 2;
+  const int grid_w = columns * cell + gaps;
+  // Centred in the width left beside the labels, right under the headings.
+  const int x0 = left + (width - left - pad - grid_w) / 2, y0 = top;
   l.cells.assign(size_t(rows), std::vector<FilmstripLayout::Rect>(size_t(columns)));
   for (int r = 0; r < rows; ++r)
     for (int k = 0; k < columns; ++k)
       l.cells[r][k] = {x0 + k * (cell + gap) + (k == frames ? gap : 0), y0 + r * (cell + gap), cell, cell};
-  // The superimposed column sits a gap further right; make room for it.
-  if (l.cells[0][frames].x + cell > width) {
-    for (auto& row : l.cells)
-      for (auto& c : row) c.x -= gap;
-  }
   l.title_y = 20;
   l.subtitle_y = 42;
   l.header_y = y0 - 14;
@@ -226,8 +223,10 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   const double label_scale = std::clamp(cell / 90.0, 1.2, 2.2);
   for (int k = 0; k <= o.frames; ++k) {
     const FilmstripLayout::Rect& c = layout.cells[0][k];
-    canvas.text(k < o.frames ? tLabel(double(k) / (o.frames - 1)) : "all frames", c.x + c.width / 2.0,
-                layout.header_y, std::min(label_scale, 1.8), Align::Centre, false, text);
+    const std::string heading = k < o.frames ? tLabel(double(k) / (o.frames - 1)) : "all frames";
+    const double fit = (c.width - 2.0) / std::max(1.0, fontWidth(heading));  // no wider than its cell
+    canvas.text(heading, c.x + c.width / 2.0, layout.header_y, std::min({label_scale, 1.8, fit}), Align::Centre,
+                false, text);
   }
   for (int r = 0; r < rows; ++r) {
     const FilmstripLayout::Rect& c = layout.cells[r][0];

@@ -63,7 +63,8 @@ struct Rasteriser::Impl {
     return Status::failure(context->deviceName() + ": cannot " + what + " (VkResult " + std::to_string(int(r)) + ")");
   }
 
-  /// Memory of a type allowed by `bits` with `want`, else any allowed type.
+  /// Memory of a type that `req` allows, with the properties `want` if one has
+  /// them, else any allowed type.
   Status allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags want, VkDeviceMemory* out) const {
     uint32_t type = UINT32_MAX;
     for (uint32_t pass = 0; pass < 2 && type == UINT32_MAX; ++pass)
