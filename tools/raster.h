@@ -65,8 +65,9 @@ class Rasteriser {
   /// depth (so runs must not overlap): each one's mesh indexed by `indices` (3 per
   /// triangle, each < that mesh's vertex count). Writes width × height × 4
   /// bytes to `rgba`, rows top to bottom; alpha is coverage: 0 where nothing
-  /// was drawn, 255 under opaque surfaces. Fails (naming the problem) on bad
-  /// draws or a device error; then `rgba` is unspecified.
+  /// was drawn, 255 under opaque surfaces. Every mesh is uploaded at once
+  /// (32 bytes per vertex per mesh, host-visible). Fails (naming the problem)
+  /// on bad draws or a device error; then `rgba` is unspecified.
   Status render(const std::vector<uint32_t>& indices, const std::vector<RasterMesh>& meshes,
                 const std::vector<RasterDraw>& draws, const std::array<float, 3>& background,
                 std::vector<uint8_t>* rgba);
