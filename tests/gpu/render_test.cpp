@@ -53,7 +53,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-class Render : public ::testing::Test {
+class RenderPicture : public ::testing::Test {
  protected:
   void SetUp() override { openValidatedContext(&context_); }
   void TearDown() override {
@@ -93,7 +93,7 @@ bool samePixels(const Filmstrip& f, const Rect& a, const Rect& b) {
   return true;
 }
 
-TEST_F(Render, CubeTurnedAboutZSeenFromTheFront) {
+TEST_F(RenderPicture, CubeTurnedAboutZSeenFromTheFront) {
   const MeshPair pair = turnedCube();
   FilmstripOptions options;
   ASSERT_TRUE(parseMethods("linear,paper,uniform,axis", &options.methods).ok());
@@ -207,7 +207,7 @@ TEST_F(Render, CubeTurnedAboutZSeenFromTheFront) {
     for (int k = 0; k < 5; ++k) EXPECT_GE(area(f, cells[r][5]) + 0.01 * a0, area(f, cells[r][k]));
 }
 
-TEST_F(Render, RasteriserRejectsBadDraws) {
+TEST_F(RenderPicture, RasteriserRejectsBadDraws) {
   std::unique_ptr<Rasteriser> raster;
   ASSERT_TRUE(Rasteriser::create(*context_, 64, 48, &raster).ok());
   EXPECT_EQ(raster->width(), 64);
@@ -230,7 +230,7 @@ TEST_F(Render, RasteriserRejectsBadDraws) {
 // identity camera: clip = world): half the pixels are covered (alpha 255,
 // colour = colour · (ambient + (1 − ambient)·|n·l|) with n = l), and the
 // background stays background with alpha 0.
-TEST_F(Render, OneTriangleCoversHalfTheImage) {
+TEST_F(RenderPicture, OneTriangleCoversHalfTheImage) {
   std::unique_ptr<Rasteriser> raster;
   ASSERT_TRUE(Rasteriser::create(*context_, 64, 64, &raster).ok());
   RasterMesh mesh;

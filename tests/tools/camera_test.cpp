@@ -20,7 +20,7 @@ std::vector<glm::dvec3> corners(const glm::dvec3& lo, const glm::dvec3& hi) {
   return out;
 }
 
-TEST(Camera, ParsesTheFourViews) {
+TEST(RenderCamera, ParsesTheFourViews) {
   View v = View::Iso;
   EXPECT_TRUE(parseView("front", &v));
   EXPECT_EQ(v, View::Front);
@@ -41,7 +41,7 @@ TEST(Camera, ParsesTheFourViews) {
 // the visible half-height is 2 world units and x = 1 maps to 1/2. The corner
 // nearest the camera (z = +3, the camera is on +z) has depth 0, z = −3 depth 1,
 // each with the 1 % slack: z_clip = 0.5 − z/(6·1.02).
-TEST(Camera, FrontViewOfABoxByHand) {
+TEST(RenderCamera, FrontViewOfABoxByHand) {
   const Camera c = frameBox({-1, -2, -3}, {1, 2, 3}, View::Front, 1.0, 0.0);
   EXPECT_NEAR(glm::distance(glm::dvec3(c.forward), glm::dvec3(0, 0, -1)), 0.0, 1e-7);
   EXPECT_NEAR(glm::distance(glm::dvec3(c.up), glm::dvec3(0, 1, 0)), 0.0, 1e-7);
@@ -67,7 +67,7 @@ TEST(Camera, FrontViewOfABoxByHand) {
 // (half-extent 2). Fitting: half-height sv = max(2, 3/2)/(1 − 0.1) = 2/0.9,
 // half-width su = 2·sv; so z = −3 (right = −z: +3 to the right) maps to
 // x = 3/su = 0.675, and y = 2 to −0.9.
-TEST(Camera, SideViewWideViewportWithMargin) {
+TEST(RenderCamera, SideViewWideViewportWithMargin) {
   const Camera c = frameBox({-1, -2, -3}, {1, 2, 3}, View::Side, 2.0, 0.1);
   EXPECT_NEAR(glm::distance(glm::dvec3(c.right), glm::dvec3(0, 0, -1)), 0.0, 1e-7);
   const glm::dvec4 p = project(c, {0, 2, -3});
@@ -76,7 +76,7 @@ TEST(Camera, SideViewWideViewportWithMargin) {
 }
 
 // Top view: looking down −y with −z up the picture, x to the right.
-TEST(Camera, TopViewLooksDown) {
+TEST(RenderCamera, TopViewLooksDown) {
   const Camera c = frameBox({0, 0, 0}, {2, 2, 2}, View::Top, 1.0, 0.0);
   const glm::dvec4 far_side = project(c, {1, 1, 0});   // z smallest: top of the picture
   const glm::dvec4 near_side = project(c, {1, 1, 2});
@@ -90,7 +90,7 @@ TEST(Camera, TopViewLooksDown) {
 // [−1, 1]³ the corners' screen extents are |u| ≤ 2/√2 = √2 (corner (1, ·, −1))
 // and |v| ≤ 4/√6 (corner (−1, 1, −1)); v is larger, so with margin 0 those
 // corners land exactly on y = ∓1 and x = ±√2/(4/√6) = ±√3/2.
-TEST(Camera, IsoViewByHand) {
+TEST(RenderCamera, IsoViewByHand) {
   const Camera c = frameBox({-1, -1, -1}, {1, 1, 1}, View::Iso, 1.0, 0.0);
   EXPECT_NEAR(glm::distance(glm::dvec3(c.forward), -glm::dvec3(1, 1, 1) / std::sqrt(3.0)), 0.0, 1e-7);
   EXPECT_NEAR(glm::distance(glm::dvec3(c.up), glm::dvec3(-1, 2, -1) / std::sqrt(6.0)), 0.0, 1e-7);
@@ -104,7 +104,7 @@ TEST(Camera, IsoViewByHand) {
 
 // Any box, any view: every corner inside the margin, at least one on it, and
 // depth within [0, 1].
-TEST(Camera, EveryViewFramesAnOffCentreBox) {
+TEST(RenderCamera, EveryViewFramesAnOffCentreBox) {
   const glm::dvec3 lo(3.0, -7.0, 10.0), hi(3.5, -1.0, 12.0);
   for (View view : {View::Front, View::Side, View::Top, View::Iso})
     for (double aspect : {0.5, 1.0, 1.7}) {
@@ -131,7 +131,7 @@ TEST(Camera, EveryViewFramesAnOffCentreBox) {
     }
 }
 
-TEST(Camera, APointGetsAUnitHalfHeight) {
+TEST(RenderCamera, APointGetsAUnitHalfHeight) {
   const Camera c = frameBox({1, 1, 1}, {1, 1, 1}, View::Front, 1.0, 0.0);
   EXPECT_NEAR(project(c, {1, 2, 1}).y, -1.0, 1e-6);
   EXPECT_TRUE(std::isfinite(project(c, {1, 1, 1}).z));
