@@ -34,3 +34,6 @@ add_test(NAME cli.gltf_viewer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_viewer.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm
           ${CMAKE_CURRENT_BINARY_DIR}/gltf_viewer)
 set_tests_properties(cli.gltf_viewer PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# `morph render`: PNG size, no validation messages, bad input leaves no picture.
+add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.render PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)

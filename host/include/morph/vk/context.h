@@ -67,7 +67,8 @@ class Context {
   /// device was lost)". After a loss the context is unusable: destroy it.
   Status submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
-  /// A host-visible, host-coherent storage buffer, mapped.
+  /// A host-visible, host-coherent buffer, mapped, usable as a storage,
+  /// vertex or index buffer and as a transfer source or destination.
   Status createHostBuffer(VkDeviceSize size, HostBuffer* out);
   void destroyHostBuffer(HostBuffer* buffer);
 
