@@ -9,6 +9,7 @@
 #include "morph/vk/context.h"
 #include "interrupt.h"
 #include "options.h"
+#include "progress.h"
 #include "run.h"
 
 namespace morph::tools {
@@ -55,7 +56,13 @@ int runRender(const RenderCli& o) {
   std::unique_ptr<vk::Context> context;
   if (Status s = vk::Context::create(context_options, &context); !s) return fail(1, "no Vulkan device: " + s.message);
   Filmstrip picture;
-  if (Status s = renderFilmstrip(*context, pair, plan_options, options, &picture); !s) return fail(1, s.message);
+  {
+    enableProgress(!o.quiet);
+    Progress progress("rendering " + std::to_string(options.methods.size()) + " rows of " +
+                          std::to_string(options.frames) + " frames on " + context->deviceName(),
+                      0);
+    if (Status s = renderFilmstrip(*context, pair, plan_options, options, &picture); !s) return fail(1, s.message);
+  }
   if (context->validationMessages() != 0)
     return fail(1, o.png + ": not written: " + std::to_string(context->validationMessages()) +
                        " Vulkan validation messages (printed above)");

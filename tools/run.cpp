@@ -15,6 +15,7 @@
 #include "morph/volume.h"
 #include "gpu_frames.h"
 #include "interrupt.h"
+#include "progress.h"
 #include "output.h"
 
 namespace morph::tools {
@@ -84,7 +85,13 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   }
 
   auto start = Clock::now();
-  if (Status s = buildPlan(pair, plan_options, &r->plan); !s) return s;
+  {
+    Progress progress("preprocessing " + std::to_string(pair.vertexCount()) + " vertices, " +
+                          std::to_string(plan_options.planes.size()) + " plane" +
+                          (plan_options.planes.size() == 1 ? "" : "s"),
+                      0);
+    if (Status s = buildPlan(pair, plan_options, &r->plan); !s) return s;
+  }
   r->preprocess_ms = msSince(start);
   if (Status s = checkInterrupted(); !s) return s;
   const Plan& plan = r->plan;
@@ -109,7 +116,9 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   const double scale = std::max(0.5 * (std::abs(v0) + std::abs(v1)), 1e-300);
   std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
   double eval_total = 0.0, eval_max = 0.0, linear_total = 0.0;
+  Progress progress(out_dir.empty() ? "evaluating frames" : "writing frames to " + out_dir, size_t(frames));
   for (int k = 0; k < frames; ++k) {
+    progress.update(size_t(k));
     if (Status s = checkInterrupted(); !s) return s;
     const float t = float(k) / float(frames - 1);
     auto t0 = Clock::now();
@@ -213,6 +222,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
 
 int runCommand(const RunOptions& o) {
   InterruptScope interrupt_scope;
+  enableProgress(!o.quiet);
   MeshPair pair;
   if (Status s = loadPair(o, &pair); !s) {
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
@@ -314,13 +324,14 @@ int runCommand(const RunOptions& o) {
                                 : "");
       gltf_note = note;
     }
-    std::printf("morph run: %zu vertices, %zu triangles; plane %s of %zu; %s on %s: %d frames and report.json in %s%s (%.0f ms)\n",
-                pair.vertexCount(), pair.triangles.size(), result.plan.chosenTrial().plane.name.c_str(),
-                result.plan.trials.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
-                o.frames, o.out_dir.c_str(), gltf_note.c_str(), msSince(start));
-    std::printf("  max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
+    std::printf("morph run: max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
                 method.c_str(), 100.0 * result.max_deviation_method, 100.0 * result.max_deviation_linear,
                 result.preprocess_ms, result.evaluate_ms_mean);
+    std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
+                "plane %s of %zu)\n",
+                o.frames, o.out_dir.c_str(), gltf_note.c_str(), msSince(start) / 1000.0, pair.vertexCount(),
+                pair.triangles.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
+                result.plan.chosenTrial().plane.name.c_str(), result.plan.trials.size());
   }
   return 0;
 }
