@@ -1,6 +1,8 @@
 // The whole preprocessing on shapes whose right answer is known analytically.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -115,6 +117,31 @@ TEST(Plan, EndpointsAreBitExactForEveryMethod) {
       ASSERT_EQ(evaluateVertex(plan, i, 0.0f, m), pair.from[i]);
       ASSERT_EQ(evaluateVertex(plan, i, 1.0f, m), pair.to[i]);
     }
+  }
+}
+
+TEST(Plan, BitIdenticalForEveryThreadCount) {
+  // The candidates are tried on several threads; the plan must not depend on
+  // how many (1, 2, 5 of 12 planes — uneven shares —, 12, 64 → capped at 12,
+  // 0 = one per core).
+  const Mesh rod = rodMesh(8, 12, 0.3, 4.0);
+  const MeshPair pair = pairOf(rod, bent(twisted(rod, 1.2, 4.0), 1.5, 1.0, 4.0));
+  PlanOptions options;
+  options.planes = candidatePlanes(12);
+  options.threads = 1;
+  Plan reference;
+  ASSERT_TRUE(buildPlan(pair, options, &reference).ok());
+  for (unsigned threads : {2u, 5u, 12u, 64u, 0u}) {
+    options.threads = threads;
+    Plan plan;
+    ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
+    ASSERT_EQ(plan.records.size(), reference.records.size());
+    EXPECT_EQ(std::memcmp(plan.records.data(), reference.records.data(),
+                          plan.records.size() * sizeof(plan.records[0])), 0) << threads << " threads";
+    EXPECT_EQ(plan.axes, reference.axes) << threads << " threads";
+    EXPECT_EQ(plan.chosen, reference.chosen) << threads << " threads";
+    for (size_t k = 0; k < plan.trials.size(); ++k)
+      EXPECT_EQ(plan.trials[k].volume_half, reference.trials[k].volume_half) << threads << " threads, plane " << k;
   }
 }
 

@@ -293,7 +293,8 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   std::vector<PlaneTrial> trials(k_count);
   // Candidates are independent: try them on all cores. Each thread takes
   // every stride-th plane; the result does not depend on the thread count.
-  const size_t threads = std::min<size_t>(k_count, std::max(1u, std::thread::hardware_concurrency()));
+  const size_t threads = std::min<size_t>(
+      k_count, std::max(1u, options.threads ? options.threads : std::thread::hardware_concurrency()));
   auto work = [&](size_t first) {
     for (size_t k = first; k < k_count; k += threads)
       trials[k] = tryPlane(pair, options, s, options.planes[k]);

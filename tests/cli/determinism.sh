@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Determinism (README "Hostile input and faults"): the same inputs give
 # bit-identical plans and frames across runs and thread counts.
-#  - CPU: preprocessing and evaluation are single-threaded by design; two
-#    processes give byte-identical frames, glTF (with the packed plan as
+#  - CPU (the plan is bit-identical across thread counts: plan_test.cpp
+#    Plan.BitIdenticalForEveryThreadCount): two processes give byte-identical frames, glTF (with the packed plan as
 #    _MORPH_* attributes, so the plan itself is compared) and report (timings
 #    aside), for every method.
 #  - GPU (lavapipe): frames are byte-identical for LP_NUM_THREADS = 0 (no

@@ -72,6 +72,10 @@ struct PlanOptions {
   /// A vertex is a directory vertex when its normal is within this angle of
   /// the plane (the paper: π/180).
   double directory_angle = 3.14159265358979323846 / 180.0;
+  /// Threads that try the candidate planes (each takes every threads-th
+  /// plane); 0: one per core, at most one per plane. The plan is bit-identical
+  /// for every value: the trials are independent and combined in plane order.
+  unsigned threads = 0;
 };
 
 /// Counts of the kinds of vertex for one candidate plane.
