@@ -19,4 +19,7 @@ void registerPlot(CLI::App& app, int* exit_code);
 /// Adds `morph render` likewise.
 void registerRender(CLI::App& app, int* exit_code);
 
+/// Adds `morph quality` likewise.
+void registerQuality(CLI::App& app, int* exit_code);
+
 }  // namespace morph::tools

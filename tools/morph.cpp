@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   registerConformance(app, &exit_code);
   registerPlot(app, &exit_code);
   registerRender(app, &exit_code);
+  registerQuality(app, &exit_code);
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,8 @@ add_test(NAME cli.huge_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_corpus.
 set_tests_properties(cli.huge_mesh PROPERTIES LABELS "cpu;cli;large" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 add_test(NAME cli.progress_and_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_and_help.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.progress_and_help PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
+add_test(NAME cli.quality COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quality.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.quality PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
 add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.bad_input cli.run_and_demo cli.interrupt PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run.sh $<TARGET_FILE:morph>)

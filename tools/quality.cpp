@@ -1,0 +1,229 @@
+// `morph quality FROM TO [--reference MID.obj]`: every method's frames
+// measured side by side (morph/quality.h) — a table, optionally JSON and a
+// chart of the volume and area curves.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "filmstrip.h"
+#include "interrupt.h"
+#include "morph/evaluate.h"
+#include "morph/io.h"
+#include "morph/quality.h"
+#include "options.h"
+#include "plot.h"
+#include "progress.h"
+
+namespace morph::tools {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct QualityCli {
+  PairCli pair;
+  std::string reference, json, png, svg, methods = "linear,paper,uniform,axis", size = "960x600";
+  int frames = 31;
+  bool quiet = false;
+};
+
+struct MethodResult {
+  std::string name;
+  QualityMeasures q;
+  double preprocess_ms = 0.0, frame_ms = 0.0;
+};
+
+// The chart: volume (solid) and area (dashed) of every method in % of the
+// mean of their end values, against t.
+PlotChart qualityChart(const std::vector<MethodResult>& results, const std::string& title, int width, int height) {
+  static const std::array<uint8_t, 3> colours[] = {
+      {214, 39, 40}, {120, 175, 230}, {44, 160, 44}, {110, 40, 160}, {255, 127, 14}, {140, 86, 75}};
+  PlotChart chart;
+  chart.width = width;
+  chart.height = height;
+  chart.title = title;
+  chart.subtitle = "volume (solid) and surface area (dashed) over t, in % of the mean of their end values";
+  chart.x_label = "t";
+  chart.y_label = "% of the mean of t = 0 and t = 1";
+  chart.legend_title = "method";
+  chart.note_title = "max dev.";
+  chart.footnotes = {"max dev.: volume / area, the largest", "gap to their straight line, in %"};
+  const double v = 0.5 * (std::abs(results[0].q.volume.front()) + std::abs(results[0].q.volume.back()));
+  const double a = 0.5 * (results[0].q.area.front() + results[0].q.area.back());
+  for (size_t m = 0; m < results.size(); ++m) {
+    const MethodResult& r = results[m];
+    PlotSeries volume, area;
+    volume.name = r.name + " volume";
+    area.name = r.name + " area";
+    volume.colour = area.colour = colours[m % 6];
+    volume.width = 2.5;
+    area.width = 1.5;
+    area.dashed = true;
+    for (size_t k = 0; k < r.q.t.size(); ++k) {
+      volume.points.push_back({r.q.t[k], v > 0 ? 100.0 * r.q.volume[k] / v : r.q.volume[k]});
+      area.points.push_back({r.q.t[k], a > 0 ? 100.0 * r.q.area[k] / a : r.q.area[k]});
+    }
+    char note[32];
+    std::snprintf(note, sizeof note, "%.2f%%", 100.0 * r.q.max_volume_deviation);
+    volume.note = note;
+    std::snprintf(note, sizeof note, "%.2f%%", 100.0 * r.q.max_area_deviation);
+    area.note = note;
+    chart.series.push_back(std::move(volume));
+    chart.series.push_back(std::move(area));
+  }
+  return chart;
+}
+
+nlohmann::ordered_json curveJson(const std::vector<double>& v) { return nlohmann::ordered_json(v); }
+
+int runQuality(const QualityCli& o) {
+  InterruptScope interrupt_scope;
+  enableProgress(!o.quiet);
+  auto fail = [](int code, const std::string& message) {
+    std::fprintf(stderr, "morph quality: %s\n", message.c_str());
+    return exitCodeAfterFailure(code);
+  };
+  if (o.frames < 2 || o.frames > 100000)
+    return fail(2, "-n must be between 2 and 100000 (got " + std::to_string(o.frames) + ")");
+  std::vector<FilmstripMethod> methods;
+  if (Status s = parseMethods(o.methods, &methods); !s) return fail(2, s.message);
+  int width = 0, height = 0;
+  if (Status s = parseSize(o.size, 480, 300, 8192, 8192, &width, &height); !s) return fail(2, s.message);
+  PlanOptions plan_options;
+  if (Status s = planOptionsFrom(o.pair, &plan_options); !s) return fail(2, s.message);
+  if (!o.svg.empty() && o.png.empty()) return fail(2, "--svg needs --plot (the PNG is written with it)");
+
+  MeshPair pair;
+  if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
+  Mesh reference;
+  if (!o.reference.empty()) {
+    if (Status s = readMesh(o.reference, &reference); !s) return fail(1, s.message);
+    if (reference.positions.size() != pair.vertexCount())
+      return fail(1, o.reference + ": has " + std::to_string(reference.positions.size()) +
+                         " vertices, the pair has " + std::to_string(pair.vertexCount()));
+    for (size_t i = 0; i < reference.positions.size(); ++i) {
+      const glm::vec3& p = reference.positions[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        return fail(1, o.reference + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+
+  std::vector<MethodResult> results;
+  std::vector<glm::vec3> frame(pair.vertexCount());
+  for (const FilmstripMethod& m : methods) {
+    MethodResult r;
+    r.name = m.name;
+    PlanOptions options = plan_options;
+    options.centres = m.centres;
+    Plan plan;
+    const auto start = Clock::now();
+    {
+      Progress progress("morph quality: preprocessing for " + m.name, 0);
+      if (Status s = buildPlan(pair, options, &plan); !s) return fail(1, s.message);
+    }
+    r.preprocess_ms = msSince(start);
+    QualityMeter meter(pair, o.reference.empty() ? nullptr : &reference.positions);
+    Progress progress("morph quality: " + m.name + " frames", size_t(o.frames));
+    double total = 0.0;
+    for (int k = 0; k < o.frames; ++k) {
+      progress.update(size_t(k));
+      if (Status s = checkInterrupted(); !s) return fail(1, s.message);
+      const float t = float(k) / float(o.frames - 1);
+      const auto t0 = Clock::now();
+      evaluate(plan, t, m.method, frame.data());
+      total += msSince(t0);
+      meter.add(t, frame);
+    }
+    r.frame_ms = total / o.frames;
+    r.q = meter.result();
+    results.push_back(std::move(r));
+  }
+
+  if (!o.png.empty()) {
+    std::string title = "Quality over time: " + o.pair.input.from;
+    title += o.pair.input.to.empty() ? " (target " + o.pair.input.target + ")" : " -> " + o.pair.input.to;
+    if (Status s = checkInterrupted(); !s) return fail(1, s.message);
+    if (Status s = writeChart(qualityChart(results, title, width, height), o.png, o.svg); !s)
+      return fail(1, s.message);
+  }
+  if (!o.json.empty()) {
+    nlohmann::ordered_json doc = {{"from", o.pair.input.from}, {"frames", o.frames}, {"vertices", pair.vertexCount()}};
+    if (!o.pair.input.to.empty()) doc["to"] = o.pair.input.to;
+    if (!o.pair.input.target.empty()) doc["target"] = o.pair.input.target;
+    if (!o.reference.empty()) doc["reference"] = o.reference;
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const MethodResult& r : results) {
+      nlohmann::ordered_json j = {{"method", r.name},
+                                  {"max_volume_deviation", r.q.max_volume_deviation},
+                                  {"max_area_deviation", r.q.max_area_deviation},
+                                  {"max_edge_distortion", r.q.max_edge_distortion},
+                                  {"preprocess_ms", r.preprocess_ms},
+                                  {"cpu_ms_per_frame", r.frame_ms},
+                                  {"t", curveJson(r.q.t)},
+                                  {"volume", curveJson(r.q.volume)},
+                                  {"area", curveJson(r.q.area)},
+                                  {"edge_distortion", curveJson(r.q.edge_distortion)}};
+      if (!o.reference.empty()) {
+        j["reference_t"] = r.q.reference_t;
+        j["reference_rms"] = r.q.reference_rms;
+        j["reference_max"] = r.q.reference_max;
+      }
+      list.push_back(std::move(j));
+    }
+    doc["methods"] = std::move(list);
+    if (Status s = checkInterrupted(); !s) return fail(1, s.message);
+    if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) {
+      // All or nothing: the chart written above goes again.
+      if (!o.png.empty()) std::remove(o.png.c_str());
+      if (!o.svg.empty()) std::remove(o.svg.c_str());
+      return fail(1, s.message);
+    }
+  }
+  if (!o.quiet) {
+    std::printf("%-10s %10s %10s %10s", "method", "volume", "area", "edges");
+    if (!o.reference.empty()) std::printf(" %11s %11s", "ref rms", "ref max");
+    std::printf(" %12s %12s\n", "preproc ms", "ms/frame");
+    for (const MethodResult& r : results) {
+      std::printf("%-10s %9.3f%% %9.3f%% %9.3f%%", r.name.c_str(), 100.0 * r.q.max_volume_deviation,
+                  100.0 * r.q.max_area_deviation, 100.0 * r.q.max_edge_distortion);
+      if (!o.reference.empty()) std::printf(" %10.4f%% %10.4f%%", 100.0 * r.q.reference_rms, 100.0 * r.q.reference_max);
+      std::printf(" %12.2f %12.3f\n", r.preprocess_ms, r.frame_ms);
+    }
+    std::printf("morph quality: %zu methods, %d frames, %zu vertices%s%s%s%s\n", results.size(), o.frames,
+                pair.vertexCount(), o.png.empty() ? "" : "; chart ", o.png.c_str(), o.json.empty() ? "" : "; ",
+                o.json.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerQuality(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<QualityCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "quality",
+      "measure every method side by side: max over t of the volume and surface-area deviation from their "
+      "straight lines and of the mean edge-length distortion (all in %), the distance to a reference shape "
+      "at t = 0.5, and the CPU cost");
+  addPairOptions(cmd, &o->pair);
+  cmd->add_option("--reference", o->reference,
+                  "a mesh with the pair's vertices (e.g. a sculpted t = 0.5 pose): report the RMS and largest "
+                  "distance of each method's t = 0.5 frame to it, in % of the bounding diagonal");
+  cmd->add_option("--method", o->methods, "comma-separated methods to measure")->capture_default_str();
+  cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  cmd->add_option("--json", o->json, "also write the table and every curve to this JSON file");
+  cmd->add_option("--plot", o->png, "also chart the volume and area curves as this PNG");
+  cmd->add_option("--svg", o->svg, "with --plot: the chart also as SVG");
+  cmd->add_option("--size", o->size, "chart size WxH in pixels")->capture_default_str();
+  cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  cmd->callback([o, exit_code] { *exit_code = runQuality(*o); });
+}
+
+}  // namespace morph::tools
