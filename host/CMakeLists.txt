@@ -9,16 +9,22 @@ set(MORPH_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${MORPH_GENERATED}/shaders)
 set(MORPH_SPIRV_FILES "")
 set(MORPH_SHADER_HEADERS "")
-foreach(name arc lerp copy normals)
-  string(SUBSTRING ${name} 0 1 first)
-  string(TOUPPER ${first} first)
-  string(SUBSTRING ${name} 1 -1 rest)
+foreach(name arc lerp copy normals rig rig_linear)
+  # rig_linear → kRigLinearComp
+  string(REPLACE "_" ";" parts ${name})
+  set(var k)
+  foreach(part ${parts})
+    string(SUBSTRING ${part} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${part} 1 -1 rest)
+    string(APPEND var ${first}${rest})
+  endforeach()
   set(header ${MORPH_GENERATED}/shaders/${name}_comp.h)
   set(spv ${MORPH_GENERATED}/shaders/${name}.spv)
   add_custom_command(
     OUTPUT ${header} ${spv}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/engine/include
-            -I${CMAKE_CURRENT_SOURCE_DIR}/include --depfile ${spv}.d --vn k${first}${rest}Comp
+            -I${CMAKE_CURRENT_SOURCE_DIR}/include --depfile ${spv}.d --vn ${var}Comp
             -o ${header} ${MORPH_SHADER_DIR}/${name}.comp
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/engine/include
             -I${CMAKE_CURRENT_SOURCE_DIR}/include -o ${spv} ${MORPH_SHADER_DIR}/${name}.comp
@@ -32,7 +38,7 @@ endforeach()
 add_custom_target(morph_shaders DEPENDS ${MORPH_SHADER_HEADERS})
 set(MORPH_SPIRV_FILES ${MORPH_SPIRV_FILES} PARENT_SCOPE)
 
-add_library(morph_vk STATIC src/embed.cpp ${MORPH_SHADER_HEADERS})
+add_library(morph_vk STATIC src/embed.cpp src/rig.cpp ${MORPH_SHADER_HEADERS})
 add_library(morph::vk ALIAS morph_vk)
 target_include_directories(morph_vk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

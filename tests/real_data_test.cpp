@@ -1,6 +1,7 @@
 // Real meshes made by other people, from ../shared/data (skipped when absent).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/plan.h"
+#include "morph/rig_io.h"
 #include "morph/volume.h"
 
 namespace morph {
@@ -89,6 +91,46 @@ TEST(RealData, BendingRodKeepsVolumeBetterThanLinear) {
     EXPECT_LT(volumeDeviation(pair, plan, Method::Uniform), 0.5 * linear) << planes << " planes";
     EXPECT_LT(volumeDeviation(pair, plan, Method::Paper), 0.5 * linear) << planes << " planes";
   }
+}
+
+TEST(RealData, FaceRigOfAllShapes) {
+  // The ICT face kit as a rig: the neutral mesh and every expression shape
+  // beside it (57 files: the 55 ARKit-style shapes and more).
+  const std::string dir = sharedData() + "/ict-facekit";
+  const std::string neutral_path = dir + "/generic_neutral_mesh.obj";
+  if (!std::filesystem::exists(neutral_path)) GTEST_SKIP() << "shared data not found (" << neutral_path << ")";
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".obj" && entry.path().filename() != "generic_neutral_mesh.obj")
+      paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  ASSERT_GE(paths.size(), 55u);
+  Mesh neutral;
+  std::vector<NamedMesh> targets;
+  Status s = readRigMeshes(neutral_path, paths, &neutral, &targets);
+  ASSERT_TRUE(s.ok()) << s.message;
+  Rig rig;
+  s = buildRig(neutral, targets, PlanOptions{}, Method::Uniform, &rig);
+  ASSERT_TRUE(s.ok()) << s.message;
+  const size_t k_count = rig.targets.size();
+  // Sparse: every shape moves some vertices, none all of them, and the rig
+  // holds far fewer entries than K full plans.
+  for (const RigTarget& t : rig.targets) {
+    EXPECT_GT(t.vertices.size(), 0u) << t.name;
+    EXPECT_LT(t.vertices.size(), rig.vertexCount()) << t.name;
+  }
+  EXPECT_LT(rig.entryCount(), k_count * rig.vertexCount() / 2);
+  std::vector<float> w(k_count, 0.0f);
+  ASSERT_EQ(evaluateRig(rig, w), neutral.positions);
+  for (size_t k = 0; k < k_count; ++k) {
+    w.assign(k_count, 0.0f);
+    w[k] = 1.0f;
+    ASSERT_EQ(evaluateRig(rig, w), targets[k].mesh.positions) << targets[k].name;
+  }
+  // Every shape at once, at mixed weights: finite.
+  for (size_t k = 0; k < k_count; ++k) w[k] = float(k % 7) / 6.0f;
+  for (const glm::vec3& p : evaluateRig(rig, w))
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
 
 }  // namespace

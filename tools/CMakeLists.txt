@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(morph morph.cpp run.cpp demo.cpp output.cpp gpu_frames.cpp bench.cpp conformance.cpp plot.cpp)
+add_executable(morph morph.cpp run.cpp demo.cpp output.cpp gpu_frames.cpp bench.cpp conformance.cpp plot.cpp rig.cpp)
 target_link_libraries(morph PRIVATE morph_engine morph_vk_context CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(morph PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-missing-field-initializers>)
 target_compile_definitions(morph PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases")

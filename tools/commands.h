@@ -16,4 +16,7 @@ void registerConformance(CLI::App& app, int* exit_code);
 /// Adds `morph plot` likewise.
 void registerPlot(CLI::App& app, int* exit_code);
 
+/// Adds `morph rig` likewise (tools/rig.cpp).
+void registerRig(CLI::App& app, int* exit_code);
+
 }  // namespace morph::tools

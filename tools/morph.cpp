@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   registerBench(app, &exit_code);
   registerConformance(app, &exit_code);
   registerPlot(app, &exit_code);
+  registerRig(app, &exit_code);
 
   try {
     app.parse(argc, argv);

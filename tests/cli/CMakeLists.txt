@@ -14,3 +14,6 @@ set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gltf_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm)
 set_tests_properties(cli.gltf_validator PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# `morph rig`: frames from a weights CSV, exact neutral and single targets, bad input, GPU against CPU.
+add_test(NAME cli.rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.rig PROPERTIES LABELS "cpu;gpu;cli" TIMEOUT 300)

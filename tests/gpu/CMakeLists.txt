@@ -1,8 +1,9 @@
 # GPU tests (label gpu): lavapipe by default, validation layers on.
-add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp)
+add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp rig_gpu_test.cpp)
 target_include_directories(morph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(morph_gpu_tests PRIVATE morph_vk_context GTest::gtest_main)
-target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases")
+target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases"
+  MORPH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(morph_gpu_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
 
 # Every SPIR-V module passes spirv-val.

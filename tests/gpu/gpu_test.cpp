@@ -18,30 +18,16 @@
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
 #include "morph/vk/tolerance.h"
+#include "gpu_support.h"
 
 namespace morph {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr uint32_t kSentinel = 0x7fbadbadu;  // a NaN pattern no evaluation writes
+using test::kSentinel;
 
-class Gpu : public ::testing::Test {
+class Gpu : public test::ValidatedGpuTest {
  protected:
-  void SetUp() override {
-    vk::ContextOptions options;
-    options.validation = true;
-    options.sync_validation = true;
-    Status s = vk::Context::create(options, &context_);
-    if (!s) {
-      if (std::getenv("MORPH_REQUIRE_GPU")) FAIL() << "MORPH_REQUIRE_GPU is set: " << s.message;
-      GTEST_SKIP() << "no Vulkan device: " << s.message;
-    }
-    ASSERT_TRUE(vk::Evaluator::create(context_->embedInfo(), &evaluator_).ok());
-  }
-  void TearDown() override {
-    if (context_) EXPECT_EQ(context_->validationMessages(), 0u) << "validation messages (printed above)";
-  }
-
   // Evaluates on the GPU into a fresh buffer with `pad` sentinel vec4s before
   // and after the output; checks the sentinels and returns the positions.
   std::vector<glm::vec3> run(const Plan& plan, float t, Method m, uint32_t max_groups = 0, uint32_t pad = 4) {
@@ -56,30 +42,11 @@ class Gpu : public ::testing::Test {
     std::unique_ptr<vk::GpuPlan> gp;
     Status s = ev->upload(plan, &gp);
     EXPECT_TRUE(s.ok()) << s.message;
-    const size_t n = plan.vertexCount();
-    const size_t words = (n + 2 * pad) * 4;
-    vk::HostBuffer out;
-    EXPECT_TRUE(context_->createHostBuffer(words * 4, &out).ok());
-    uint32_t* w = static_cast<uint32_t*>(out.mapped);
-    for (size_t i = 0; i < words; ++i) w[i] = kSentinel;
-    s = context_->submitAndWait([&](VkCommandBuffer cmd) { ev->cmdEvaluate(cmd, *gp, t, m, out.buffer, pad * 16); });
+    test::SentinelOutput out(context_.get(), plan.vertexCount(), pad);
+    s = context_->submitAndWait([&](VkCommandBuffer cmd) { ev->cmdEvaluate(cmd, *gp, t, m, out.buffer(), out.offset()); });
     EXPECT_TRUE(s.ok()) << s.message;
-    for (size_t i = 0; i < pad * 4; ++i) {
-      EXPECT_EQ(w[i], kSentinel) << "word " << i << " before the output was written";
-      EXPECT_EQ(w[words - 1 - i], kSentinel) << "word " << i << " after the end was written";
-    }
-    std::vector<glm::vec3> result(n);
-    const float* f = reinterpret_cast<const float*>(w) + pad * 4;
-    for (size_t i = 0; i < n; ++i) {
-      result[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
-      EXPECT_EQ(f[4 * i + 3], 1.0f);
-    }
-    context_->destroyHostBuffer(&out);
-    return result;
+    return out.positions();
   }
-
-  std::unique_ptr<vk::Context> context_;
-  std::unique_ptr<vk::Evaluator> evaluator_;
 };
 
 // A plan of random arcs: positions of magnitude 10^-3 … 10^3, radii from
@@ -95,22 +62,7 @@ Plan randomPlan(size_t n, uint32_t seed) {
   for (size_t i = 0; i < n; ++i) {
     const double scale = std::pow(10.0, -3.0 + 6.0 * u01(rng));
     const glm::vec3 p(glm::dvec3(u(rng), u(rng), u(rng)) * scale);
-    Arc arc;
-    const double pick = u01(rng);
-    arc.theta = pick < 0.1 ? 1e-6 + 1e-3 * u01(rng) : pick < 0.2 ? kPi - 1e-4 - 1e-2 * u01(rng) : kPi * u01(rng);
-    glm::dvec3 axis(u(rng), u(rng), u(rng));
-    if (glm::length(axis) < 1e-3) axis = glm::dvec3(0, 0, 1);
-    arc.axis = glm::normalize(axis);
-    glm::dvec3 radial = glm::cross(arc.axis, glm::dvec3(u(rng), u(rng), u(rng)));
-    if (glm::length(radial) < 1e-3) radial = glm::cross(arc.axis, glm::dvec3(1, 0, 0)) + glm::dvec3(1e-3);
-    radial = glm::normalize(radial - glm::dot(radial, arc.axis) * arc.axis);
-    const double r = scale * std::pow(10.0, -4.0 + 6.0 * u01(rng));
-    arc.centre = glm::dvec3(p) - r * radial;
-    arc.axial = u01(rng) < 0.5 ? 0.0 : r * u(rng);
-    if (u01(rng) < 0.125) arc.linear = LinearReason::ZeroAngle;
-    const glm::vec3 q(arcPointUniform(arc, glm::dvec3(p), glm::dvec3(p) + glm::dvec3(u(rng), u(rng), u(rng)) * scale, 1.0));
-    plan.targets[i] = q;
-    packArc(arc, p, q, arc.isArc() ? gpu::MORPH_KIND_OWN : gpu::MORPH_KIND_LINE, &plan.records[i], &plan.axes[i]);
+    plan.targets[i] = test::randomArc(rng, p, scale, &plan.records[i], &plan.axes[i]);
   }
   return plan;
 }

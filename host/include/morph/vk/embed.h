@@ -171,6 +171,8 @@ class Evaluator {
  private:
   friend class GpuPlan;
   friend class GpuTopology;
+  friend class RigEvaluator;  // morph/vk/rig.h: a sibling on the same borrowed device
+  friend class GpuRig;
   Evaluator() = default;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,105 @@
+// morph/rig.h — face rigs: a neutral mesh and K named targets, each morphed
+// along its own plan, blended per frame by a weight vector.
+//
+// A frame is neutral + Σ_k (arc_k(w_k) − neutral) (morph/rig_layout.h gives the
+// exact order of the float operations, shared with the GPU kernel). Every
+// target gets its own plan, neutral → target (morph/plan.h buildPlan, with the
+// rig's options: the same method for every target), stored sparsely: only the
+// vertices the target moves, i.e. those whose target position differs from the
+// neutral one (P' != P in float, compared exactly, component by component; an
+// exact comparison, not a threshold, so that every vertex a target does not
+// move stays bit for bit where it is — a threshold would drop real, small
+// motions and make the result depend on the mesh's scale).
+//
+// Exactness (CPU reference and GPU kernel alike):
+// - all weights 0 → the neutral positions, bit for bit;
+// - one weight w_k > 0, the others 0 → target k's plan evaluated at w_k, bit
+//   for bit (so w_k = 1 gives target k's positions exactly), on every vertex;
+// - targets moving disjoint sets of vertices → each vertex gets its own
+//   target's plan result, bit for bit.
+// Where several active targets move one vertex, the sum is rounded once per
+// addition (float).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "morph/mesh.h"
+#include "morph/plan.h"
+#include "morph/rig_layout.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// One target, sparse: the vertices it moves (ascending) and, for each, its
+/// plan's record, axis word and target position.
+struct RigTarget {
+  std::string name;
+  std::vector<uint32_t> vertices;
+  std::vector<gpu::MorphArcRecord> records;
+  std::vector<uint32_t> axes;
+  std::vector<glm::vec3> targets;
+  /// The plane its plan chose (empty for methods that choose none).
+  std::string plane;
+};
+
+/// The neutral mesh and its targets. `method` is how every target's arc is
+/// evaluated (paper, uniform or linear; the `axis` method of `morph run` is
+/// Centres::VertexAxis in the plan options with Method::Uniform).
+struct Rig {
+  std::vector<glm::vec3> neutral;
+  std::vector<Triangle> triangles;
+  std::vector<RigTarget> targets;
+  Method method = Method::Uniform;
+
+  size_t vertexCount() const { return neutral.size(); }
+  /// Σ over targets of the vertices each moves (the entries the GPU reads).
+  size_t entryCount() const;
+};
+
+/// A rig's target as a mesh of its own, with its name (a file stem, a glTF
+/// target name).
+struct NamedMesh {
+  std::string name;
+  Mesh mesh;
+};
+
+/// Builds every target's plan (neutral → target, buildPlan with `options`) and
+/// keeps the vertices it moves. Fails with "NAME: …" when a target does not
+/// share the neutral mesh's vertices and triangles (validatePair's message),
+/// "neutral mesh: …" when the neutral mesh is invalid, or on duplicate or empty
+/// names ("NAME: duplicate target name"). No targets is allowed (every frame is
+/// the neutral mesh).
+Status buildRig(const Mesh& neutral, const std::vector<NamedMesh>& targets, const PlanOptions& options,
+                Method method, Rig* out);
+
+/// The sparse form of one plan over `neutral` (plan.vertexCount() ==
+/// neutral.size()): the vertices with plan.targets[i] != neutral[i].
+RigTarget sparseTarget(const std::string& name, const Plan& plan, const std::vector<glm::vec3>& neutral);
+
+/// The CPU reference: writes rig.vertexCount() positions to `out`
+/// (caller-owned) for `weights` (rig.targets.size() of them; w ≤ 0 or NaN:
+/// inactive, w ≥ 1: the whole target, see morph/rig_layout.h).
+void evaluateRig(const Rig& rig, const float* weights, glm::vec3* out);
+std::vector<glm::vec3> evaluateRig(const Rig& rig, const std::vector<float>& weights);
+
+/// The linear rig (classic blend shapes), the baseline:
+/// neutral + Σ_k clamp(w_k, 0, 1)·(P'_k − neutral), same sparse data.
+void evaluateRigLinear(const Rig& rig, const float* weights, glm::vec3* out);
+
+/// The vertex-major layout of morph/rig_layout.h, which the GPU kernel reads:
+/// per vertex its entries, one per target that moves it, targets ascending.
+struct RigCsr {
+  std::vector<uint32_t> offsets;        ///< vertexCount() + 1
+  std::vector<uint32_t> entry_targets;  ///< entryCount()
+  std::vector<gpu::MorphArcRecord> records;
+  std::vector<uint32_t> axes;
+  std::vector<glm::vec3> targets;
+};
+
+/// Transposes the rig's target-major sparse data into RigCsr.
+RigCsr rigVertexMajor(const Rig& rig);
+
+}  // namespace morph

@@ -1,0 +1,42 @@
+// morph/rig_io.h — reading a rig's files: the neutral mesh and its targets
+// (one mesh file per target, named by its file stem), and weight tables.
+//
+// Every failure is one line naming the file ("PATH: what is wrong", with the
+// line number for the weights CSV).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "morph/rig.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// Reads the neutral mesh and each target (morph/io.h readMesh); a target's
+/// name is its file's stem ("shapes/jawOpen.obj" → "jawOpen"). Fails on an
+/// unreadable file or two targets with the same stem ("PATH: target name
+/// 'jawOpen' is also OTHER_PATH's"). Connectivity is checked by buildRig.
+Status readRigMeshes(const std::string& neutral_path, const std::vector<std::string>& target_paths, Mesh* neutral,
+                     std::vector<NamedMesh>* targets);
+
+/// One weight vector per frame, in the rig's target order.
+struct RigWeights {
+  std::vector<std::vector<float>> frames;  ///< frames[f][k]: target k in frame f
+};
+
+/// A weights CSV: a header row of target names (each one of `target_names`,
+/// none twice; targets not named get weight 0 in every frame), then one row
+/// per frame of as many numbers, each in [0, 1] (decimal or exponent
+/// notation, as the OBJ reader reads coordinates; spaces around fields allowed; CRLF allowed; blank lines ignored). At
+/// least one frame. Fails with "PATH:LINE: what is wrong" — an unknown or
+/// repeated name, a row with the wrong number of fields, a field that is not
+/// a number, a weight outside [0, 1] (weights are not extrapolated: see
+/// morph/rig_layout.h), no frames.
+Status readRigWeights(const std::string& path, const std::vector<std::string>& target_names, RigWeights* out);
+
+/// The same from text in memory (`path` only names it in messages).
+Status parseRigWeights(const std::string& path, const std::string& text, const std::vector<std::string>& target_names,
+                       RigWeights* out);
+
+}  // namespace morph

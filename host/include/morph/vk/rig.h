@@ -1,0 +1,126 @@
+// morph/vk/rig.h — evaluating a face rig (morph/rig.h) on the GPU inside a
+// host renderer: one dispatch per frame for all targets.
+//
+// A sibling of morph/vk/embed.h with the same contract: a RigEvaluator borrows
+// an Evaluator's device and function table (the Evaluator must outlive it and
+// every GpuRig), defines no global vk* symbol, records into the caller's
+// command buffer and never submits or waits. Requirements on the device are
+// the Evaluator's.
+//
+// ## The kernels (shaders/rig.comp, shaders/rig_linear.comp)
+// One invocation per vertex of the rig over its entries, vertex-major
+// (morph/rig_layout.h): only the vertices a target moves have an entry for
+// it; an inactive target (w ≤ 0) costs a branch. No float atomics: each
+// vertex is summed by one invocation in the CPU reference's order, so the
+// result equals morph::evaluateRig / evaluateRigLinear within
+// morph/vk/rig_tolerance.h (bit for bit where a vertex has one active target
+// at w ≥ 1, or none).
+//   RigKernel::Arc     the rig's method (paper, uniform, linear) per target
+//   RigKernel::Linear  the baseline: classic blend shapes, P + Σ w_k (P'_k − P)
+//
+// ## Synchronisation contract of cmdEvaluate
+// - Weights: the call copies `weights` into the command buffer
+//   (vkCmdUpdateBuffer into the GpuRig's weight buffer) when it is recorded;
+//   the caller's array may be reused at once. Around the update it records a
+//   barrier from COMPUTE_SHADER / SHADER_READ to TRANSFER / TRANSFER_WRITE (an
+//   earlier frame's dispatch of this rig has read its weights before they are
+//   overwritten) and one from TRANSFER / TRANSFER_WRITE to COMPUTE_SHADER /
+//   SHADER_READ. So a GpuRig may be recorded any number of times into command
+//   buffers of one queue; it must not be in use on two queues at once.
+// - Output: the same two barriers as Evaluator::cmdEvaluate on
+//   [offset, offset + 16·vertexCount()): before, earlier vertex fetch, shader
+//   reads and writes of the range finish; after, the range holds the positions
+//   (vec4: xyz, w = 1; stride 16) and is ready for vertex-attribute, shader,
+//   transfer and host reads (the host after the caller's fence).
+// - The call changes the bound compute pipeline and push constants.
+// - The GpuRig's buffers must stay alive until the command buffer completes.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+
+#include "morph/rig.h"
+#include "morph/status.h"
+#include "morph/vk/embed.h"
+
+namespace morph::vk {
+
+/// Which rig kernel cmdEvaluate records.
+enum class RigKernel {
+  Arc,     ///< every target on its own plan's arc (the rig's method)
+  Linear,  ///< baseline: classic blend shapes over the same entries
+};
+
+class RigEvaluator;
+
+/// A rig in device memory (host-visible, device-local where possible): the
+/// vertex-major entries, the neutral positions and a weight buffer. Created
+/// by RigEvaluator::upload; owns its buffers and memory.
+class GpuRig {
+ public:
+  ~GpuRig();
+  GpuRig(const GpuRig&) = delete;
+  GpuRig& operator=(const GpuRig&) = delete;
+  uint32_t vertexCount() const { return vertices_; }
+  uint32_t targetCount() const { return targets_; }
+  uint32_t entryCount() const { return entries_; }
+  Method method() const { return method_; }
+  /// Bytes the arc kernel reads per entry of an active target (record 32,
+  /// axis word 4, entry index 4; the target P' only at w ≥ 1), and the linear
+  /// kernel (P' 16, entry index 4).
+  static constexpr uint32_t kArcBytesPerEntry = 40;
+  static constexpr uint32_t kLinearBytesPerEntry = 20;
+  /// Maximum number of targets (vkCmdUpdateBuffer copies at most 65536 bytes).
+  static constexpr uint32_t kMaxTargets = 16384;
+
+ private:
+  friend class RigEvaluator;
+  GpuRig() = default;
+  const RigEvaluator* owner_ = nullptr;
+  uint32_t vertices_ = 0, targets_ = 0, entries_ = 0;
+  Method method_ = Method::Uniform;
+  static constexpr int kBuffers = 7;  // records, axes, targets, offsets, entry targets, weights, neutral
+  VkBuffer buffers_[kBuffers] = {};
+  VkDeviceMemory memories_[kBuffers] = {};
+};
+
+/// The rig pipelines on an Evaluator's borrowed device.
+class RigEvaluator {
+ public:
+  /// Builds the two rig pipelines with `evaluator`'s device and function
+  /// table. Fails with a message naming the device.
+  static Status create(const Evaluator& evaluator, std::unique_ptr<RigEvaluator>* out);
+  ~RigEvaluator();
+  RigEvaluator(const RigEvaluator&) = delete;
+  RigEvaluator& operator=(const RigEvaluator&) = delete;
+
+  /// Copies the rig, vertex-major (morph/rig.h rigVertexMajor), into new
+  /// device buffers through a mapping (no commands). Fails, naming the device,
+  /// on an allocation the device refuses, more than GpuRig::kMaxTargets
+  /// targets, or a buffer larger than the device's maxStorageBufferRange (the
+  /// records, 32 bytes per entry, are the largest: 128 MiB on lavapipe is
+  /// about 4.2 million entries) — rig buffers are bound whole, not in chunks.
+  Status upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const;
+
+  /// Records one frame of `rig` for `weights` (rig.targetCount() floats; ≤ 0
+  /// or NaN inactive, ≥ 1 the whole target) into `cmd` (recording, outside a
+  /// render pass, on a queue of the Evaluator's family): vertexCount() vec4
+  /// positions at `output` + `offset` (a multiple of
+  /// minStorageBufferOffsetAlignment and of 16). Past
+  /// maxComputeWorkGroupCount[0] workgroups, several dispatches. See the
+  /// synchronisation contract above. A rig of 0 vertices records nothing.
+  void cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, VkBuffer output,
+                   VkDeviceSize offset, RigKernel kernel = RigKernel::Arc) const;
+
+ private:
+  friend class GpuRig;
+  RigEvaluator() = default;
+  const Evaluator* evaluator_ = nullptr;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline arc_ = VK_NULL_HANDLE, linear_ = VK_NULL_HANDLE;
+};
+
+}  // namespace morph::vk

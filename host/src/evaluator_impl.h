@@ -1,0 +1,222 @@
+// host/src/evaluator_impl.h — the embeddable evaluator's private state: the
+// function table loaded from the host, the pipelines, and the helpers that
+// record barriers, push descriptors and split dispatches. Shared by embed.cpp
+// (the Evaluator) and rig.cpp (its sibling, the RigEvaluator); not installed.
+#pragma once
+
+#define VK_NO_PROTOTYPES
+#include "morph/vk/embed.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "morph/vk/gpu_interface.h"
+
+namespace morph::vk {
+
+// Every Vulkan entry point the library calls, loaded from the host's loader.
+#define MORPH_VK_INSTANCE_FUNCTIONS(X)      \
+  X(vkGetPhysicalDeviceProperties)          \
+  X(vkGetPhysicalDeviceMemoryProperties)    \
+  X(vkGetPhysicalDeviceQueueFamilyProperties) \
+  X(vkGetDeviceProcAddr)
+#define MORPH_VK_DEVICE_FUNCTIONS(X) \
+  X(vkCreateShaderModule)            \
+  X(vkDestroyShaderModule)           \
+  X(vkCreateDescriptorSetLayout)     \
+  X(vkDestroyDescriptorSetLayout)    \
+  X(vkCreatePipelineLayout)          \
+  X(vkDestroyPipelineLayout)         \
+  X(vkCreateComputePipelines)        \
+  X(vkDestroyPipeline)               \
+  X(vkCreateBuffer)                  \
+  X(vkDestroyBuffer)                 \
+  X(vkGetBufferMemoryRequirements)   \
+  X(vkAllocateMemory)                \
+  X(vkFreeMemory)                    \
+  X(vkBindBufferMemory)              \
+  X(vkMapMemory)                     \
+  X(vkUnmapMemory)                   \
+  X(vkFlushMappedMemoryRanges)       \
+  X(vkCmdBindPipeline)               \
+  X(vkCmdPushConstants)              \
+  X(vkCmdDispatch)                   \
+  X(vkCmdPipelineBarrier)            \
+  X(vkCmdUpdateBuffer)               \
+  X(vkCmdPushDescriptorSetKHR)
+
+struct Evaluator::Impl {
+#define MORPH_DECLARE(name) PFN_##name name = nullptr;
+  MORPH_VK_INSTANCE_FUNCTIONS(MORPH_DECLARE)
+  MORPH_VK_DEVICE_FUNCTIONS(MORPH_DECLARE)
+#undef MORPH_DECLARE
+  EmbedCreateInfo info;
+  VkPhysicalDeviceProperties properties{};
+  VkPhysicalDeviceMemoryProperties memory{};
+  std::string name;
+  uint32_t max_groups = 65535;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
+  VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
+
+  void destroy() {
+    VkDevice d = info.device;
+    const VkAllocationCallbacks* a = info.allocator;
+    for (VkPipeline p : {arc, lerp, copy, normals})
+      if (p && vkDestroyPipeline) vkDestroyPipeline(d, p, a);
+    for (VkPipelineLayout l : {layout, normals_layout})
+      if (l) vkDestroyPipelineLayout(d, l, a);
+    for (VkDescriptorSetLayout l : {set_layout, normals_set_layout})
+      if (l) vkDestroyDescriptorSetLayout(d, l, a);
+  }
+
+  // A push-descriptor set layout of `count` storage buffers and a pipeline
+  // layout with the PushConstants range.
+  Status layouts(uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
+    std::vector<VkDescriptorSetLayoutBinding> bindings(count);
+    for (uint32_t i = 0; i < count; ++i) {
+      bindings[i] = {};
+      bindings[i].binding = i;
+      bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      bindings[i].descriptorCount = 1;
+      bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    }
+    VkDescriptorSetLayoutCreateInfo dl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    dl.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    dl.bindingCount = count;
+    dl.pBindings = bindings.data();
+    if (vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, set) != VK_SUCCESS)
+      return Status::failure(name + ": cannot create a descriptor set layout");
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
+    VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pl.setLayoutCount = 1;
+    pl.pSetLayouts = set;
+    pl.pushConstantRangeCount = 1;
+    pl.pPushConstantRanges = &range;
+    if (vkCreatePipelineLayout(info.device, &pl, info.allocator, pipeline_layout) != VK_SUCCESS)
+      return Status::failure(name + ": cannot create a pipeline layout");
+    return Status::success();
+  }
+
+  // Before writing [offset, offset + size) of `buffer`: earlier readers
+  // (vertex fetch, shaders) and writers (earlier dispatches) finish first.
+  void barrierBeforeWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+    VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.buffer = buffer;
+    b.offset = offset;
+    b.size = size;
+    vkCmdPipelineBarrier(cmd,
+                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &b, 0, nullptr);
+  }
+
+  // After the dispatches: the written range becomes visible to whoever reads
+  // it next — vertex fetch, shaders, transfers, or the host after a fence.
+  void barrierAfterWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+    VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                      VK_ACCESS_HOST_READ_BIT;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.buffer = buffer;
+    b.offset = offset;
+    b.size = size;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT |
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                             VK_PIPELINE_STAGE_HOST_BIT,
+                         0, 0, nullptr, 1, &b, 0, nullptr);
+  }
+
+  // Binds storage buffers 0 … count−1 of set 0 by push descriptors.
+  void pushBuffers(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, const VkDescriptorBufferInfo* infos,
+                   uint32_t count) const {
+    VkWriteDescriptorSet writes[8];
+    for (uint32_t i = 0; i < count; ++i) {
+      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &infos[i];
+    }
+    vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, count, writes);
+  }
+
+  // Dispatches `count` invocations in pieces of at most max_groups workgroups.
+  void dispatchSplit(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, PushConstants pc, uint64_t count) const {
+    const uint64_t per_dispatch = uint64_t(max_groups) * MORPH_WORKGROUP_SIZE;
+    for (uint64_t first = 0; first < count; first += per_dispatch) {
+      pc.first = uint32_t(first);
+      pc.count = uint32_t(std::min<uint64_t>(per_dispatch, count - first));
+      vkCmdPushConstants(cmd, pipeline_layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
+      vkCmdDispatch(cmd, (pc.count + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
+    }
+  }
+
+  Status pipeline(const uint32_t* code, size_t bytes, const char* what, VkPipelineLayout pipeline_layout,
+                  VkPipeline* out) const {
+    VkShaderModuleCreateInfo m{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    m.codeSize = bytes;
+    m.pCode = code;
+    VkShaderModule module = VK_NULL_HANDLE;
+    if (vkCreateShaderModule(info.device, &m, info.allocator, &module) != VK_SUCCESS)
+      return Status::failure(name + ": cannot create the " + what + " shader module");
+    VkComputePipelineCreateInfo c{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    c.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    c.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    c.stage.module = module;
+    c.stage.pName = "main";
+    c.layout = pipeline_layout;
+    VkResult r = vkCreateComputePipelines(info.device, VK_NULL_HANDLE, 1, &c, info.allocator, out);
+    vkDestroyShaderModule(info.device, module, info.allocator);
+    if (r != VK_SUCCESS) return Status::failure(name + ": cannot create the " + what + " pipeline");
+    return Status::success();
+  }
+
+  // A buffer with its own memory, host-visible (and device-local if possible),
+  // usable as a storage buffer, a transfer source and `extra_usage`.
+  Status buffer(VkDeviceSize size, VkBuffer* out, VkDeviceMemory* out_memory, const void* data,
+                VkBufferUsageFlags extra_usage = 0) const {
+    VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    b.size = std::max<VkDeviceSize>(size, 16);
+    b.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | extra_usage;
+    b.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    if (vkCreateBuffer(info.device, &b, info.allocator, out) != VK_SUCCESS)
+      return Status::failure(name + ": cannot create a buffer of " + std::to_string(size) + " bytes");
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(info.device, *out, &req);
+    uint32_t type = UINT32_MAX;
+    const VkMemoryPropertyFlags want[2] = {
+        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT};
+    for (VkMemoryPropertyFlags flags : want) {
+      for (uint32_t i = 0; i < memory.memoryTypeCount && type == UINT32_MAX; ++i)
+        if ((req.memoryTypeBits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & flags) == flags) type = i;
+      if (type != UINT32_MAX) break;
+    }
+    if (type == UINT32_MAX) return Status::failure(name + ": no host-visible memory for the plan");
+    VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    a.allocationSize = req.size;
+    a.memoryTypeIndex = type;
+    VkResult r = vkAllocateMemory(info.device, &a, info.allocator, out_memory);
+    if (r != VK_SUCCESS)
+      return Status::failure(name + ": cannot allocate " + std::to_string(req.size) + " bytes of device memory (" +
+                             (r == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "out of device memory" : "out of memory") + ")");
+    if (vkBindBufferMemory(info.device, *out, *out_memory, 0) != VK_SUCCESS)
+      return Status::failure(name + ": cannot bind buffer memory");
+    void* mapped = nullptr;
+    if (vkMapMemory(info.device, *out_memory, 0, VK_WHOLE_SIZE, 0, &mapped) != VK_SUCCESS)
+      return Status::failure(name + ": cannot map buffer memory");
+    if (size) std::memcpy(mapped, data, size_t(size));
+    vkUnmapMemory(info.device, *out_memory);
+    return Status::success();
+  }
+};
+
+}  // namespace morph::vk

@@ -1,0 +1,116 @@
+// tests/gpu/gpu_support.h — what the GPU tests share: random arc records and
+// an output buffer guarded by sentinel words, the validated test fixture.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "morph/circle.h"
+#include "morph/plan.h"
+#include "morph/vk/context.h"
+#include "morph/vk/embed.h"
+
+namespace morph::test {
+
+constexpr uint32_t kSentinel = 0x7fbadbadu;  // a NaN pattern no evaluation writes
+
+/// A test on lavapipe (or MORPH_DEVICE) with the Khronos validation layer and
+/// synchronisation validation on: any validation message fails it. Without a
+/// Vulkan device it skips, unless MORPH_REQUIRE_GPU is set, when it fails.
+class ValidatedGpuTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    vk::ContextOptions options;
+    options.validation = true;
+    options.sync_validation = true;
+    Status s = vk::Context::create(options, &context_);
+    if (!s) {
+      if (std::getenv("MORPH_REQUIRE_GPU")) FAIL() << "MORPH_REQUIRE_GPU is set: " << s.message;
+      GTEST_SKIP() << "no Vulkan device: " << s.message;
+    }
+    ASSERT_TRUE(vk::Evaluator::create(context_->embedInfo(), &evaluator_).ok());
+  }
+  void TearDown() override {
+    if (context_) EXPECT_EQ(context_->validationMessages(), 0u) << "validation messages (printed above)";
+  }
+
+  std::unique_ptr<vk::Context> context_;
+  std::unique_ptr<vk::Evaluator> evaluator_;
+};
+
+/// One random arc from `p` (of magnitude `scale`): radius 10^-4 … 10^2 of
+/// `scale`, angle over (0, π) with many near 0 and near π, random axis and
+/// axial part, one in eight a straight line. Packs its record and axis word
+/// and returns its end, P'.
+inline glm::vec3 randomArc(std::mt19937& rng, const glm::vec3& p, double scale, gpu::MorphArcRecord* record,
+                           uint32_t* axis_word) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  Arc arc;
+  const double pick = u01(rng);
+  arc.theta = pick < 0.1 ? 1e-6 + 1e-3 * u01(rng) : pick < 0.2 ? kPi - 1e-4 - 1e-2 * u01(rng) : kPi * u01(rng);
+  glm::dvec3 axis(u(rng), u(rng), u(rng));
+  if (glm::length(axis) < 1e-3) axis = glm::dvec3(0, 0, 1);
+  arc.axis = glm::normalize(axis);
+  glm::dvec3 radial = glm::cross(arc.axis, glm::dvec3(u(rng), u(rng), u(rng)));
+  if (glm::length(radial) < 1e-3) radial = glm::cross(arc.axis, glm::dvec3(1, 0, 0)) + glm::dvec3(1e-3);
+  radial = glm::normalize(radial - glm::dot(radial, arc.axis) * arc.axis);
+  const double r = scale * std::pow(10.0, -4.0 + 6.0 * u01(rng));
+  arc.centre = glm::dvec3(p) - r * radial;
+  arc.axial = u01(rng) < 0.5 ? 0.0 : r * u(rng);
+  if (u01(rng) < 0.125) arc.linear = LinearReason::ZeroAngle;
+  const glm::vec3 q(arcPointUniform(arc, glm::dvec3(p), glm::dvec3(p) + glm::dvec3(u(rng), u(rng), u(rng)) * scale, 1.0));
+  packArc(arc, p, q, arc.isArc() ? gpu::MORPH_KIND_OWN : gpu::MORPH_KIND_LINE, record, axis_word);
+  return q;
+}
+
+/// A host buffer for `count` vec4 outputs with `pad` sentinel vec4s before
+/// and after them; write the output at buffer() + offset().
+class SentinelOutput {
+ public:
+  SentinelOutput(vk::Context* context, size_t count, uint32_t pad)
+      : context_(context), count_(count), pad_(pad), words_((count + 2 * size_t(pad)) * 4) {
+    EXPECT_TRUE(context_->createHostBuffer(words_ * 4, &out_).ok());
+    uint32_t* w = static_cast<uint32_t*>(out_.mapped);
+    std::fill(w, w + words_, kSentinel);
+  }
+  ~SentinelOutput() { context_->destroyHostBuffer(&out_); }
+  SentinelOutput(const SentinelOutput&) = delete;
+  SentinelOutput& operator=(const SentinelOutput&) = delete;
+  VkBuffer buffer() const { return out_.buffer; }
+  VkDeviceSize offset() const { return VkDeviceSize(pad_) * 16; }
+
+  /// Checks that the sentinels are intact and every w is 1 (test failures
+  /// otherwise) and returns the xyz of the outputs.
+  std::vector<glm::vec3> positions() const {
+    const uint32_t* w = static_cast<const uint32_t*>(out_.mapped);
+    for (size_t i = 0; i < size_t(pad_) * 4; ++i) {
+      EXPECT_EQ(w[i], kSentinel) << "word " << i << " before the output was written";
+      EXPECT_EQ(w[words_ - 1 - i], kSentinel) << "word " << i << " after the end was written";
+    }
+    std::vector<glm::vec3> result(count_);
+    const float* f = reinterpret_cast<const float*>(w) + size_t(pad_) * 4;
+    for (size_t i = 0; i < count_; ++i) {
+      result[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
+      EXPECT_EQ(f[4 * i + 3], 1.0f);
+    }
+    return result;
+  }
+
+ private:
+  vk::Context* context_;
+  size_t count_;
+  uint32_t pad_;
+  size_t words_;
+  vk::HostBuffer out_;
+};
+
+}  // namespace morph::test

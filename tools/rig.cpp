@@ -1,0 +1,203 @@
+// tools/rig.cpp — `morph rig NEUTRAL TARGETS… --weights FILE.csv -o DIR`: a
+// face rig's frames (morph/rig.h), one per row of the weights CSV
+// (morph/rig_io.h), on the CPU reference or the GPU rig kernel.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "morph/io.h"
+#include "morph/rig.h"
+#include "morph/rig_io.h"
+#include "morph/vk/context.h"
+#include "morph/vk/rig.h"
+#include "output.h"
+
+namespace morph::tools {
+namespace {
+
+struct RigOptions {
+  std::string neutral;
+  std::vector<std::string> targets;
+  std::string weights, out_dir;
+  std::string method = "uniform";
+  int plane_count = 12;
+  std::string device = "cpu", vk_device;
+  bool quiet = false;
+};
+
+// The GPU side: the standalone context as host, the rig uploaded once, each
+// frame evaluated and read back.
+class GpuRigFrames {
+ public:
+  Status create(const Rig& rig, const std::string& device) {
+    vk::ContextOptions options;
+    options.device = device;
+    if (Status s = vk::Context::create(options, &context_); !s) return Status::failure("no Vulkan device: " + s.message);
+    if (Status s = vk::Evaluator::create(context_->embedInfo(), &evaluator_); !s) return s;
+    if (Status s = vk::RigEvaluator::create(*evaluator_, &rig_evaluator_); !s) return s;
+    if (Status s = rig_evaluator_->upload(rig, &rig_); !s) return s;
+    return context_->createHostBuffer(std::max<size_t>(rig.vertexCount(), 1) * 16, &output_);
+  }
+  ~GpuRigFrames() {
+    rig_.reset();
+    rig_evaluator_.reset();
+    evaluator_.reset();
+    if (context_) context_->destroyHostBuffer(&output_);
+  }
+  Status evaluate(const std::vector<float>& weights, glm::vec3* out) {
+    if (Status s = context_->submitAndWait([&](VkCommandBuffer cmd) {
+          rig_evaluator_->cmdEvaluate(cmd, *rig_, weights.data(), output_.buffer, 0);
+        });
+        !s)
+      return s;
+    const float* f = static_cast<const float*>(output_.mapped);
+    for (size_t i = 0; i < rig_->vertexCount(); ++i) out[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
+    return Status::success();
+  }
+  std::string describe() const { return "gpu: " + context_->deviceName() + " (" + context_->driverInfo() + ")"; }
+
+ private:
+  std::unique_ptr<vk::Context> context_;
+  std::unique_ptr<vk::Evaluator> evaluator_;
+  std::unique_ptr<vk::RigEvaluator> rig_evaluator_;
+  std::unique_ptr<vk::GpuRig> rig_;
+  vk::HostBuffer output_;
+};
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "morph rig: %s\n", message.c_str());
+  return 1;
+}
+
+int runRig(const RigOptions& o) {
+  PlanOptions plan_options;
+  Method method = Method::Uniform;
+  if (o.method == "axis") {
+    plan_options.centres = Centres::VertexAxis;
+  } else if (!parseMethod(o.method, &method)) {
+    std::fprintf(stderr, "morph rig: --method must be paper, uniform, linear or axis (got '%s')\n", o.method.c_str());
+    return 2;
+  }
+  plan_options.planes = candidatePlanes(o.plane_count);
+  if (plan_options.planes.empty()) {
+    std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
+    return 2;
+  }
+  if (o.device != "cpu" && o.device != "gpu") {
+    std::fprintf(stderr, "morph rig: --device must be cpu or gpu (got '%s')\n", o.device.c_str());
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  Mesh neutral;
+  std::vector<NamedMesh> targets;
+  if (Status s = readRigMeshes(o.neutral, o.targets, &neutral, &targets); !s) return fail(s.message);
+  std::vector<std::string> names;
+  for (const NamedMesh& t : targets) names.push_back(t.name);
+  // The weights before the plans: a bad CSV costs nothing.
+  RigWeights weights;
+  if (Status s = readRigWeights(o.weights, names, &weights); !s) return fail(s.message);
+  StagedDirectory out;
+  if (Status s = out.open(o.out_dir); !s) return fail(s.message);
+
+  Rig rig;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (Status s = buildRig(neutral, targets, plan_options, method, &rig); !s) {
+    // buildRig names the target; name its file.
+    for (size_t k = 0; k < targets.size(); ++k)
+      if (s.message.rfind(targets[k].name + ": ", 0) == 0)
+        return fail(o.targets[k] + s.message.substr(targets[k].name.size()));
+    const std::string prefix = "neutral mesh: ";
+    const bool neutral_error = s.message.rfind(prefix, 0) == 0;
+    return fail(o.neutral + ": " + (neutral_error ? s.message.substr(prefix.size()) : s.message));
+  }
+  const double preprocess_ms = msSince(t0);
+  targets.clear();
+  std::unique_ptr<GpuRigFrames> gpu;
+  if (o.device == "gpu") {
+    gpu = std::make_unique<GpuRigFrames>();
+    if (Status s = gpu->create(rig, o.vk_device); !s) return fail("--device gpu: " + s.message);
+  }
+
+  std::vector<glm::vec3> shape(rig.vertexCount());
+  double eval_total = 0.0;
+  for (size_t f = 0; f < weights.frames.size(); ++f) {
+    const auto t1 = std::chrono::steady_clock::now();
+    if (gpu) {
+      if (Status s = gpu->evaluate(weights.frames[f], shape.data()); !s) return fail(s.message);
+    } else {
+      evaluateRig(rig, weights.frames[f].data(), shape.data());
+    }
+    eval_total += msSince(t1);
+    std::string path;
+    if (Status s = out.stagedPath(frameName(f), &path); !s) return fail(s.message);
+    char comment[96];
+    std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
+                  o.method.c_str());
+    if (Status s = writeObj(path, shape, rig.triangles, comment); !s)
+      return fail(o.out_dir + "/" + frameName(f) + ": cannot write");
+  }
+
+  nlohmann::ordered_json target_list = nlohmann::ordered_json::array();
+  for (size_t k = 0; k < rig.targets.size(); ++k)
+    target_list.push_back({{"name", rig.targets[k].name},
+                           {"file", o.targets[k]},
+                           {"moved_vertices", rig.targets[k].vertices.size()},
+                           {"plane", rig.targets[k].plane}});
+  const nlohmann::ordered_json report = {
+      {"inputs", {{"neutral", o.neutral}, {"weights", o.weights}}},
+      {"method", o.method},
+      {"device", gpu ? gpu->describe() : std::string("cpu")},
+      {"frames", weights.frames.size()},
+      {"vertices", rig.vertexCount()},
+      {"triangles", rig.triangles.size()},
+      {"entries", rig.entryCount()},
+      {"targets", target_list},
+      {"timing_ms", {{"preprocess", preprocess_ms}, {"evaluate_per_frame_mean", eval_total / double(weights.frames.size())}}},
+  };
+  std::string path;
+  if (Status s = out.stagedPath("report.json", &path); !s) return fail(s.message);
+  if (Status s = writeFileAtomic(path, report.dump(2) + "\n"); !s) return fail(o.out_dir + "/report.json: cannot write");
+  if (Status s = out.commit(); !s) return fail(s.message);
+  if (!o.quiet)
+    std::printf("morph rig: %zu vertices, %zu targets (%zu entries); %s on %s: %zu frames and report.json in %s "
+                "(preprocessing %.0f ms, evaluation %.3f ms/frame, %.0f ms in all)\n",
+                rig.vertexCount(), rig.targets.size(), rig.entryCount(), o.method.c_str(),
+                report["device"].get<std::string>().c_str(), weights.frames.size(), o.out_dir.c_str(), preprocess_ms,
+                eval_total / double(weights.frames.size()), msSince(start));
+  return 0;
+}
+
+}  // namespace
+
+void registerRig(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<RigOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "rig", "evaluate a face rig: NEUTRAL + one plan per target, blended by the weights in a CSV, one frame per row");
+  cmd->add_option("NEUTRAL", o->neutral, "the neutral mesh (.obj, .ply)")->required();
+  cmd->add_option("TARGETS", o->targets,
+                  "target meshes with NEUTRAL's vertices and triangles; each named by its file stem")
+      ->required();
+  cmd->add_option("--weights", o->weights,
+                  "CSV: a header row of target names (file stems; unnamed targets weigh 0), then one row of "
+                  "weights in [0, 1] per frame")
+      ->required();
+  cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json")->required();
+  cmd->add_option("--method", o->method, "every target's arcs: paper, uniform, linear or axis (as in morph run)")
+      ->capture_default_str();
+  cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target: 3, 9 or 12")
+      ->capture_default_str();
+  cmd->add_option("--device", o->device, "cpu (the reference, default) or gpu (the rig kernel, morph/vk/rig.h)")
+      ->capture_default_str();
+  cmd->add_option("--vk-device", o->vk_device, "with --device gpu: Vulkan device index or name substring");
+  cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+  cmd->callback([o, exit_code] { *exit_code = runRig(*o); });
+}
+
+}  // namespace morph::tools
