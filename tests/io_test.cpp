@@ -1,6 +1,7 @@
 // Tests for morph/io.h: OBJ, PLY and glTF readers, OBJ and atomic writers.
 // Inputs are written into a temporary directory by the tests themselves.
 #include "morph/io.h"
+#include "morph/rig_io.h"
 
 #include <gtest/gtest.h>
 
@@ -466,6 +467,31 @@ TEST_F(IoTest, GltfTargetByNameOrIndexAddsItsDeltas) {
   ASSERT_TRUE(readGltfPair(unnamed, "1", &from, &to));
   EXPECT_EQ(to.positions[3], glm::vec3(0.25f, 1, 0));
   EXPECT_EQ(readGltfPair(unnamed, "frown", &from, &to).message, unnamed + ": no morph target 'frown' (targets: 0, 1)");
+}
+
+TEST_F(IoTest, GltfRigReadsEveryTargetByName) {
+  // morph/rig_io.h readGltfRig: the base as the neutral mesh, each target as
+  // base + its deltas (quadBin's numbers), named from extras.targetNames.
+  const std::string p = write("quad_rig.gltf", gltf(quadBin(), quadRest("", kNames)));
+  Mesh neutral;
+  std::vector<NamedMesh> targets;
+  Status s = readGltfRig(p, &neutral, &targets);
+  ASSERT_TRUE(s) << s.message;
+  EXPECT_EQ(neutral.positions, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
+  EXPECT_EQ(neutral.triangles, tris({{0, 1, 2}, {0, 2, 3}}));
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_EQ(targets[0].name, "smile");
+  EXPECT_EQ(targets[0].mesh.positions, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0.5f}, {0, 1, 0}}));
+  EXPECT_EQ(targets[1].name, "frown");
+  EXPECT_EQ(targets[1].mesh.positions, (std::vector<glm::vec3>{{0, 0, -1}, {1, 0, 0}, {1, 1, 0}, {0.25f, 1, 0}}));
+  EXPECT_EQ(targets[1].mesh.triangles, neutral.triangles);
+  // Without names, the indices.
+  ASSERT_TRUE(readGltfRig(write("quad_rig_unnamed.gltf", gltf(quadBin(), quadRest())), &neutral, &targets));
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_EQ(targets[0].name, "0");
+  EXPECT_EQ(targets[1].name, "1");
+  const std::string none = write("none.gltf", gltf(quadBin(), R"("meshes":[{"name":"plain"}])"));
+  EXPECT_EQ(readGltfRig(none, &neutral, &targets).message, none + ": no mesh has morph targets");
 }
 
 TEST_F(IoTest, GlbGivesTheSameAsGltf) {

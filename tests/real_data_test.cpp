@@ -133,5 +133,30 @@ TEST(RealData, FaceRigOfAllShapes) {
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
 
+TEST(RealData, GltfRigOfTheRobotsFace) {
+  // RobotExpressive.glb's face: three morph targets (Angry, Surprised, Sad) as
+  // a rig; each at weight 1 alone is what readGltfPair reads for it.
+  const std::string path = sharedData() + "/robot-expressive/RobotExpressive.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data not found (" << path << ")";
+  Mesh neutral;
+  std::vector<NamedMesh> targets;
+  Status s = readGltfRig(path, &neutral, &targets);
+  ASSERT_TRUE(s.ok()) << s.message;
+  ASSERT_EQ(targets.size(), 3u);
+  EXPECT_EQ(targets[0].name, "Angry");
+  Rig rig;
+  s = buildRig(neutral, targets, PlanOptions{}, Method::Uniform, &rig);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(evaluateRig(rig, {0.0f, 0.0f, 0.0f}), neutral.positions);
+  for (size_t k = 0; k < 3; ++k) {
+    Mesh from, to;
+    ASSERT_TRUE(readGltfPair(path, targets[k].name, &from, &to).ok());
+    std::vector<float> w(3, 0.0f);
+    w[k] = 1.0f;
+    EXPECT_EQ(evaluateRig(rig, w), to.positions) << targets[k].name;
+    EXPECT_EQ(from.positions, neutral.positions);
+  }
+}
+
 }  // namespace
 }  // namespace morph

@@ -22,6 +22,8 @@
 // with the default options; plus the ICT face rig (neutral → jawOpen) when the
 // shared data is found (--data, else $MORPH_SHARED_DATA, else ../shared/data).
 //
+// `morph bench --rig` times the rig kernels instead (see "rigs" below).
+//
 // The output buffer is device-local memory the bench allocates itself (the
 // Context's host buffers would put a discrete GPU's writes across the bus).
 #include <volk.h>
@@ -31,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -44,9 +47,12 @@
 #include "morph/io.h"
 #include "morph/plan.h"
 #include "morph/plan_layout.h"
+#include "morph/rig.h"
+#include "morph/rig_io.h"
 #include "morph/shapes.h"
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
+#include "morph/vk/rig.h"
 
 namespace morph::tools {
 namespace {
@@ -66,6 +72,8 @@ struct BenchOptions {
   std::string json, csv, data;
   bool no_face = false;
   bool quiet = false;
+  bool rig = false;              // --rig: the rig kernels instead (runRigBench)
+  size_t rig_vertices = 500000;  // --rig-vertices: the generated rig's size
 };
 
 // ---------------------------------------------------------------- statistics
@@ -493,6 +501,211 @@ Targets checkTargets(const std::vector<MeshResult>& results) {
   return t;
 }
 
+// ---------------------------------------------------------------- rigs (morph bench --rig)
+//
+// The rig kernels of morph/vk/rig.h, arc (uniform) against linear (classic
+// blend shapes over the same sparse entries), and the CPU reference
+// evaluateRig, on:
+//   - the face rig: the ICT face kit (neutral + every expression shape beside
+//     it, one plan each, default options) when found, else a generated rig of
+//     the same vertex count with 55 targets built as below;
+//   - a generated rig of --rig-vertices vertices (default 500,000) and 55
+//     targets: one plan of a capsule twisted by 1 rad and bent by 90°
+//     (morph::buildPlan, 3 planes), and target k = that plan on the window of
+//     10 % of the vertex indices starting at k·V/55 (wrapping), vertices that
+//     do not move dropped — so each vertex is in about 5.5 targets;
+// each with two weight patterns per frame: every target active (weights
+// 0.05 … 0.95, changing per frame) and 8 targets active (the others 0, which
+// cost the kernels a branch each). Timing as for the plans: timestamps around
+// each cmdEvaluate, one submit per frame, kernels interleaved frame by frame.
+// Bytes per frame: both kernels read per vertex the neutral vec4 (16) and two
+// offsets (8) and write 16; per entry its target index (4) and, if active,
+// the arc kernel its record and axis word (36; P' only at w ≥ 1), the linear
+// kernel P' (16).
+
+struct RigCase {
+  std::string mesh, weights;  // weights: "all" or "8"
+  size_t vertices = 0, targets = 0, entries = 0, active = 0;
+  double build_ms = 0;
+  KernelResult arc, linear, cpu;
+  double arc_over_linear = 0;
+};
+
+constexpr size_t kRigTargets = 55;
+
+// The generated rig described above.
+Status generatedRig(size_t vertices, Rig* out) {
+  MeshPair pair;
+  if (Status s = capsulePair(vertices, &pair); !s) return s;
+  // capsulePair bends its capsule; twist it first so that every vertex moves.
+  Mesh from{pair.from, pair.triangles};
+  const Mesh to = bent(twisted(from, 1.0, 4.0), kPi / 2, 1.0, 4.0);
+  if (Status s = validatePair(from, to, &pair); !s) return s;
+  PlanOptions options;
+  options.planes = candidatePlanes(3);
+  Plan plan;
+  if (Status s = buildPlan(pair, options, &plan); !s) return s;
+  Rig rig;
+  rig.neutral = pair.from;
+  rig.triangles = pair.triangles;
+  const size_t n = rig.neutral.size(), window = std::max<size_t>(1, n / 10);
+  for (size_t k = 0; k < kRigTargets; ++k) {
+    RigTarget t;
+    t.name = "generated" + std::to_string(k);
+    const size_t start = k * n / kRigTargets;
+    for (size_t i = 0; i < n; ++i) {
+      if ((i + n - start) % n >= window || plan.targets[i] == rig.neutral[i]) continue;
+      t.vertices.push_back(uint32_t(i));
+      t.records.push_back(plan.records[i]);
+      t.axes.push_back(plan.axes[i]);
+      t.targets.push_back(plan.targets[i]);
+    }
+    rig.targets.push_back(std::move(t));
+  }
+  *out = std::move(rig);
+  return Status::success();
+}
+
+Status faceRig(const std::string& dir, Rig* out) {
+  std::vector<std::string> paths;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.path().extension() == ".obj" && entry.path().filename() != "generic_neutral_mesh.obj")
+      paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  Mesh neutral;
+  std::vector<NamedMesh> targets;
+  if (Status s = readRigMeshes(dir + "/generic_neutral_mesh.obj", paths, &neutral, &targets); !s) return s;
+  return buildRig(neutral, targets, PlanOptions{}, Method::Uniform, out);
+}
+
+// Weights of frame f: target k's weight changes from frame to frame within
+// [0.05, 0.95]; with `active` < K, only targets (f + j·K/active) mod K for j <
+// active are non-zero.
+std::vector<float> rigWeights(size_t k_count, size_t active, int f) {
+  std::vector<float> w(k_count, 0.0f);
+  for (size_t j = 0; j < active; ++j) {
+    const size_t k = active >= k_count ? j : (size_t(f) + j * k_count / active) % k_count;
+    w[k] = 0.05f + 0.9f * float((k + size_t(f)) % 19) / 18.0f;
+  }
+  return w;
+}
+
+Status timeRig(const BenchOptions& o, vk::Context* c, const vk::RigEvaluator& ev, TimestampTimer* timer,
+               const Rig& rig, size_t active, RigCase* out) {
+  const size_t n = rig.vertexCount();
+  out->vertices = n;
+  out->targets = rig.targets.size();
+  out->entries = rig.entryCount();
+  out->active = active;
+  std::unique_ptr<vk::GpuRig> gpu;
+  if (Status s = ev.upload(rig, &gpu); !s) return s;
+  OutputBuffer output(c);
+  if (Status s = output.create(VkDeviceSize(n) * kOutputBytes); !s) return s;
+  out->arc.kernel = "rig-arc-uniform";
+  out->linear.kernel = "rig-linear";
+  out->cpu.kernel = "cpu-rig-uniform";
+  out->arc.clock = out->linear.clock = "gpu-timestamp";
+  out->cpu.clock = "cpu-chrono";
+  std::vector<glm::vec3> positions(n);
+  for (int f = 0; f < o.warmup + o.frames; ++f) {
+    const std::vector<float> w = rigWeights(rig.targets.size(), active, f);
+    for (KernelResult* r : {&out->arc, &out->linear}) {
+      const vk::RigKernel kernel = r == &out->arc ? vk::RigKernel::Arc : vk::RigKernel::Linear;
+      double ms = 0;
+      if (Status s = timer->time(
+              [&](VkCommandBuffer cmd) { ev.cmdEvaluate(cmd, *gpu, w.data(), output.buffer(), 0, kernel); }, &ms);
+          !s)
+        return s;
+      if (f >= o.warmup) r->samples_ms.push_back(ms);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    evaluateRig(rig, w.data(), positions.data());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (f >= o.warmup) out->cpu.samples_ms.push_back(ms);
+  }
+  volatile float sink = positions.empty() ? 0.0f : positions[n / 2].x;
+  (void)sink;
+  for (KernelResult* r : {&out->arc, &out->linear, &out->cpu}) finish(r, n);
+  if (out->linear.stats.median > 0) out->arc_over_linear = out->arc.stats.median / out->linear.stats.median;
+  return Status::success();
+}
+
+int runRigBench(const BenchOptions& o, vk::Context* c, const vk::Evaluator& evaluator, const std::string& face_dir) {
+  auto fail = [](const Status& s) {
+    std::fprintf(stderr, "morph bench: %s\n", s.message.c_str());
+    return 1;
+  };
+  std::unique_ptr<vk::RigEvaluator> ev;
+  if (Status s = vk::RigEvaluator::create(evaluator, &ev); !s) return fail(s);
+  TimestampTimer timer(c);
+  if (Status s = timer.create(); !s) return fail(s);
+  std::vector<RigCase> cases;
+  struct Source {
+    std::string mesh;
+    size_t vertices;  // 0: the ICT face kit
+  };
+  std::vector<Source> sources;
+  if (!face_dir.empty())
+    sources.push_back({"ict-face", 0});
+  else
+    sources.push_back({"generated-face-size", 26719});
+  sources.push_back({"generated", o.rig_vertices});
+  for (const Source& src : sources) {
+    Rig rig;
+    if (!o.quiet) std::fprintf(stderr, "morph bench --rig: %s: building the rig\n", src.mesh.c_str());
+    const auto t0 = std::chrono::steady_clock::now();
+    if (Status s = src.vertices ? generatedRig(src.vertices, &rig) : faceRig(face_dir, &rig); !s) return fail(s);
+    const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    for (size_t active : {rig.targets.size(), std::min<size_t>(8, rig.targets.size())}) {
+      if (!o.quiet) std::fprintf(stderr, "morph bench --rig: %s, %zu active: timing\n", src.mesh.c_str(), active);
+      RigCase rc;
+      rc.mesh = src.mesh;
+      rc.build_ms = build_ms;
+      rc.weights = active == rig.targets.size() ? "all" : std::to_string(active);
+      if (Status s = timeRig(o, c, *ev, &timer, rig, active, &rc); !s) return fail(s);
+      cases.push_back(std::move(rc));
+    }
+  }
+  if (!o.quiet) {
+    std::printf("device: %s; driver: %s; %d frames after %d warm-up, one submit per frame\n", c->deviceName().c_str(),
+                c->driverInfo().c_str(), o.frames, o.warmup);
+    std::printf("\n%-20s %9s %7s %9s %7s %-16s %9s %9s %9s\n", "rig", "vertices", "targets", "entries", "active",
+                "kernel", "min ms", "median ms", "p95 ms");
+    for (const RigCase& rc : cases)
+      for (const KernelResult* k : {&rc.arc, &rc.linear, &rc.cpu})
+        std::printf("%-20s %9zu %7zu %9zu %7zu %-16s %9.3f %9.3f %9.3f\n", rc.mesh.c_str(), rc.vertices, rc.targets,
+                    rc.entries, rc.active, k->kernel.c_str(), k->stats.min, k->stats.median, k->stats.p95);
+    std::printf("\n");
+    for (const RigCase& rc : cases)
+      std::printf("%s, %zu vertices, %zu targets (%zu entries, built in %.0f ms), %zu active: arc / linear rig "
+                  "kernel time %.2fx\n",
+                  rc.mesh.c_str(), rc.vertices, rc.targets, rc.entries, rc.build_ms, rc.active, rc.arc_over_linear);
+  }
+  if (!o.json.empty()) {
+    using J = nlohmann::ordered_json;
+    J list = J::array();
+    for (const RigCase& rc : cases) {
+      J kernels = J::array();
+      for (const KernelResult* k : {&rc.arc, &rc.linear, &rc.cpu}) {
+        J kj = {{"kernel", k->kernel}, {"clock", k->clock}};
+        addStats(&kj, k->stats);
+        kj["samples_ms"] = k->samples_ms;
+        kernels.push_back(std::move(kj));
+      }
+      list.push_back({{"rig", rc.mesh}, {"vertices", rc.vertices}, {"targets", rc.targets}, {"entries", rc.entries},
+                      {"active_targets", rc.active}, {"build_ms", rc.build_ms}, {"kernels", std::move(kernels)},
+                      {"arc_over_linear_time", rc.arc_over_linear}});
+    }
+    const J doc = {{"tool", "morph bench --rig"},
+                   {"device", {{"name", c->deviceName()}, {"driver", c->driverInfo()}}},
+                   {"settings", {{"frames", o.frames}, {"warmup", o.warmup}, {"submits_per_frame", 1}}},
+                   {"rigs", std::move(list)}};
+    if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) return fail(s);
+  }
+  return 0;
+}
+
 int run(const BenchOptions& o) {
   if (o.frames < 1) {
     std::fprintf(stderr, "morph bench: --frames must be at least 1 (got %d)\n", o.frames);
@@ -545,6 +758,7 @@ int run(const BenchOptions& o) {
     }
   }
 
+  if (o.rig) return runRigBench(o, context.get(), *evaluator, face_dir);
   const VkPhysicalDeviceProperties& props = context->properties();
   const std::string device_name = context->deviceName();
   const std::string driver = context->driverInfo();
@@ -760,6 +974,10 @@ void registerBench(CLI::App& app, int* exit_code) {
                   "shared data folder holding ict-facekit/ (default: $MORPH_SHARED_DATA, else ../shared/data)");
   cmd->add_flag("--no-face", o->no_face, "skip the ICT face rig (neutral -> jawOpen)");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success (use with --json or --csv)");
+  cmd->add_flag("--rig", o->rig,
+                "time the rig kernels instead (morph/vk/rig.h): arc against linear rig, 55 targets at the face "
+                "rig's size (the ICT face kit if found) and at --rig-vertices");
+  cmd->add_option("--rig-vertices", o->rig_vertices, "with --rig: vertices of the generated rig")->capture_default_str();
   cmd->callback([o, exit_code] { *exit_code = run(*o); });
 }
 

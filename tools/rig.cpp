@@ -1,8 +1,11 @@
-// tools/rig.cpp — `morph rig NEUTRAL TARGETS… --weights FILE.csv -o DIR`: a
-// face rig's frames (morph/rig.h), one per row of the weights CSV
-// (morph/rig_io.h), on the CPU reference or the GPU rig kernel.
+// tools/rig.cpp — `morph rig NEUTRAL TARGETS… --weights FILE.csv -o DIR` (or
+// `morph rig FILE.gltf --weights …`): a face rig's frames (morph/rig.h), one
+// per row of the weights CSV (morph/rig_io.h), on the CPU reference or the GPU
+// rig kernel.
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -67,6 +70,12 @@ class GpuRigFrames {
   vk::HostBuffer output_;
 };
 
+bool isGltf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".gltf" || ext == ".glb";
+}
+
 double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -97,7 +106,17 @@ int runRig(const RigOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   Mesh neutral;
   std::vector<NamedMesh> targets;
-  if (Status s = readRigMeshes(o.neutral, o.targets, &neutral, &targets); !s) return fail(s.message);
+  std::vector<std::string> target_files = o.targets;  // for messages and the report
+  if (isGltf(o.neutral)) {
+    if (!o.targets.empty())
+      return fail(o.neutral + ": a glTF file holds the whole rig: give no target files (got " + o.targets[0] + ")");
+    if (Status s = readGltfRig(o.neutral, &neutral, &targets); !s) return fail(s.message);
+    target_files.clear();
+    for (const NamedMesh& t : targets) target_files.push_back(o.neutral + " (target " + t.name + ")");
+  } else {
+    if (o.targets.empty()) return fail(o.neutral + ": needs target mesh files (TARGETS), or give one glTF file");
+    if (Status s = readRigMeshes(o.neutral, o.targets, &neutral, &targets); !s) return fail(s.message);
+  }
   std::vector<std::string> names;
   for (const NamedMesh& t : targets) names.push_back(t.name);
   // The weights before the plans: a bad CSV costs nothing.
@@ -112,7 +131,7 @@ int runRig(const RigOptions& o) {
     // buildRig names the target; name its file.
     for (size_t k = 0; k < targets.size(); ++k)
       if (s.message.rfind(targets[k].name + ": ", 0) == 0)
-        return fail(o.targets[k] + s.message.substr(targets[k].name.size()));
+        return fail(target_files[k] + s.message.substr(targets[k].name.size()));
     const std::string prefix = "neutral mesh: ";
     const bool neutral_error = s.message.rfind(prefix, 0) == 0;
     return fail(o.neutral + ": " + (neutral_error ? s.message.substr(prefix.size()) : s.message));
@@ -147,7 +166,7 @@ int runRig(const RigOptions& o) {
   nlohmann::ordered_json target_list = nlohmann::ordered_json::array();
   for (size_t k = 0; k < rig.targets.size(); ++k)
     target_list.push_back({{"name", rig.targets[k].name},
-                           {"file", o.targets[k]},
+                           {"file", target_files[k]},
                            {"moved_vertices", rig.targets[k].vertices.size()},
                            {"plane", rig.targets[k].plane}});
   const nlohmann::ordered_json report = {
@@ -180,10 +199,12 @@ void registerRig(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<RigOptions>();
   CLI::App* cmd = app.add_subcommand(
       "rig", "evaluate a face rig: NEUTRAL + one plan per target, blended by the weights in a CSV, one frame per row");
-  cmd->add_option("NEUTRAL", o->neutral, "the neutral mesh (.obj, .ply)")->required();
-  cmd->add_option("TARGETS", o->targets,
-                  "target meshes with NEUTRAL's vertices and triangles; each named by its file stem")
+  cmd->add_option("NEUTRAL", o->neutral,
+                  "the neutral mesh (.obj, .ply), or a glTF/GLB file whose first mesh with morph targets is the "
+                  "whole rig (targets named by extras.targetNames, else by index)")
       ->required();
+  cmd->add_option("TARGETS", o->targets,
+                  "target meshes with NEUTRAL's vertices and triangles; each named by its file stem");
   cmd->add_option("--weights", o->weights,
                   "CSV: a header row of target names (file stems; unnamed targets weigh 0), then one row of "
                   "weights in [0, 1] per frame")

@@ -1,5 +1,6 @@
 // morph/rig_io.h — reading a rig's files: the neutral mesh and its targets
-// (one mesh file per target, named by its file stem), and weight tables.
+// (one mesh file per target, named by its file stem, or one glTF file with
+// morph targets), and weight tables.
 //
 // Every failure is one line naming the file ("PATH: what is wrong", with the
 // line number for the weights CSV).
@@ -19,6 +20,13 @@ namespace morph {
 /// 'jawOpen' is also OTHER_PATH's"). Connectivity is checked by buildRig.
 Status readRigMeshes(const std::string& neutral_path, const std::vector<std::string>& target_paths, Mesh* neutral,
                      std::vector<NamedMesh>* targets);
+
+/// A glTF 2.0 file (.gltf, .glb) as a rig: the first mesh with morph targets
+/// (as readGltfPair in morph/io.h reads it: primitives merged, sparse
+/// accessors applied), its base POSITION as the neutral mesh and every morph
+/// target as a target, named from extras.targetNames (its 0-based index where
+/// a name is missing). Fails like readGltfPair.
+Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets);
 
 /// One weight vector per frame, in the rig's target order.
 struct RigWeights {

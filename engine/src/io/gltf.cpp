@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "morph/io.h"
+#include "morph/rig_io.h"
 #include "detail.h"
 
 namespace morph {
@@ -392,49 +393,87 @@ Status io_detail::loadGltfModel(const std::string& path, tinygltf::Model* model)
   return loadModelImpl(path, model);
 }
 
-Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
-  tinygltf::Model model;
-  if (Status s = loadModelImpl(path, &model); !s) return s;
+namespace {
 
+// The first mesh with morph targets, its name for messages and its target
+// names (morph/io.h readGltfPair).
+struct MorphMesh {
   const tinygltf::Mesh* mesh = nullptr;
+  std::string name;
+  std::vector<std::string> targets;
+};
+
+Status findMorphMesh(const std::string& path, const tinygltf::Model& model, MorphMesh* out) {
   size_t meshIndex = 0;
-  for (size_t m = 0; m < model.meshes.size() && mesh == nullptr; ++m) {
+  for (size_t m = 0; m < model.meshes.size() && out->mesh == nullptr; ++m) {
     for (const tinygltf::Primitive& primitive : model.meshes[m].primitives) {
       if (!primitive.targets.empty()) {
-        mesh = &model.meshes[m];
+        out->mesh = &model.meshes[m];
         meshIndex = m;
         break;
       }
     }
   }
+  const tinygltf::Mesh* mesh = out->mesh;
   if (mesh == nullptr) return Status::failure(path + ": no mesh has morph targets");
-  const std::string meshName =
-      "mesh " + std::to_string(meshIndex) + (mesh->name.empty() ? "" : " '" + mesh->name + "'");
-
+  out->name = "mesh " + std::to_string(meshIndex) + (mesh->name.empty() ? "" : " '" + mesh->name + "'");
   const size_t targetCount = mesh->primitives.front().targets.size();
   for (size_t p = 0; p < mesh->primitives.size(); ++p) {
     if (mesh->primitives[p].targets.size() != targetCount)
-      return Status::failure(path + ": " + meshName + " primitive " + std::to_string(p) + " has " +
+      return Status::failure(path + ": " + out->name + " primitive " + std::to_string(p) + " has " +
                              std::to_string(mesh->primitives[p].targets.size()) + " morph targets, primitive 0 has " +
                              std::to_string(targetCount));
   }
-  const std::vector<std::string> names = targetNames(*mesh, targetCount);
-  size_t chosen = 0;
-  if (!findTarget(names, target, &chosen))
-    return Status::failure(path + ": no morph target '" + target + "' (targets: " + listTargets(names) + ")");
+  out->targets = targetNames(*mesh, targetCount);
+  return Status::success();
+}
 
+// Every primitive of the mesh with target `chosen`: the base and moved meshes.
+Status readTarget(const std::string& path, const tinygltf::Model& model, const MorphMesh& m, size_t chosen,
+                  Mesh* from, Mesh* to) {
   AccessorReader reader(model);
   Mesh base, moved;
-  for (size_t p = 0; p < mesh->primitives.size(); ++p) {
-    const std::string where = meshName + " primitive " + std::to_string(p);
-    if (Status s = addPrimitive(path, model, &reader, mesh->primitives[p], where, chosen, &base, &moved); !s)
+  for (size_t p = 0; p < m.mesh->primitives.size(); ++p) {
+    const std::string where = m.name + " primitive " + std::to_string(p);
+    if (Status s = addPrimitive(path, model, &reader, m.mesh->primitives[p], where, chosen, &base, &moved); !s)
       return s;
   }
-  if (base.positions.empty()) return Status::failure(path + ": " + meshName + " has no vertices");
-  if (base.triangles.empty()) return Status::failure(path + ": " + meshName + " has no triangles");
+  if (base.positions.empty()) return Status::failure(path + ": " + m.name + " has no vertices");
+  if (base.triangles.empty()) return Status::failure(path + ": " + m.name + " has no triangles");
   moved.triangles = base.triangles;
   *from = std::move(base);
   *to = std::move(moved);
+  return Status::success();
+}
+
+}  // namespace
+
+Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
+  tinygltf::Model model;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
+  MorphMesh m;
+  if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  size_t chosen = 0;
+  if (!findTarget(m.targets, target, &chosen))
+    return Status::failure(path + ": no morph target '" + target + "' (targets: " + listTargets(m.targets) + ")");
+  return readTarget(path, model, m, chosen, from, to);
+}
+
+Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets) {
+  tinygltf::Model model;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
+  MorphMesh m;
+  if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  Mesh base;
+  std::vector<NamedMesh> list;
+  for (size_t k = 0; k < m.targets.size(); ++k) {
+    NamedMesh t;
+    t.name = m.targets[k].empty() ? std::to_string(k) : m.targets[k];
+    if (Status s = readTarget(path, model, m, k, &base, &t.mesh); !s) return s;
+    list.push_back(std::move(t));
+  }
+  *neutral = std::move(base);
+  *targets = std::move(list);
   return Status::success();
 }
 
