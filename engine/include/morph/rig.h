@@ -9,7 +9,11 @@
 // neutral one (P' != P in float, compared exactly, component by component; an
 // exact comparison, not a threshold, so that every vertex a target does not
 // move stays bit for bit where it is — a threshold would drop real, small
-// motions and make the result depend on the mesh's scale).
+// motions and make the result depend on the mesh's scale). The price, on the
+// ICT face kit: its 57 shapes differ from the neutral mesh at 665,454 vertex
+// entries (44 % of 57 × 26,719 vertices); 460,490 of them move by more than
+// 10^-6 of the bounding diagonal and 296,252 by more than 10^-4 — the rest is
+// mostly the shapes' export noise, which the rig keeps and reproduces.
 //
 // Exactness (CPU reference and GPU kernel alike):
 // - all weights 0 → the neutral positions, bit for bit;
