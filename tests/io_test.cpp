@@ -494,6 +494,57 @@ TEST_F(IoTest, GltfRigReadsEveryTargetByName) {
   EXPECT_EQ(readGltfRig(none, &neutral, &targets).message, none + ": no mesh has morph targets");
 }
 
+// The quad with a weights animation on a node showing it: keyframes at 0, 1, 2
+// s with the weights (smile, frown) given here (bytes 156-167 the times,
+// 168-191 the weights).
+std::string animatedQuad(const std::vector<float>& weights, const std::string& interpolation = "LINEAR") {
+  Bytes b;
+  b.data = quadBin();
+  putVec3s(b, {0.0f, 1.0f, 2.0f});
+  for (float w : weights) b.put<float>(w);
+  std::string rest = quadRest("", kNames);
+  const std::string views_end = R"("byteLength":144}])";
+  const std::string accessors_end = R"("byteOffset":96,"componentType":5126,"count":4,"type":"VEC3"}])";
+  rest.replace(rest.find(views_end), views_end.size(),
+               R"("byteLength":144},{"buffer":0,"byteOffset":156,"byteLength":)" +
+                   std::to_string(12 + 4 * weights.size()) + "}]");
+  rest.replace(rest.find(accessors_end), accessors_end.size(),
+               R"("byteOffset":96,"componentType":5126,"count":4,"type":"VEC3"},
+{"bufferView":2,"byteOffset":0,"componentType":5126,"count":3,"type":"SCALAR"},
+{"bufferView":2,"byteOffset":12,"componentType":5126,"count":)" +
+                   std::to_string(weights.size()) + R"(,"type":"SCALAR"}])");
+  rest += R"(,"nodes":[{"mesh":1}],"animations":[{"channels":[{"sampler":0,"target":{"node":0,"path":"weights"}}],
+"samplers":[{"input":4,"output":5,"interpolation":")" + interpolation + R"("}]}])";
+  return gltf(b.data, rest);
+}
+
+TEST_F(IoTest, GltfRigWeightsComeFromItsAnimation) {
+  RigWeights w;
+  const std::string p = write("animated.gltf", animatedQuad({0, 0, 1, 0, 0.25f, 0.5f}));
+  Status s = readGltfRigWeights(p, &w);
+  ASSERT_TRUE(s) << s.message;
+  ASSERT_EQ(w.frames.size(), 3u);
+  EXPECT_EQ(w.frames[0], (std::vector<float>{0, 0}));
+  EXPECT_EQ(w.frames[1], (std::vector<float>{1, 0}));
+  EXPECT_EQ(w.frames[2], (std::vector<float>{0.25f, 0.5f}));
+  // CUBICSPLINE: (in-tangent, value, out-tangent) per keyframe, 2 weights each.
+  const std::string c = write("cubic.gltf", animatedQuad({9, 9, 0.5f, 0.125f, 9, 9, 7, 7, 1, 0, 7, 7, 5, 5, 0, 1, 5, 5},
+                                                         "CUBICSPLINE"));
+  s = readGltfRigWeights(c, &w);
+  ASSERT_TRUE(s) << s.message;
+  ASSERT_EQ(w.frames.size(), 3u);
+  EXPECT_EQ(w.frames[0], (std::vector<float>{0.5f, 0.125f}));
+  EXPECT_EQ(w.frames[2], (std::vector<float>{0, 1}));
+  const std::string bad = write("bad_weight.gltf", animatedQuad({0, 0, 1.5f, 0, 0, 0}));
+  EXPECT_EQ(readGltfRigWeights(bad, &w).message,
+            bad + ": animation 0 keyframe 1: weight 1.500000 of target 0 is outside [0, 1]");
+  const std::string short_ = write("short_weights.gltf", animatedQuad({0, 0, 1, 0, 0.25f}));
+  EXPECT_EQ(readGltfRigWeights(short_, &w).message,
+            short_ + ": animation 0 has 5 weights for 3 keyframes of 2 targets");
+  const std::string still = write("still.gltf", gltf(quadBin(), quadRest("", kNames)));
+  EXPECT_EQ(readGltfRigWeights(still, &w).message, still + ": no animation of the weights of mesh 1 'quad'");
+}
+
 TEST_F(IoTest, GlbGivesTheSameAsGltf) {
   Mesh a, b, c, d;
   ASSERT_TRUE(readGltfPair(write("q.gltf", gltf(quadBin(), quadRest("", kNames))), "smile", &a, &b));

@@ -121,7 +121,13 @@ int runRig(const RigOptions& o) {
   for (const NamedMesh& t : targets) names.push_back(t.name);
   // The weights before the plans: a bad CSV costs nothing.
   RigWeights weights;
-  if (Status s = readRigWeights(o.weights, names, &weights); !s) return fail(s.message);
+  if (!o.weights.empty()) {
+    if (Status s = readRigWeights(o.weights, names, &weights); !s) return fail(s.message);
+  } else if (isGltf(o.neutral)) {
+    if (Status s = readGltfRigWeights(o.neutral, &weights); !s) return fail(s.message + " (give --weights)");
+  } else {
+    return fail(o.neutral + ": --weights FILE.csv is required (only a glTF input can bring its own animation)");
+  }
   StagedDirectory out;
   if (Status s = out.open(o.out_dir); !s) return fail(s.message);
 
@@ -170,7 +176,7 @@ int runRig(const RigOptions& o) {
                            {"moved_vertices", rig.targets[k].vertices.size()},
                            {"plane", rig.targets[k].plane}});
   const nlohmann::ordered_json report = {
-      {"inputs", {{"neutral", o.neutral}, {"weights", o.weights}}},
+      {"inputs", {{"neutral", o.neutral}, {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}}},
       {"method", o.method},
       {"device", gpu ? gpu->describe() : std::string("cpu")},
       {"frames", weights.frames.size()},
@@ -207,8 +213,8 @@ void registerRig(CLI::App& app, int* exit_code) {
                   "target meshes with NEUTRAL's vertices and triangles; each named by its file stem");
   cmd->add_option("--weights", o->weights,
                   "CSV: a header row of target names (file stems; unnamed targets weigh 0), then one row of "
-                  "weights in [0, 1] per frame")
-      ->required();
+                  "weights in [0, 1] per frame (default for a glTF input: its weights animation, one frame per "
+                  "keyframe)");
   cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json")->required();
   cmd->add_option("--method", o->method, "every target's arcs: paper, uniform, linear or axis (as in morph run)")
       ->capture_default_str();

@@ -1,8 +1,9 @@
 // The rig evaluator: two pipelines on an Evaluator's borrowed device, through
 // its function table (evaluator_impl.h).
-#include "morph/vk/rig.h"
-
+// evaluator_impl.h first: it defines VK_NO_PROTOTYPES before Vulkan's header.
 #include "evaluator_impl.h"
+
+#include "morph/vk/rig.h"
 #include "morph/vk/rig_interface.h"
 #include "shaders/rig_comp.h"
 #include "shaders/rig_linear_comp.h"

@@ -43,6 +43,14 @@ struct RigWeights {
 /// morph/rig_layout.h), no frames.
 Status readRigWeights(const std::string& path, const std::vector<std::string>& target_names, RigWeights* out);
 
+/// The weights animation of a glTF rig (readGltfRig): the first animation
+/// channel, in file order, that animates the `weights` of a node showing the
+/// rig's mesh; one frame per keyframe, its weights as stored (the value of a
+/// CUBICSPLINE keyframe, not its tangents), in the mesh's target order. Fails
+/// with "PATH: …" when there is none, its accessors are malformed or not
+/// float, the count is not keyframes × targets, or a weight is outside [0, 1].
+Status readGltfRigWeights(const std::string& path, RigWeights* out);
+
 /// The same from text in memory (`path` only names it in messages).
 Status parseRigWeights(const std::string& path, const std::string& text, const std::vector<std::string>& target_names,
                        RigWeights* out);

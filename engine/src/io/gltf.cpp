@@ -477,4 +477,56 @@ Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh
   return Status::success();
 }
 
+Status readGltfRigWeights(const std::string& path, RigWeights* out) {
+  tinygltf::Model model;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
+  MorphMesh m;
+  if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  const int mesh_index = int(m.mesh - model.meshes.data());
+  // The first channel, in file order, that animates the weights of a node
+  // showing this mesh.
+  for (size_t a = 0; a < model.animations.size(); ++a) {
+    const tinygltf::Animation& animation = model.animations[a];
+    for (const tinygltf::AnimationChannel& channel : animation.channels) {
+      if (channel.target_path != "weights" || channel.target_node < 0 ||
+          size_t(channel.target_node) >= model.nodes.size() || model.nodes[size_t(channel.target_node)].mesh != mesh_index)
+        continue;
+      const std::string where = "animation " + std::to_string(a);
+      if (channel.sampler < 0 || size_t(channel.sampler) >= animation.samplers.size())
+        return Status::failure(path + ": " + where + " has a channel with sampler " + std::to_string(channel.sampler) +
+                               ", which does not exist");
+      const tinygltf::AnimationSampler& sampler = animation.samplers[size_t(channel.sampler)];
+      const bool cubic = sampler.interpolation == "CUBICSPLINE";
+      AccessorReader reader(model);
+      std::vector<double> times, values;
+      size_t keys = 0, count = 0;
+      if (!reader.read(sampler.input, where + " input", &times, &keys) ||
+          !reader.read(sampler.output, where + " weights", &values, &count))
+        return Status::failure(path + ": " + reader.error());
+      if (model.accessors[size_t(sampler.output)].componentType != kFloat)
+        return Status::failure(path + ": " + where + " weights must be float (normalized integers are not supported)");
+      const size_t k_count = m.targets.size(), per_key = (cubic ? 3 : 1) * k_count;
+      if (keys == 0 || values.size() != keys * per_key)
+        return Status::failure(path + ": " + where + " has " + std::to_string(values.size()) + " weights for " +
+                               std::to_string(keys) + " keyframes of " + std::to_string(k_count) + " targets");
+      RigWeights w;
+      for (size_t f = 0; f < keys; ++f) {
+        std::vector<float> frame(k_count);
+        for (size_t k = 0; k < k_count; ++k) {
+          // CUBICSPLINE keeps (in-tangent, value, out-tangent) per keyframe.
+          const double v = values[f * per_key + (cubic ? k_count : 0) + k];
+          if (!(v >= 0.0 && v <= 1.0))
+            return Status::failure(path + ": " + where + " keyframe " + std::to_string(f) + ": weight " +
+                                   std::to_string(v) + " of target " + std::to_string(k) + " is outside [0, 1]");
+          frame[k] = float(v);
+        }
+        w.frames.push_back(std::move(frame));
+      }
+      *out = std::move(w);
+      return Status::success();
+    }
+  }
+  return Status::failure(path + ": no animation of the weights of " + m.name);
+}
+
 }  // namespace morph
