@@ -508,7 +508,8 @@ Targets checkTargets(const std::vector<MeshResult>& results) {
 // evaluateRig, on:
 //   - the face rig: the ICT face kit (neutral + every expression shape beside
 //     it, one plan each, default options) when found, else a generated rig of
-//     the same vertex count with 55 targets built as below;
+//     its vertex count (26,719, as near as capsulePair gets: within 1 %) with
+//     55 targets built as below;
 //   - a generated rig of --rig-vertices vertices (default 500,000) and 55
 //     targets: one plan of a capsule twisted by 1 rad and bent by 90°
 //     (morph::buildPlan, 3 planes), and target k = that plan on the window of
