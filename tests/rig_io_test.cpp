@@ -21,6 +21,8 @@ TEST(RigIo, WeightsByHeaderNameUnnamedTargetsAreZero) {
   ASSERT_EQ(w.frames.size(), 2u);
   EXPECT_EQ(w.frames[0], (std::vector<float>{1.0f, 0.0f, 0.5f}));
   EXPECT_EQ(w.frames[1], (std::vector<float>{0.25f, 0.0f, 0.0f}));
+  ASSERT_TRUE(parse("\xEF\xBB\xBFjawOpen\n0.5\n", &w).ok());  // a spreadsheet's byte order mark
+  EXPECT_EQ(w.frames[0], (std::vector<float>{0.5f, 0.0f, 0.0f}));
 }
 
 TEST(RigIo, BadWeightsNameTheFileAndLine) {

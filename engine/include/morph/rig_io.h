@@ -36,8 +36,9 @@ struct RigWeights {
 /// A weights CSV: a header row of target names (each one of `target_names`,
 /// none twice; targets not named get weight 0 in every frame), then one row
 /// per frame of as many numbers, each in [0, 1] (decimal or exponent
-/// notation, as the OBJ reader reads coordinates; spaces around fields allowed; CRLF allowed; blank lines ignored). At
-/// least one frame. Fails with "PATH:LINE: what is wrong" — an unknown or
+/// notation, as the OBJ reader reads coordinates; spaces around fields, CRLF
+/// and a UTF-8 byte order mark allowed; blank lines ignored). At least one
+/// frame. Fails with "PATH:LINE: what is wrong" — an unknown or
 /// repeated name, a row with the wrong number of fields, a field that is not
 /// a number, a weight outside [0, 1] (weights are not extrapolated: see
 /// morph/rig_layout.h), no frames.

@@ -58,6 +58,7 @@ Status parseRigWeights(const std::string& path, const std::string& text, const s
   bool have_header = false;
   RigWeights w;
   size_t line_no = 0, pos = 0;
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // a UTF-8 byte order mark, as spreadsheets write
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
