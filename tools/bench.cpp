@@ -701,6 +701,9 @@ int runRigBench(const BenchOptions& o, vk::Context* c, const vk::Evaluator& eval
     const J doc = {{"tool", "morph bench --rig"},
                    {"device", {{"name", c->deviceName()}, {"driver", c->driverInfo()}}},
                    {"settings", {{"frames", o.frames}, {"warmup", o.warmup}, {"submits_per_frame", 1}}},
+                   {"bytes_read_per_active_entry",
+                    {{"arc", vk::GpuRig::kArcBytesPerEntry}, {"linear", vk::GpuRig::kLinearBytesPerEntry}}},
+                   {"bytes_per_vertex", {{"read", 16 + 8}, {"written", kOutputBytes}}},
                    {"rigs", std::move(list)}};
     if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) return fail(s);
   }

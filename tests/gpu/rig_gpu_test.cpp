@@ -233,6 +233,32 @@ TEST_F(GpuRigTest, TooManyTargetsIsAClearError) {
   EXPECT_FALSE(gr);
 }
 
+TEST_F(GpuRigTest, RecordsPastMaxStorageBufferRangeAreAClearError) {
+  // One entry more than maxStorageBufferRange / 32 bytes of records: refused
+  // before anything is copied (so only the entry counts need to exist here).
+  const uint64_t limit = context_->properties().limits.maxStorageBufferRange;
+  const uint64_t entries = limit / sizeof(gpu::MorphArcRecord) + 1;
+  const uint32_t n = 4096;
+  Rig rig;
+  rig.neutral.assign(n, glm::vec3(1.0f));
+  for (uint64_t left = entries; left > 0;) {
+    RigTarget t;
+    const uint32_t m = uint32_t(std::min<uint64_t>(n, left));
+    t.vertices.resize(m);
+    for (uint32_t i = 0; i < m; ++i) t.vertices[i] = i;
+    left -= m;
+    rig.targets.push_back(std::move(t));
+  }
+  ASSERT_EQ(rig.entryCount(), entries);
+  std::unique_ptr<vk::GpuRig> gr;
+  const Status s = rig_evaluator_->upload(rig, &gr);
+  EXPECT_NE(s.message.find(std::to_string(entries) + " entries needs a " + std::to_string(entries * 32) +
+                           "-byte buffer, more than maxStorageBufferRange (" + std::to_string(limit) + " bytes)"),
+            std::string::npos)
+      << s.message;
+  EXPECT_FALSE(gr);
+}
+
 TEST_F(GpuRigTest, FaceRigMatchesTheCpuReference) {
   const char* env = std::getenv("MORPH_SHARED_DATA");
   const std::string dir = std::string(env ? env : MORPH_SHARED_DATA_DIR) + "/ict-facekit";
