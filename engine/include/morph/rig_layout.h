@@ -70,7 +70,8 @@ MORPH_FN MorphRigSum morphRigAdd(MorphRigSum s, vec3 p, vec3 a) {
   return s;
 }
 
-/* Classic blend shapes: adds w·(P' − P), w clamped to [0, 1]. */
+/* Classic blend shapes: adds min(w, 1)·(P' − P), 0 < w (the caller skips the
+ * inactive targets, as for the arcs). */
 MORPH_FN vec3 morphRigLinearAdd(vec3 sum, vec3 p, vec3 target, float w) {
   float c = w < 1.0f ? w : 1.0f;
   return sum + c * (target - p);
