@@ -10,18 +10,21 @@ file(MAKE_DIRECTORY ${MORPH_GENERATED}/shaders)
 set(MORPH_SPIRV_FILES "")
 set(MORPH_SHADER_HEADERS "")
 set(MORPH_GRAPHICS_SHADER_HEADERS "")
-# NAME.comp → NAME_comp.h (const uint32_t kNameComp[]) and NAME.spv; the
-# graphics stages NAME.vert|.frag → NAME_vert.h (kNameVert) and NAME_vert.spv.
-foreach(file arc.comp lerp.comp copy.comp normals.comp raster.vert raster.frag)
+# NAME.comp → NAME_comp.h (const uint32_t kNameComp[]; rig_linear → kRigLinearComp)
+# and NAME.spv; the graphics stages NAME.vert|.frag → NAME_vert.h (kNameVert)
+# and NAME_vert.spv.
+foreach(file arc.comp lerp.comp copy.comp normals.comp rig.comp rig_linear.comp raster.vert raster.frag)
   get_filename_component(name ${file} NAME_WE)
   get_filename_component(stage ${file} LAST_EXT)
   string(SUBSTRING ${stage} 1 -1 stage)
-  string(SUBSTRING ${name} 0 1 first)
-  string(TOUPPER ${first} first)
-  string(SUBSTRING ${name} 1 -1 rest)
-  string(SUBSTRING ${stage} 0 1 stage_first)
-  string(TOUPPER ${stage_first} stage_first)
-  string(SUBSTRING ${stage} 1 -1 stage_rest)
+  string(REPLACE "_" ";" parts "${name};${stage}")
+  set(var k)
+  foreach(part ${parts})
+    string(SUBSTRING ${part} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${part} 1 -1 rest)
+    string(APPEND var ${first}${rest})
+  endforeach()
   set(header ${MORPH_GENERATED}/shaders/${name}_${stage}.h)
   if(stage STREQUAL "comp")
     set(spv ${MORPH_GENERATED}/shaders/${name}.spv)
@@ -31,8 +34,7 @@ foreach(file arc.comp lerp.comp copy.comp normals.comp raster.vert raster.frag)
   add_custom_command(
     OUTPUT ${header} ${spv}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/engine/include
-            -I${CMAKE_CURRENT_SOURCE_DIR}/include --depfile ${spv}.d
-            --vn k${first}${rest}${stage_first}${stage_rest}
+            -I${CMAKE_CURRENT_SOURCE_DIR}/include --depfile ${spv}.d --vn ${var}
             -o ${header} ${MORPH_SHADER_DIR}/${file}
     COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/engine/include
             -I${CMAKE_CURRENT_SOURCE_DIR}/include -o ${spv} ${MORPH_SHADER_DIR}/${file}
@@ -56,7 +58,7 @@ target_include_directories(morph_graphics_shaders INTERFACE ${MORPH_GENERATED} $
 add_dependencies(morph_graphics_shaders morph_graphics_shader_headers)
 set(MORPH_SPIRV_FILES ${MORPH_SPIRV_FILES} PARENT_SCOPE)
 
-add_library(morph_vk STATIC src/embed.cpp ${MORPH_SHADER_HEADERS})
+add_library(morph_vk STATIC src/embed.cpp src/rig.cpp ${MORPH_SHADER_HEADERS})
 add_library(morph::vk ALIAS morph_vk)
 target_include_directories(morph_vk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -22,4 +22,7 @@ void registerRender(CLI::App& app, int* exit_code);
 /// Adds `morph quality` likewise.
 void registerQuality(CLI::App& app, int* exit_code);
 
+/// Adds `morph rig` likewise (tools/rig.cpp).
+void registerRig(CLI::App& app, int* exit_code);
+
 }  // namespace morph::tools

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   registerPlot(app, &exit_code);
   registerRender(app, &exit_code);
   registerQuality(app, &exit_code);
+  registerRig(app, &exit_code);
 
   try {
     app.parse(argc, argv);

@@ -41,3 +41,6 @@ set_tests_properties(cli.gltf_viewer PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKI
 # `morph render`: PNG size, no validation messages, bad input leaves no picture.
 add_test(NAME cli.render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.render PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# `morph rig`: frames from a weights CSV, exact neutral and single targets, bad input, GPU against CPU.
+add_test(NAME cli.rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.rig PROPERTIES LABELS "cpu;gpu;cli" TIMEOUT 300)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "morph/io.h"
+#include "morph/rig_io.h"
 #include "detail.h"
 
 namespace morph {
@@ -392,50 +393,140 @@ Status io_detail::loadGltfModel(const std::string& path, tinygltf::Model* model)
   return loadModelImpl(path, model);
 }
 
-Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
-  tinygltf::Model model;
-  if (Status s = loadModelImpl(path, &model); !s) return s;
+namespace {
 
+// The first mesh with morph targets, its name for messages and its target
+// names (morph/io.h readGltfPair).
+struct MorphMesh {
   const tinygltf::Mesh* mesh = nullptr;
+  std::string name;
+  std::vector<std::string> targets;
+};
+
+Status findMorphMesh(const std::string& path, const tinygltf::Model& model, MorphMesh* out) {
   size_t meshIndex = 0;
-  for (size_t m = 0; m < model.meshes.size() && mesh == nullptr; ++m) {
+  for (size_t m = 0; m < model.meshes.size() && out->mesh == nullptr; ++m) {
     for (const tinygltf::Primitive& primitive : model.meshes[m].primitives) {
       if (!primitive.targets.empty()) {
-        mesh = &model.meshes[m];
+        out->mesh = &model.meshes[m];
         meshIndex = m;
         break;
       }
     }
   }
+  const tinygltf::Mesh* mesh = out->mesh;
   if (mesh == nullptr) return Status::failure(path + ": no mesh has morph targets");
-  const std::string meshName =
-      "mesh " + std::to_string(meshIndex) + (mesh->name.empty() ? "" : " '" + mesh->name + "'");
-
+  out->name = "mesh " + std::to_string(meshIndex) + (mesh->name.empty() ? "" : " '" + mesh->name + "'");
   const size_t targetCount = mesh->primitives.front().targets.size();
   for (size_t p = 0; p < mesh->primitives.size(); ++p) {
     if (mesh->primitives[p].targets.size() != targetCount)
-      return Status::failure(path + ": " + meshName + " primitive " + std::to_string(p) + " has " +
+      return Status::failure(path + ": " + out->name + " primitive " + std::to_string(p) + " has " +
                              std::to_string(mesh->primitives[p].targets.size()) + " morph targets, primitive 0 has " +
                              std::to_string(targetCount));
   }
-  const std::vector<std::string> names = targetNames(*mesh, targetCount);
-  size_t chosen = 0;
-  if (!findTarget(names, target, &chosen))
-    return Status::failure(path + ": no morph target '" + target + "' (targets: " + listTargets(names) + ")");
+  out->targets = targetNames(*mesh, targetCount);
+  return Status::success();
+}
 
+// Every primitive of the mesh with target `chosen`: the base and moved meshes.
+Status readTarget(const std::string& path, const tinygltf::Model& model, const MorphMesh& m, size_t chosen,
+                  Mesh* from, Mesh* to) {
   AccessorReader reader(model);
   Mesh base, moved;
-  for (size_t p = 0; p < mesh->primitives.size(); ++p) {
-    const std::string where = meshName + " primitive " + std::to_string(p);
-    if (Status s = addPrimitive(path, model, &reader, mesh->primitives[p], where, chosen, &base, &moved); !s)
+  for (size_t p = 0; p < m.mesh->primitives.size(); ++p) {
+    const std::string where = m.name + " primitive " + std::to_string(p);
+    if (Status s = addPrimitive(path, model, &reader, m.mesh->primitives[p], where, chosen, &base, &moved); !s)
       return s;
   }
-  if (base.positions.empty()) return Status::failure(path + ": " + meshName + " has no vertices");
-  if (base.triangles.empty()) return Status::failure(path + ": " + meshName + " has no triangles");
+  if (base.positions.empty()) return Status::failure(path + ": " + m.name + " has no vertices");
+  if (base.triangles.empty()) return Status::failure(path + ": " + m.name + " has no triangles");
   moved.triangles = base.triangles;
   *from = std::move(base);
   *to = std::move(moved);
   return Status::success();
+}
+
+}  // namespace
+
+Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
+  tinygltf::Model model;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
+  MorphMesh m;
+  if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  size_t chosen = 0;
+  if (!findTarget(m.targets, target, &chosen))
+    return Status::failure(path + ": no morph target '" + target + "' (targets: " + listTargets(m.targets) + ")");
+  return readTarget(path, model, m, chosen, from, to);
+}
+
+Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets) {
+  tinygltf::Model model;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
+  MorphMesh m;
+  if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  Mesh base;
+  std::vector<NamedMesh> list;
+  for (size_t k = 0; k < m.targets.size(); ++k) {
+    NamedMesh t;
+    t.name = m.targets[k].empty() ? std::to_string(k) : m.targets[k];
+    if (Status s = readTarget(path, model, m, k, &base, &t.mesh); !s) return s;
+    list.push_back(std::move(t));
+  }
+  *neutral = std::move(base);
+  *targets = std::move(list);
+  return Status::success();
+}
+
+Status readGltfRigWeights(const std::string& path, RigWeights* out) {
+  tinygltf::Model model;
+  if (Status s = loadModelImpl(path, &model); !s) return s;
+  MorphMesh m;
+  if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  const int mesh_index = int(m.mesh - model.meshes.data());
+  // The first channel, in file order, that animates the weights of a node
+  // showing this mesh.
+  for (size_t a = 0; a < model.animations.size(); ++a) {
+    const tinygltf::Animation& animation = model.animations[a];
+    for (const tinygltf::AnimationChannel& channel : animation.channels) {
+      if (channel.target_path != "weights" || channel.target_node < 0 ||
+          size_t(channel.target_node) >= model.nodes.size() || model.nodes[size_t(channel.target_node)].mesh != mesh_index)
+        continue;
+      const std::string where = "animation " + std::to_string(a);
+      if (channel.sampler < 0 || size_t(channel.sampler) >= animation.samplers.size())
+        return Status::failure(path + ": " + where + " has a channel with sampler " + std::to_string(channel.sampler) +
+                               ", which does not exist");
+      const tinygltf::AnimationSampler& sampler = animation.samplers[size_t(channel.sampler)];
+      const bool cubic = sampler.interpolation == "CUBICSPLINE";
+      AccessorReader reader(model);
+      std::vector<double> times, values;
+      size_t keys = 0, count = 0;
+      if (!reader.read(sampler.input, where + " input", &times, &keys) ||
+          !reader.read(sampler.output, where + " weights", &values, &count))
+        return Status::failure(path + ": " + reader.error());
+      if (model.accessors[size_t(sampler.output)].componentType != kFloat)
+        return Status::failure(path + ": " + where + " weights must be float (normalized integers are not supported)");
+      const size_t k_count = m.targets.size(), per_key = (cubic ? 3 : 1) * k_count;
+      if (keys == 0 || values.size() != keys * per_key)
+        return Status::failure(path + ": " + where + " has " + std::to_string(values.size()) + " weights for " +
+                               std::to_string(keys) + " keyframes of " + std::to_string(k_count) + " targets");
+      RigWeights w;
+      for (size_t f = 0; f < keys; ++f) {
+        std::vector<float> frame(k_count);
+        for (size_t k = 0; k < k_count; ++k) {
+          // CUBICSPLINE keeps (in-tangent, value, out-tangent) per keyframe.
+          const double v = values[f * per_key + (cubic ? k_count : 0) + k];
+          if (!(v >= 0.0 && v <= 1.0))
+            return Status::failure(path + ": " + where + " keyframe " + std::to_string(f) + ": weight " +
+                                   std::to_string(v) + " of target " + std::to_string(k) + " is outside [0, 1]");
+          frame[k] = float(v);
+        }
+        w.frames.push_back(std::move(frame));
+      }
+      *out = std::move(w);
+      return Status::success();
+    }
+  }
+  return Status::failure(path + ": no animation of the weights of " + m.name);
 }
 
 }  // namespace morph
