@@ -9,37 +9,15 @@
 #include "morph/shapes.h"
 #include "morph/vertex_axis.h"
 #include "morph/volume.h"
+#include "rigid_turn.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
+using test::pairOf;
 
-MeshPair pairOf(const Mesh& a, const Mesh& b) {
-  MeshPair pair;
-  EXPECT_TRUE(validatePair(a, b, &pair).ok());
-  return pair;
-}
-
-// Largest distance from the exact rigid path (the mesh turned by t·angle about
-// the axis through `origin`), over t = 0, 0.05, …, 1, relative to the diagonal.
-double pathError(const Mesh& mesh, const glm::dvec3& axis, double angle, const glm::dvec3& origin,
-                 const Plan& plan, const MeshPair& pair) {
-  double worst = 0.0;
-  for (int k = 0; k <= 20; ++k) {
-    const float t = float(k) / 20.0f;
-    const std::vector<glm::vec3> got = evaluate(plan, t, Method::Uniform);
-    const Mesh want = rotated(mesh, axis, double(t) * angle, origin);
-    for (size_t i = 0; i < got.size(); ++i)
-      worst = std::max(worst, glm::length(glm::dvec3(got[i]) - glm::dvec3(want.positions[i])));
-  }
-  return worst / boundingDiagonal(pair);
-}
-
-struct Turn {
-  glm::dvec3 axis;
-  double degrees;
-};
+using test::Turn;
 
 class VertexAxisRigid : public ::testing::TestWithParam<Turn> {};
 
@@ -53,7 +31,7 @@ TEST_P(VertexAxisRigid, FollowsTheExactTurn) {
     const MeshPair pair = pairOf(mesh, rotated(mesh, turn.axis, turn.degrees * kPi / 180.0, origin));
     Plan plan;
     ASSERT_TRUE(buildVertexAxisPlan(pair, &plan).ok());
-    EXPECT_LE(pathError(mesh, turn.axis, turn.degrees * kPi / 180.0, origin, plan, pair), 1e-4);
+    EXPECT_LE(test::planPathError(mesh, turn.axis, turn.degrees * kPi / 180.0, origin, plan, pair), 1e-4);
     EXPECT_EQ(plan.chosenTrial().counts.own, pair.vertexCount());
   }
 }

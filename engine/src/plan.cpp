@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "morph/evaluate.h"
+#include "morph/midpoint.h"
 #include "morph/topology.h"
 #include "morph/vertex_axis.h"
 #include "morph/volume.h"
@@ -28,6 +29,15 @@ const char* toString(Method method) {
     case Method::Linear: return "linear";
   }
   return "?";
+}
+
+void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan) {
+  plan->volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
+  plan->volume_target = cappedVolume(pair.to, pair.triangles, boundary);
+  trial.volume_half = cappedVolume(evaluate(*plan, 0.5f, Method::Uniform), pair.triangles, boundary);
+  trial.deviation = std::abs(0.5 * (plan->volume_initial + plan->volume_target) - trial.volume_half);
+  plan->trials = {trial};
+  plan->chosen = 0;
 }
 
 void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint32_t kind,
@@ -287,6 +297,7 @@ Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const
 
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   if (options.centres == Centres::VertexAxis) return buildVertexAxisPlan(pair, out);
+  if (options.centres == Centres::ArapMidpoint) return buildMidpointPlan(pair, out);
   if (options.planes.empty()) return Status::failure("no candidate planes");
   const Stage s = makeStage(pair, options);
   const size_t k_count = options.planes.size();

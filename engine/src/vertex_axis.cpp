@@ -7,7 +7,6 @@
 #include <glm/geometric.hpp>
 
 #include "morph/circle.h"
-#include "morph/evaluate.h"
 #include "morph/topology.h"
 #include "morph/volume.h"
 
@@ -103,12 +102,7 @@ Status buildVertexAxisPlan(const MeshPair& pair, Plan* out) {
     else ++trial.counts.linear;
   }
   const Boundary boundary = findBoundary(adj, pair.triangles);
-  plan.volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
-  plan.volume_target = cappedVolume(pair.to, pair.triangles, boundary);
-  trial.volume_half = cappedVolume(evaluate(plan, 0.5f, Method::Uniform), pair.triangles, boundary);
-  trial.deviation = std::abs(0.5 * (plan.volume_initial + plan.volume_target) - trial.volume_half);
-  plan.trials = {trial};
-  plan.chosen = 0;
+  finishSingleTrial(pair, boundary, trial, &plan);
   *out = std::move(plan);
   return Status::success();
 }

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "morph/arap.h"
 #include "morph/circle.h"
 #include "morph/mesh.h"
 #include "morph/normals.h"
@@ -61,6 +62,10 @@ enum class Centres {
   /// Beyond the paper: every vertex's own best-fit rotation axis and a screw
   /// motion about it (morph/vertex_axis.h); normals and planes are not used.
   VertexAxis,
+  /// Beyond the paper: every vertex on the circle through its ARAP t = 0.5
+  /// position, evaluated with Method::Uniform (morph/midpoint.h); normals and
+  /// planes are not used.
+  ArapMidpoint,
 };
 
 /// What buildPlan uses.
@@ -92,6 +97,17 @@ struct PlaneTrial {
   KindCounts counts;
 };
 
+/// How well a Centres::ArapMidpoint plan meets its ARAP midpoint M
+/// (morph/midpoint.h): |M − Q| per vertex, Q the arc's own t = 0.5 point, in
+/// the mesh's length unit (double precision, before packing into float).
+struct MidpointFit {
+  bool used = false;          ///< false for every other kind of plan
+  double residual_max = 0.0;
+  double residual_mean = 0.0;
+  size_t clamped = 0;         ///< sagittas shortened to the largest turn
+  ArapStats arap;             ///< what the ARAP preprocessing found
+};
+
 /// The plan: everything the per-frame evaluation needs, in the GPU's layout,
 /// plus what the preprocessing decided (for reports).
 struct Plan {
@@ -106,12 +122,14 @@ struct Plan {
   double volume_initial = 0.0;  ///< capped volume of the initial shape
   double volume_target = 0.0;   ///< capped volume of the target shape
   size_t missing_normals = 0;   ///< vertices without a normal (morph/normals.h)
+  MidpointFit midpoint;         ///< Centres::ArapMidpoint only
 
   size_t vertexCount() const { return records.size(); }
   const PlaneTrial& chosenTrial() const { return trials[chosen]; }
 };
 
-/// Runs the whole preprocessing. Fails only on an empty plane list.
+/// Runs the whole preprocessing. Fails on an empty plane list (Centres::Paper)
+/// and, for Centres::ArapMidpoint, when the ARAP factorisation fails.
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 
 /// Packs one vertex's arc into its record and axis word. `p` is the vertex's
@@ -121,6 +139,14 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 /// (MORPH_KIND_LINE); θ is clamped below π in float.
 void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint32_t kind,
              gpu::MorphArcRecord* record, uint32_t* axis_word);
+
+struct Boundary;  // morph/volume.h
+/// Completes a plan built without candidate planes (Centres::VertexAxis,
+/// Centres::ArapMidpoint) whose records, axes and targets are filled: sets its
+/// initial and target capped volumes (over `boundary`, found for
+/// pair.triangles), `trial`'s t = 0.5 volume (Method::Uniform) and deviation,
+/// and makes `trial` its single, chosen trial.
+void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan);
 
 /// The plan for one given plane only, with its single trial filled in
 /// (buildPlan runs the same steps per candidate). For tests and tools that

@@ -1,0 +1,131 @@
+// morph/arap.h — as-rigid-as-possible shape interpolation: the quality
+// reference, and the source of the midpoint arcs (morph/midpoint.h).
+//
+// Alexa, Cohen-Or and Levin 2000, "As-Rigid-As-Possible Shape Interpolation",
+// in the surface form (as in Liu, Yan and Martin 2011, and Xu et al.'s
+// Poisson interpolation): per triangle f of the initial mesh,
+//  1. the affine map A_f from the initial to the target triangle, made
+//     invertible by a fourth vertex offset along the normal, as in Sumner and
+//     Popović's deformation transfer: with edges e1 = p2 − p1, e2 = p3 − p1
+//     and n = e1 × e2, the columns [e1, e2, n/√|n|] map to the target's
+//     [e1', e2', n'/√|n'|], A_f = W·V⁻¹ (the normal column scales like a
+//     length, so a uniform scaling by s gives A_f = s·I);
+//  2. the polar decomposition A_f = R_f·S_f (via the SVD A = UΣVᵀ:
+//     R = U·D·Vᵀ, S = V·D·Σ·Vᵀ, D = diag(1, 1, det(UVᵀ)), so R is a proper
+//     rotation; S is symmetric, and positive semi-definite unless the
+//     triangle's map reverses orientation, det A_f ≤ 0, counted in the stats);
+//  3. A_f(t) = R_f(t)·((1 − t)·I + t·S_f), R_f(t) the rotation by t·φ_f about
+//     R_f's axis — the slerp of R_f's unit quaternion (taken with w ≥ 0) from
+//     the identity, so 0 ≤ φ_f ≤ π, the shorter way round. Near φ = π the
+//     axis is still well defined (Eigen's quaternion from a matrix is
+//     Shepperd's stable method), but at φ = π exactly the two senses are the
+//     same rotation and the one taken is arbitrary per triangle: neighbouring
+//     triangles may then turn opposite ways and the in-between shapes tear.
+//     Turns up to a little below 180° are followed (tests: 175°).
+// The positions at t minimise Σ_f a_f·‖∇_f x − A_f(t)‖², a_f the initial
+// triangle's area and ∇_f x the gradient of the piecewise-linear map of the
+// initial triangle onto the new positions (a 3×3 matrix with ∇_f x · n_f = 0,
+// so the normal column of A_f(t) adds the same constant to every x and only
+// A_f(t) restricted to the triangle's plane matters). The normal equations are
+// K·x = b(t) with K the cotangent stiffness matrix of the initial mesh, the
+// same for every t: it is factorised once (Eigen::SimplicialLDLT, AMD
+// ordering) and each shape costs one right-hand side (O(T)) and one pair of
+// triangular solves for the three coordinates.
+//
+// Translation is not in the energy (Alexa et al.): it is fixed per connected
+// component. The component's area-weighted surface centroid (weights: the
+// initial areas) follows the screw motion of the component's best-fit rigid
+// motion from the initial to the target shape (Kabsch with the same weights:
+// rotation R_g by φ_g about w_g; the centroid turns by t·φ_g about the axis
+// parallel to w_g that carries it onto its target centroid, plus the linear
+// part along w_g — morph/circle.h planeCircle). So a rigid motion of a
+// component, a turn about any axis, through the centroid or not, is followed
+// exactly at every t. Where no rotation is determined (a collinear
+// component) or φ_g < 1e-9 rad the centroid moves on the straight line, which
+// is Alexa et al.'s rule. (A straight centroid path would turn a rigid turn
+// about an off-centroid axis into the right shapes, shifted by chord point −
+// arc point of the centroid, and drags the fixed base of a bend along.)
+//
+// Defined behaviour for meshes as they come:
+//  - components: triangles sharing a vertex are in one component; each is
+//    solved with its own pinned vertex (its smallest index, then moved by the
+//    centroid rule) and its own centroid path, so several components are
+//    independent;
+//  - degenerate triangles (in the initial mesh: sine of the angle between its
+//    two edges ≤ 1e-8, or a repeated index) carry no weight and connect
+//    nothing; a triangle degenerate only in the target has a singular A_f and
+//    is used (its S_f has a zero eigenvalue);
+//  - vertices in no non-degenerate triangle (isolated vertices, vertices of
+//    degenerate triangles only) move on the straight line (1 − t)·P + t·P';
+//  - open meshes need nothing special (the energy has no boundary term).
+// t ≤ 0 returns the initial positions and t ≥ 1 the target positions, bit for
+// bit. The result is equivariant under moving, turning and uniformly scaling
+// both meshes together (it uses only edge vectors, rotations fitted to them,
+// and centroids). Cost: create O(T) plus the factorisation; shape O(T) plus
+// the solves, whatever t.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "morph/mesh.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// What the preprocessing found.
+struct ArapStats {
+  size_t components = 0;           ///< connected components (non-degenerate triangles)
+  size_t free_vertices = 0;        ///< unknowns of the factorised system
+  size_t linear_vertices = 0;      ///< vertices in no non-degenerate triangle
+  size_t skipped_triangles = 0;    ///< degenerate in the initial mesh: no weight
+  size_t reversed_triangles = 0;   ///< det A_f ≤ 0 (degenerate or flipped in the target)
+  double max_angle = 0.0;          ///< the largest per-triangle turn φ_f, radians
+};
+
+/// The ARAP interpolation of one mesh pair, factorised and ready to give the
+/// shape at any t. Holds its own copy of what it needs (the pair may go away).
+/// Movable, not copyable; thread-compatible (const calls may run concurrently).
+class ArapInterpolation {
+ public:
+  ArapInterpolation();
+  ~ArapInterpolation();
+  ArapInterpolation(ArapInterpolation&&) noexcept;
+  ArapInterpolation& operator=(ArapInterpolation&&) noexcept;
+
+  /// Computes the per-triangle maps and their polar decompositions and
+  /// factorises the system matrix. O(T) plus the sparse Cholesky
+  /// factorisation. Fails (with a one-line message) only when the
+  /// factorisation does: a system that is not positive definite in floating
+  /// point (for example triangles so thin that their weights overflow).
+  static Status create(const MeshPair& pair, ArapInterpolation* out);
+
+  /// The shape at time t, in double precision: writes vertexCount() positions
+  /// to `out` (caller-owned). t ≤ 0: the initial positions, t ≥ 1: the target
+  /// positions, exactly (converted from float). Must not be called on a
+  /// default-constructed object.
+  void shape(double t, glm::dvec3* out) const;
+
+  /// The same rounded to float, as frames are written (t ≤ 0 and t ≥ 1 copy
+  /// the pair's float positions bit for bit).
+  void shape(double t, glm::vec3* out) const;
+
+  /// The energy Σ_f a_f·‖∇_f x − A_f(t)·T_f‖² of `positions` (vertexCount()
+  /// of them) at time t, with T_f the projector onto triangle f's plane: what
+  /// shape() minimises, computed directly from its definition (not from the
+  /// factorised system), for tests and diagnostics. Units: length² (area
+  /// times a dimensionless squared matrix norm).
+  double energy(double t, const glm::dvec3* positions) const;
+
+  size_t vertexCount() const;
+  const ArapStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace morph

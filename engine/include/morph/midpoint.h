@@ -1,0 +1,61 @@
+// morph/midpoint.h — beyond the paper: arcs through an ARAP midpoint.
+//
+// The per-vertex arcs of the paper (and of morph/vertex_axis.h) are chosen
+// vertex by vertex; a bend is not one turn per vertex (../shared/paper/NOTES.md,
+// last section). Here the shape at t = 0.5 comes from a global method instead:
+//  1. M = the t = 0.5 shape of the as-rigid-as-possible interpolation
+//     (morph/arap.h), computed once in preprocessing (one factorisation, one
+//     solve);
+//  2. per vertex, the circle through P, Q and P', where Q is M projected onto
+//     the plane bisecting the chord PP' perpendicularly; Q is then the arc's
+//     own midpoint, which the uniform evaluation (constant angular speed,
+//     Method::Uniform, plan_layout.h morphArcUniform) passes at t = 0.5.
+// Why the projection: at t = 0.5 the uniform evaluation of any record — any
+// circle, any screw (circle plus axial motion) — is equidistant from P and P'
+// (the half screw carries P to it and it to P'), so it lies on that bisecting
+// plane. Q, the point of the plane nearest M, is therefore the best any plan
+// of this format can do at t = 0.5 with uniform timing; the residual |M − Q| is
+// M's offset along the chord, reported in Plan::midpoint.
+// Limits of the format: a record turns by θ < π, so the midpoint's distance
+// from the chord's midpoint (the sagitta) is below the half chord c·tan(θ/4);
+// a sagitta beyond c·tan(θ_max/4), θ_max = π − 10⁻³, is shortened to it (the
+// residual grows by the difference; counted as `clamped`). P' = P (to within
+// 1e-12 of the pair's bounding diagonal) or a sagitta giving θ < 1e-9 rad
+// gives a straight line (its midpoint is the chord's). The motion is plain
+// circles, no axial part (h = 0).
+// The plan is an ordinary plan (morph/plan.h): the same record and the same
+// CPU and GPU evaluators; every arc counts as an own circle. Its single trial
+// is named "ARAP midpoint arcs" (normal (0, 0, 0)).
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "morph/arap.h"
+#include "morph/circle.h"
+#include "morph/mesh.h"
+#include "morph/plan.h"
+#include "morph/status.h"
+
+namespace morph {
+
+/// The largest turn a midpoint arc is given (π − 10⁻³ rad).
+constexpr double kMidpointMaxAngle = 3.14159265358979323846 - 1e-3;
+
+/// The circle from P to P' whose arc midpoint is M projected onto the plane
+/// bisecting PP' (the header's construction), in double precision.
+/// `tiny` is the length below which P' = P (1e-12 × the bounding diagonal).
+/// Writes |M − Q| to `residual` and whether the sagitta was shortened to
+/// θ = kMidpointMaxAngle to `clamped` (both optional). A line has
+/// LinearReason::Stationary (P' = P) or ZeroAngle (M on the chord's line).
+Arc midpointArc(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec3& m, double tiny,
+                double* residual, bool* clamped);
+
+/// Builds the midpoint-arc plan with its own ARAP interpolation of `pair`.
+/// Fails only when the ARAP factorisation does (morph/arap.h).
+Status buildMidpointPlan(const MeshPair& pair, Plan* out);
+
+/// The same from an ARAP interpolation already built for this pair (so that a
+/// caller that also needs ARAP shapes factorises once).
+Status buildMidpointPlan(const MeshPair& pair, const ArapInterpolation& arap, Plan* out);
+
+}  // namespace morph

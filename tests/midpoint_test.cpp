@@ -1,0 +1,167 @@
+// Arcs through the ARAP midpoint (morph/midpoint.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include <glm/geometric.hpp>
+
+#include "morph/evaluate.h"
+#include "morph/midpoint.h"
+#include "morph/shapes.h"
+#include "morph/volume.h"
+#include "rigid_turn.h"
+
+namespace morph {
+namespace {
+
+using test::kPi;
+using test::pairOf;
+
+void expectNear(const glm::dvec3& a, const glm::dvec3& b, double tol) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+// A known circle: the unit circle about (1, 2, 3) in a plane turned about x,
+// P at angle 0, P' at 100°, M at 50° (the arc's midpoint) moved by 0.1 along
+// the chord. The construction must give that circle and a residual of 0.1.
+TEST(MidpointArc, RecoversTheCircleAndTheResidual) {
+  const glm::dvec3 c(1, 2, 3), ex(1, 0, 0), ey(0, std::cos(0.4), std::sin(0.4));
+  auto on = [&](double deg) { return c + std::cos(deg * kPi / 180) * ex + std::sin(deg * kPi / 180) * ey; };
+  const glm::dvec3 p = on(0), q = on(100);
+  const glm::dvec3 m = on(50) + 0.1 * glm::normalize(q - p);
+  double residual = -1.0;
+  bool clamped = true;
+  const Arc arc = midpointArc(p, q, m, 1e-12, &residual, &clamped);
+  ASSERT_TRUE(arc.isArc());
+  EXPECT_FALSE(clamped);
+  EXPECT_NEAR(residual, 0.1, 1e-12);
+  EXPECT_NEAR(arc.theta, 100 * kPi / 180, 1e-12);
+  expectNear(arc.centre, c, 1e-12);
+  expectNear(arc.axis, glm::cross(ex, ey), 1e-12);
+  EXPECT_EQ(arc.axial, 0.0);
+  expectNear(arcPointUniform(arc, p, q, 0.5), on(50), 1e-12);
+  expectNear(arcPointUniform(arc, p, q, 0.25), on(25), 1e-12);
+  expectNear(arcPointUniform(arc, p, q, 1.0), q, 1e-12);
+}
+
+TEST(MidpointArc, DegenerateCasesAreLines) {
+  double residual = 0.0;
+  bool clamped = false;
+  // P' = P: stationary; the residual is M's distance from P.
+  Arc arc = midpointArc({1, 1, 1}, {1, 1, 1}, {1, 1, 4}, 1e-12, &residual, &clamped);
+  EXPECT_EQ(arc.linear, LinearReason::Stationary);
+  EXPECT_NEAR(residual, 3.0, 1e-15);
+  // M on the chord's line: no circle; the residual is M's distance from the chord's midpoint.
+  arc = midpointArc({0, 0, 0}, {2, 0, 0}, {1.5, 0, 0}, 1e-12, &residual, &clamped);
+  EXPECT_EQ(arc.linear, LinearReason::ZeroAngle);
+  EXPECT_NEAR(residual, 0.5, 1e-15);
+}
+
+// A midpoint farther from the chord than the half chord would need θ ≥ π:
+// the sagitta is shortened to the largest turn the record holds.
+TEST(MidpointArc, SagittaBeyondTheHalfTurnIsClamped) {
+  double residual = 0.0;
+  bool clamped = false;
+  const Arc arc = midpointArc({-1, 0, 0}, {1, 0, 0}, {0, 3, 0}, 1e-12, &residual, &clamped);
+  ASSERT_TRUE(arc.isArc());
+  EXPECT_TRUE(clamped);
+  EXPECT_EQ(arc.theta, kMidpointMaxAngle);
+  const double sag = std::tan(0.25 * kMidpointMaxAngle);  // just below 1, the half chord
+  EXPECT_NEAR(residual, 3.0 - sag, 1e-12);
+  expectNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, sag, 0}, 1e-12);
+}
+
+using test::Turn;
+
+class MidpointRigid : public ::testing::TestWithParam<Turn> {};
+
+// A rigid turn through the centroid: ARAP's midpoint is the half turn, which
+// lies on every vertex's circle of the turn, so the arcs are the turn's own
+// circles and the uniform evaluation follows it at every t (float records:
+// ≤ 1e-4 of the diagonal, the project's target for rigid turns).
+TEST_P(MidpointRigid, FollowsTheTurn) {
+  const Turn turn = GetParam();
+  const double angle = turn.degrees * kPi / 180.0;
+  for (const Mesh& mesh : {cubeMesh(3), capsuleMesh(12, 10, 4, 0.4, 2.0)}) {
+    const glm::dvec3 c = test::surfaceCentroid(mesh);
+    const MeshPair pair = pairOf(mesh, rotated(mesh, turn.axis, angle, c));
+    Plan plan;
+    ASSERT_TRUE(buildMidpointPlan(pair, &plan).ok());
+    const double diagonal = boundingDiagonal(pair);
+    EXPECT_TRUE(plan.midpoint.used);
+    EXPECT_LE(plan.midpoint.residual_max, 1e-5 * diagonal);
+    EXPECT_EQ(plan.midpoint.clamped, 0u);
+    EXPECT_LE(test::planPathError(mesh, turn.axis, angle, c, plan, pair), 1e-4);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Axes, MidpointRigid,
+                         ::testing::Values(Turn{{0, 0, 1}, 30}, Turn{{1, 2, 3}, 30}, Turn{{1, 2, 3}, 120},
+                                           Turn{{-2, 1, 0.5}, 175}, Turn{{0, 1, 0}, 175}));
+
+double maxVolumeDeviation(const MeshPair& pair, const Plan& plan, Method method) {
+  const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+  const double v0 = cappedVolume(pair.from, pair.triangles, boundary), v1 = cappedVolume(pair.to, pair.triangles, boundary);
+  double worst = 0.0;
+  for (int k = 1; k < 20; ++k) {
+    const float t = float(k) / 20.0f;
+    worst = std::max(worst, std::abs(cappedVolume(evaluate(plan, t, method), pair.triangles, boundary) -
+                                     ((1 - double(t)) * v0 + double(t) * v1)));
+  }
+  return worst / (0.5 * (std::abs(v0) + std::abs(v1)));
+}
+
+// The bent rod: the arcs through ARAP's midpoint keep the volume better than
+// straight lines, and the plan passes the midpoint at t = 0.5 to within the
+// reported residual (plus float rounding of the records).
+TEST(MidpointPlan, BentRodBeatsLinearAndMeetsTheMidpoint) {
+  const Mesh rod = capsuleMesh(12, 24, 4, 0.3, 3.0);
+  const MeshPair pair = pairOf(rod, bent(rod, kPi / 2, 0.5, 3.0));
+  ArapInterpolation arap;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
+  Plan plan;
+  ASSERT_TRUE(buildMidpointPlan(pair, arap, &plan).ok());
+  const double linear = maxVolumeDeviation(pair, plan, Method::Linear);
+  const double arcs = maxVolumeDeviation(pair, plan, Method::Uniform);
+  EXPECT_GT(linear, 0.05);
+  EXPECT_LT(arcs, 0.5 * linear);
+
+  std::vector<glm::dvec3> m(pair.vertexCount());
+  arap.shape(0.5, m.data());
+  const std::vector<glm::vec3> half = evaluate(plan, 0.5f, Method::Uniform);
+  const double diagonal = boundingDiagonal(pair);
+  double worst_excess = 0.0, sum = 0.0;
+  for (size_t i = 0; i < m.size(); ++i) {
+    const double d = glm::length(glm::dvec3(half[i]) - m[i]);
+    worst_excess = std::max(worst_excess, d - plan.midpoint.residual_max);
+    sum += d;
+  }
+  EXPECT_LE(worst_excess, 1e-5 * diagonal);
+  EXPECT_GT(plan.midpoint.residual_max, 0.0);  // a bend is not a turn per vertex
+  EXPECT_LE(plan.midpoint.residual_mean, plan.midpoint.residual_max);
+  EXPECT_NEAR(sum / double(m.size()), plan.midpoint.residual_mean, 1e-5 * diagonal);
+}
+
+TEST(MidpointPlan, BuildPlanDispatchesAndEndpointsAreExact) {
+  const Mesh rod = capsuleMesh(8, 10, 3, 0.3, 3.0);
+  const MeshPair pair = pairOf(rod, twisted(rod, kPi / 2, 3.0));
+  PlanOptions options;
+  options.centres = Centres::ArapMidpoint;
+  Plan a, b;
+  ASSERT_TRUE(buildPlan(pair, options, &a).ok());
+  ASSERT_TRUE(buildMidpointPlan(pair, &b).ok());
+  ASSERT_EQ(a.records.size(), b.records.size());
+  EXPECT_EQ(0, std::memcmp(a.records.data(), b.records.data(), a.records.size() * sizeof(a.records[0])));
+  EXPECT_EQ(a.axes, b.axes);
+  EXPECT_EQ(a.chosenTrial().plane.name, "ARAP midpoint arcs");
+  EXPECT_EQ(a.chosenTrial().counts.own + a.chosenTrial().counts.linear, pair.vertexCount());
+  const std::vector<glm::vec3> start = evaluate(a, 0.0f, Method::Uniform), end = evaluate(a, 1.0f, Method::Uniform);
+  EXPECT_EQ(0, std::memcmp(start.data(), pair.from.data(), start.size() * sizeof(glm::vec3)));
+  EXPECT_EQ(0, std::memcmp(end.data(), pair.to.data(), end.size() * sizeof(glm::vec3)));
+}
+
+}  // namespace
+}  // namespace morph
