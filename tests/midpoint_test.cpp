@@ -131,6 +131,7 @@ TEST(MidpointPlan, BentRodBeatsLinearAndMeetsTheMidpoint) {
 
   std::vector<glm::dvec3> m(pair.vertexCount());
   arap.shape(0.5, m.data());
+  fitMidpointTranslation(pair, arap, &m);
   const std::vector<glm::vec3> half = evaluate(plan, 0.5f, Method::Uniform);
   const double diagonal = boundingDiagonal(pair);
   double worst_excess = 0.0, sum = 0.0;
@@ -143,6 +144,51 @@ TEST(MidpointPlan, BentRodBeatsLinearAndMeetsTheMidpoint) {
   EXPECT_GT(plan.midpoint.residual_max, 0.0);  // a bend is not a turn per vertex
   EXPECT_LE(plan.midpoint.residual_mean, plan.midpoint.residual_max);
   EXPECT_NEAR(sum / double(m.size()), plan.midpoint.residual_mean, 1e-5 * diagonal);
+}
+
+// The translation fit on a rigid turn's exact half turn moved by a known
+// offset: every chord is perpendicular to the axis, so the fit takes the
+// offset back across the axis and keeps its part along the axis.
+TEST(MidpointPlan, TranslationFitUndoesAnOffsetAcrossTheAxis) {
+  const Mesh mesh = capsuleMesh(12, 10, 4, 0.4, 2.0);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 2, 3)), c = test::surfaceCentroid(mesh);
+  const double angle = 2.0;
+  const MeshPair pair = pairOf(mesh, rotated(mesh, axis, angle, c));
+  ArapInterpolation arap;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
+  const Mesh exact = rotated(mesh, axis, 0.5 * angle, c);
+  const glm::dvec3 offset(0.3, -0.2, 0.1);
+  std::vector<glm::dvec3> half(pair.vertexCount());
+  for (size_t i = 0; i < half.size(); ++i) half[i] = glm::dvec3(exact.positions[i]) + offset;
+  fitMidpointTranslation(pair, arap, &half);
+  const glm::dvec3 kept = glm::dot(offset, axis) * axis;
+  double worst = 0.0;
+  for (size_t i = 0; i < half.size(); ++i)
+    worst = std::max(worst, glm::length(half[i] - (glm::dvec3(exact.positions[i]) + kept)));
+  EXPECT_LE(worst, 1e-5);
+}
+
+// On the bent rod the fit lowers the summed squared residual below ARAP's own
+// placement (which it minimises over).
+TEST(MidpointPlan, TranslationFitLowersTheResidual) {
+  const Mesh rod = capsuleMesh(12, 24, 4, 0.3, 3.0);
+  const MeshPair pair = pairOf(rod, bent(rod, kPi / 2, 0.5, 3.0));
+  ArapInterpolation arap;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
+  std::vector<glm::dvec3> raw(pair.vertexCount());
+  arap.shape(0.5, raw.data());
+  std::vector<glm::dvec3> fitted = raw;
+  fitMidpointTranslation(pair, arap, &fitted);
+  auto squares = [&](const std::vector<glm::dvec3>& m) {
+    double sum = 0.0;
+    for (size_t i = 0; i < m.size(); ++i) {
+      double r = 0.0;
+      midpointArc(glm::dvec3(pair.from[i]), glm::dvec3(pair.to[i]), m[i], 1e-12, &r, nullptr);
+      sum += r * r;
+    }
+    return sum;
+  };
+  EXPECT_LT(squares(fitted), 0.5 * squares(raw));
 }
 
 TEST(MidpointPlan, BuildPlanDispatchesAndEndpointsAreExact) {

@@ -70,6 +70,7 @@ ArapInterpolation& ArapInterpolation::operator=(ArapInterpolation&&) noexcept = 
 
 size_t ArapInterpolation::vertexCount() const { return impl_->from.size(); }
 const ArapStats& ArapInterpolation::stats() const { return impl_->stats; }
+const std::vector<uint32_t>& ArapInterpolation::components() const { return impl_->component; }
 
 Status ArapInterpolation::create(const MeshPair& pair, ArapInterpolation* out) {
   auto m = std::make_unique<Impl>();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Dense>
 #include <glm/geometric.hpp>
 
 #include "morph/volume.h"
@@ -46,6 +47,40 @@ Arc midpointArc(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec
   return arc;
 }
 
+void fitMidpointTranslation(const MeshPair& pair, const ArapInterpolation& arap, std::vector<glm::dvec3>* half) {
+  const std::vector<uint32_t>& component = arap.components();
+  const size_t count = arap.stats().components;
+  std::vector<Eigen::Matrix3d> a(count, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Vector3d> b(count, Eigen::Vector3d::Zero());
+  const double tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
+  for (size_t v = 0; v < half->size(); ++v) {
+    const uint32_t c = component[v];
+    if (c == ArapInterpolation::kLinear) continue;
+    const glm::dvec3 p(pair.from[v]), q(pair.to[v]), e = 0.5 * (p + q) - (*half)[v];
+    const double len = glm::length(q - p);
+    Eigen::Matrix3d proj = Eigen::Matrix3d::Identity();  // P' = P: the residual is the whole offset
+    if (len > tiny) {
+      const Eigen::Vector3d d((q.x - p.x) / len, (q.y - p.y) / len, (q.z - p.z) / len);
+      proj = d * d.transpose();
+    }
+    a[c] += proj;
+    b[c] += proj * Eigen::Vector3d(e.x, e.y, e.z);
+  }
+  std::vector<glm::dvec3> shift(count);
+  for (size_t c = 0; c < count; ++c) {
+    // The least-norm solution: directions no chord constrains keep ARAP's
+    // placement. "Constrains" within 1e-4 of the best-constrained direction:
+    // the chords of a rigid turn are all perpendicular to its axis, up to the
+    // float rounding of the positions, which must not be inverted.
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(a[c], Eigen::ComputeFullU | Eigen::ComputeFullV);
+    svd.setThreshold(1e-4);
+    const Eigen::Vector3d tau = svd.solve(b[c]);
+    shift[c] = glm::dvec3(tau.x(), tau.y(), tau.z());
+  }
+  for (size_t v = 0; v < half->size(); ++v)
+    if (component[v] != ArapInterpolation::kLinear) (*half)[v] += shift[component[v]];
+}
+
 Status buildMidpointPlan(const MeshPair& pair, Plan* out) {
   ArapInterpolation arap;
   if (Status s = ArapInterpolation::create(pair, &arap); !s) return s;
@@ -57,6 +92,7 @@ Status buildMidpointPlan(const MeshPair& pair, const ArapInterpolation& arap, Pl
   if (arap.vertexCount() != n) return Status::failure("arap: the interpolation was built for another mesh pair");
   std::vector<glm::dvec3> half(n);
   arap.shape(0.5, half.data());
+  fitMidpointTranslation(pair, arap, &half);
   const double tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
   Plan plan;
   plan.records.resize(n);

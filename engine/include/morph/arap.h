@@ -123,6 +123,13 @@ class ArapInterpolation {
   size_t vertexCount() const;
   const ArapStats& stats() const;
 
+  /// kLinear: the component of a vertex that moves on a straight line.
+  static constexpr uint32_t kLinear = 0xffffffffu;
+  /// Per vertex, its connected component in 0 … stats().components − 1, or
+  /// kLinear (vertexCount() entries). Components are numbered in the order of
+  /// their smallest vertex index.
+  const std::vector<uint32_t>& components() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

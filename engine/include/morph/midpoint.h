@@ -5,7 +5,12 @@
 // last section). Here the shape at t = 0.5 comes from a global method instead:
 //  1. M = the t = 0.5 shape of the as-rigid-as-possible interpolation
 //     (morph/arap.h), computed once in preprocessing (one factorisation, one
-//     solve);
+//     solve), moved per connected component by the translation that
+//     minimises the sum of the squared residuals below (ARAP's energy leaves
+//     translation free; fitMidpointTranslation). A rigid motion has zero
+//     residual either way; on the demo's bent capsule this halves the volume
+//     deviation of the arcs, since the bend's fixed base then stays where its
+//     vertices are, instead of where the centroid rule of morph/arap.h puts it;
 //  2. per vertex, the circle through P, Q and P', where Q is M projected onto
 //     the plane bisecting the chord PP' perpendicularly; Q is then the arc's
 //     own midpoint, which the uniform evaluation (constant angular speed,
@@ -28,6 +33,8 @@
 // is named "ARAP midpoint arcs" (normal (0, 0, 0)).
 #pragma once
 
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 #include "morph/arap.h"
@@ -49,6 +56,16 @@ constexpr double kMidpointMaxAngle = 3.14159265358979323846 - 1e-3;
 /// LinearReason::Stationary (P' = P) or ZeroAngle (M on the chord's line).
 Arc midpointArc(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec3& m, double tiny,
                 double* residual, bool* clamped);
+
+/// Moves `half` (the ARAP shape at t = 0.5 of `pair`, vertexCount() points),
+/// per component of `arap`, by the translation τ minimising
+/// Σ_v |Π_v (M_v + τ − (P_v + P'_v)/2)|², Π_v the projector onto the chord
+/// direction (the identity where P' = P): the sum of the squared residuals
+/// |M − Q| of the projection (before any sagitta is clamped). Directions the chords constrain less than 1e-4 times the best
+/// (all chords of a rigid turn are perpendicular to its axis; of a pure
+/// translation, parallel) keep ARAP's placement (the least-norm solution). Vertices that
+/// ARAP moves linearly are left alone.
+void fitMidpointTranslation(const MeshPair& pair, const ArapInterpolation& arap, std::vector<glm::dvec3>* half);
 
 /// Builds the midpoint-arc plan with its own ARAP interpolation of `pair`.
 /// Fails only when the ARAP factorisation does (morph/arap.h).
