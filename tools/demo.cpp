@@ -36,33 +36,38 @@ std::vector<DemoCase> demoCases() {
 
 int demoCommand(const std::string& out_dir, bool quiet) {
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
-  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
-              "uniform", "axis");
+  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
+              "uniform", "axis", "midpoint", "arap");
   for (DemoCase& c : demoCases()) {
     MeshPair pair;
     if (Status s = validatePair(c.from, c.to, &pair); !s) {
       std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
       return 1;
     }
-    double deviation[4] = {0, 0, 0, 0};
+    double deviation[6] = {0, 0, 0, 0, 0, 0};
     std::string plane;
-    const Method methods[4] = {Method::Linear, Method::Paper, Method::Uniform, Method::Uniform};
-    const char* names[4] = {"linear", "paper", "uniform", "axis"};
-    for (int m = 0; m < 4; ++m) {
+    const Method methods[6] = {Method::Linear, Method::Paper, Method::Uniform, Method::Uniform, Method::Uniform,
+                               Method::Uniform};
+    const char* names[6] = {"linear", "paper", "uniform", "axis", "midpoint", "arap"};
+    for (int m = 0; m < 6; ++m) {
       PlanOptions plan_options;
       if (m == 3) plan_options.centres = Centres::VertexAxis;
+      if (m >= 4) plan_options.centres = Centres::ArapMidpoint;
       const std::string dir = (std::filesystem::path(out_dir) / c.name / names[m]).string();
       MorphResult result;
       nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
-      if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result); !s) {
+      if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result, "cpu", {}, {},
+                               m == 5 ? FrameSource::Arap : FrameSource::Plan);
+          !s) {
         std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
         return 1;
       }
       deviation[m] = result.max_deviation_method;
       if (m < 3) plane = result.plan.chosenTrial().plane.name;
     }
-    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what, pair.triangles.size(),
-                plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2], 100 * deviation[3]);
+    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what,
+                pair.triangles.size(), plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2],
+                100 * deviation[3], 100 * deviation[4], 100 * deviation[5]);
 
     // The volume over t of all four methods, as a picture (Fig. 4).
     VolumeCurves curves;

@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
                       "paper (the paper as written: central projection), uniform (the same arcs at constant "
                       "angular speed; default: what the paper means, exact for rigid turns in the plane), linear, "
                       "axis (beyond the paper: each vertex's best-fit rotation axis and a screw motion; exact "
-                      "for rigid turns about any axis)")
+                      "for rigid turns about any axis), midpoint (arcs through the as-rigid-as-possible t = 0.5 "
+                      "shape, uniform timing, CPU or GPU), arap (as-rigid-as-possible interpolation, a sparse solve "
+                      "per frame, CPU only: the quality reference)")
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
@@ -67,11 +69,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (run_cmd->parsed()) {
-    if (method == "axis") {
-      run.centres = Centres::VertexAxis;
+    if (method == "axis" || method == "midpoint" || method == "arap") {
+      run.centres = method == "axis" ? Centres::VertexAxis : Centres::ArapMidpoint;
+      run.frames_from = method == "arap" ? FrameSource::Arap : FrameSource::Plan;
       run.method = Method::Uniform;
     } else if (!parseMethod(method, &run.method)) {
-      std::fprintf(stderr, "morph run: --method must be paper, uniform, linear or axis (got '%s')\n", method.c_str());
+      std::fprintf(stderr, "morph run: --method must be paper, uniform, linear, axis, midpoint or arap (got '%s')\n",
+                   method.c_str());
       return 2;
     }
     if (!parseNormalWeighting(normals, &run.normals)) {

@@ -8,6 +8,7 @@
 #include "morph/evaluate.h"
 #include "morph/gltf_export.h"
 #include "morph/io.h"
+#include "morph/midpoint.h"
 #include "morph/volume.h"
 #include "gpu_frames.h"
 #include "output.h"
@@ -69,17 +70,27 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
 
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
-                 const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit) {
+                 const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit,
+                 FrameSource source) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
   if (device != "cpu" && device != "gpu")
     return Status::failure("--device must be cpu or gpu (got '" + device + "')");
+  if (source == FrameSource::Arap && device != "cpu")
+    return Status::failure("--method arap runs on the CPU only (a sparse solve per frame): drop --device " + device);
   StagedDirectory out;
   if (!out_dir.empty()) {
     if (Status s = out.open(out_dir); !s) return s;
   }
 
   auto start = Clock::now();
-  if (Status s = buildPlan(pair, plan_options, &r->plan); !s) return s;
+  std::unique_ptr<ArapInterpolation> arap;  // FrameSource::Arap: frames from here
+  if (source == FrameSource::Arap) {
+    arap = std::make_unique<ArapInterpolation>();
+    if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
+    if (Status s = buildMidpointPlan(pair, *arap, &r->plan); !s) return s;
+  } else if (Status s = buildPlan(pair, plan_options, &r->plan); !s) {
+    return s;
+  }
   r->preprocess_ms = msSince(start);
   const Plan& plan = r->plan;
   std::unique_ptr<GpuFrames> gpu;
@@ -91,11 +102,14 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   const double v0 = plan.volume_initial, v1 = plan.volume_target;
   const double scale = std::max(0.5 * (std::abs(v0) + std::abs(v1)), 1e-300);
   std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
-  double eval_total = 0.0, eval_max = 0.0, linear_total = 0.0;
+  std::vector<glm::vec3> arcs(arap ? pair.vertexCount() : 0);
+  double eval_total = 0.0, eval_max = 0.0, linear_total = 0.0, arc_total = 0.0;
   for (int k = 0; k < frames; ++k) {
     const float t = float(k) / float(frames - 1);
     auto t0 = Clock::now();
-    if (gpu) {
+    if (arap) {
+      arap->shape(double(t), shape.data());
+    } else if (gpu) {
       if (Status s = gpu->evaluate(t, method, shape.data()); !s) return s;
     } else {
       evaluate(plan, t, method, shape.data());
@@ -106,6 +120,11 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
     auto t1 = Clock::now();
     evaluate(plan, t, Method::Linear, line.data());
     linear_total += msSince(t1);
+    if (arap) {  // the midpoint arcs' CPU evaluation of the same frame, for comparison
+      auto t2 = Clock::now();
+      evaluate(plan, t, Method::Uniform, arcs.data());
+      arc_total += msSince(t2);
+    }
     const double ref = (1.0 - t) * v0 + t * v1;
     r->t.push_back(t);
     r->volume_method.push_back(cappedVolume(shape, pair.triangles, boundary));
@@ -139,7 +158,10 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
     volumes.push_back({{"t", r->t[k]}, {"method", r->volume_method[k]}, {"linear", r->volume_linear[k]}});
   r->report = {
       {"inputs", inputs},
-      {"method", plan_options.centres == Centres::VertexAxis ? std::string("axis") : std::string(toString(method))},
+      {"method", source == FrameSource::Arap                     ? std::string("arap")
+                 : plan_options.centres == Centres::VertexAxis   ? std::string("axis")
+                 : plan_options.centres == Centres::ArapMidpoint ? std::string("midpoint")
+                                                                 : std::string(toString(method))},
       {"device", gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu")},
       {"normals", toString(plan_options.normals)},
       {"frames", frames},
@@ -164,6 +186,23 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
         {"evaluate_per_frame_max", r->evaluate_ms_max},
         {"linear_per_frame_mean", r->linear_ms_mean}}},
   };
+  if (plan.midpoint.used) {
+    const double diagonal = boundingDiagonal(pair);
+    const ArapStats& a = plan.midpoint.arap;
+    r->report["midpoint"] = {{"residual_max", plan.midpoint.residual_max},
+                             {"residual_mean", plan.midpoint.residual_mean},
+                             {"residual_max_over_diagonal", diagonal > 0.0 ? plan.midpoint.residual_max / diagonal : 0.0},
+                             {"clamped", plan.midpoint.clamped},
+                             {"arap_components", a.components},
+                             {"arap_linear_vertices", a.linear_vertices},
+                             {"arap_skipped_triangles", a.skipped_triangles},
+                             {"arap_reversed_triangles", a.reversed_triangles},
+                             {"arap_max_angle_degrees", a.max_angle * 180.0 / 3.14159265358979323846}};
+  }
+  if (arap) {
+    r->report["timing_ms"]["arap_solve_per_frame_mean"] = r->evaluate_ms_mean;
+    r->report["timing_ms"]["midpoint_arcs_per_frame_mean"] = arc_total / frames;
+  }
   if (before_commit) {
     if (Status s = before_commit(plan, &r->report); !s) return s;
   }
@@ -207,6 +246,11 @@ int runCommand(const RunOptions& o) {
   gltf_options.plan_attributes = o.gltf_plan;
   if (!o.gltf.empty()) {
     // Checked before the work, so that a bad option costs nothing.
+    if (o.frames_from == FrameSource::Arap) {
+      std::fprintf(stderr, "morph run: %s: --gltf bakes a plan's arcs, not --method arap's solves (use --method midpoint)\n",
+                   o.gltf.c_str());
+      return 2;
+    }
     if (!endsWithGltf(o.gltf)) {
       std::fprintf(stderr, "morph run: %s: --gltf needs a .glb or .gltf file name\n", o.gltf.c_str());
       return 2;
@@ -246,7 +290,7 @@ int runCommand(const RunOptions& o) {
   }
   auto start = Clock::now();
   if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device,
-                           export_gltf);
+                           export_gltf, o.frames_from);
       !s) {
     if (gltf_written) std::remove(o.gltf.c_str());
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());

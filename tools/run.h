@@ -13,6 +13,13 @@
 
 namespace morph::tools {
 
+/// What makes the frames of morphPair.
+enum class FrameSource {
+  Plan,  ///< the plan's evaluators: the CPU reference or the GPU kernel
+  Arap,  ///< one ARAP solve per frame (morph/arap.h), CPU only; the plan built
+         ///< beside it is the midpoint plan (morph/midpoint.h) from the same factorisation
+};
+
 /// Options of `morph run` (defaults are the command line's defaults).
 struct RunOptions {
   std::string from, to;     ///< input files; `to` empty for a glTF with `target`
@@ -21,6 +28,7 @@ struct RunOptions {
   int frames = 30;
   Method method = Method::Uniform;
   Centres centres = Centres::Paper;  ///< `--method axis`: VertexAxis with Uniform
+  FrameSource frames_from = FrameSource::Plan;  ///< `--method arap`: Arap
   int plane_count = 12;     ///< used when `plane` is empty
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
   NormalWeighting normals = NormalWeighting::Paper;
@@ -57,12 +65,14 @@ struct MorphResult {
 /// `before_commit`, when given, runs after the frames and the report are built
 /// and before report.json is written and the frames are moved into place; it
 /// may add to the report, and its failure fails the whole run (nothing of
-/// `out_dir` is committed then).
+/// `out_dir` is committed then). `source` Arap (CPU only: fails on "gpu" before
+/// any work) takes the frames from the ARAP solve and also times the arc
+/// evaluation of the midpoint plan per frame, for comparison.
 using BeforeCommit = std::function<Status(const Plan& plan, nlohmann::ordered_json* report)>;
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result,
                  const std::string& device = "cpu", const std::string& vk_device = {},
-                 const BeforeCommit& before_commit = {});
+                 const BeforeCommit& before_commit = {}, FrameSource source = FrameSource::Plan);
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them).

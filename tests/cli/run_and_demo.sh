@@ -40,6 +40,13 @@ check "rerun replaces" '"$morph" run a.obj b.obj -o out -n 5 --method paper -q &
 check "demo runs" '"$morph" demo -o demo >demo.txt 2>&1 && grep -q "^rod " demo.txt && grep -q "^cube " demo.txt && grep -q "^tongue " demo.txt && grep -q "^tilted " demo.txt'
 check "demo frames" '[ -f demo/tongue/uniform/frame_0029.obj ] && [ -f demo/cube/linear/report.json ] && [ -f demo/tilted/axis/report.json ]'
 check "run --method axis" '"$morph" run a.obj b.obj -o axis -n 3 --method axis -q && grep -q "\"method\": \"axis\"" axis/report.json'
+check "run --method midpoint" '"$morph" run a.obj b.obj -o mid -n 3 --method midpoint -q && grep -q "\"method\": \"midpoint\"" mid/report.json && grep -q "\"residual_max\"" mid/report.json'
+check "run --method arap" '"$morph" run a.obj b.obj -o arap -n 3 --method arap -q && grep -q "\"method\": \"arap\"" arap/report.json && grep -q "\"arap_solve_per_frame_mean\"" arap/report.json && grep -q "\"midpoint_arcs_per_frame_mean\"" arap/report.json'
+# At t = 0.5 both follow the quarter turn: vertex (-1, -1, -1) is at (0, -sqrt 2, -1).
+for m in mid arap; do
+  check "$m: half turn of vertex 1" 'awk "/^v /{d = (\$2)^2 + (\$3 + sqrt(2))^2 + (\$4 + 1)^2; exit !(d < 1e-10)}" $m/frame_0001.obj'
+  check "$m: frame 2 is the target" 'diff <(grep "^v " $m/frame_0002.obj) <(awk "/^v /{printf \"v %.9g %.9g %.9g\\n\", \$2, \$3, \$4}" b.obj)'
+done
 check "help lists options" '"$morph" run --help | grep -q -- "--planes"'
 
 echo "$pass passed, $fail failed"
