@@ -4,13 +4,17 @@
 //
 // Meshes: closed capsules bent by 90° (the paper's "elephant raising its
 // trunk" case) of 9,100 triangles (the elephant's count in the paper's
-// Table 1) and of 1,000,000 triangles.
+// Table 1) and of 1,000,000 triangles; for ARAP (morph/arap.h) and the arcs
+// through its midpoint (morph/midpoint.h), bent capsules of 10,002 and
+// 100,002 vertices.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <map>
 
+#include "morph/arap.h"
 #include "morph/evaluate.h"
+#include "morph/midpoint.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
 
@@ -78,6 +82,78 @@ BENCHMARK(BM_Evaluate)
     ->ArgNames({"triangles", "method"})
     ->Args({9100, 0})->Args({9100, 1})->Args({9100, 2})
     ->Args({1000000, 0})->Args({1000000, 1})->Args({1000000, 2})
+    ->Unit(benchmark::kMicrosecond);
+
+// A bent capsule of sides·(2·cap + rings − 2) + 2 vertices: 10,002 or 100,002.
+const MeshPair& bentCapsuleVertices(int vertices) {
+  static std::map<int, MeshPair> cache;
+  auto it = cache.find(vertices);
+  if (it != cache.end()) return it->second;
+  int sides, cap, rings;
+  if (vertices == 10002) { sides = 50; cap = 20; rings = 162; }   // 50·200 + 2
+  else { sides = 200; cap = 50; rings = 402; }                     // 200·500 + 2
+  const Mesh from = capsuleMesh(sides, rings, cap, 0.3, 4.0);
+  const Mesh to = bent(from, 3.14159265358979 / 2, 1.0, 4.0);
+  MeshPair pair;
+  if (!validatePair(from, to, &pair) || pair.vertexCount() != size_t(vertices)) std::abort();
+  return cache.emplace(vertices, std::move(pair)).first->second;
+}
+
+// The midpoint method's whole preprocessing: per-triangle maps and polar
+// decompositions, the sparse Cholesky factorisation, the one t = 0.5 solve,
+// the arcs and the plan's volume check.
+void BM_MidpointPreprocess(benchmark::State& state) {
+  const MeshPair& pair = bentCapsuleVertices(int(state.range(0)));
+  for (auto _ : state) {
+    ArapInterpolation arap;
+    if (!ArapInterpolation::create(pair, &arap)) std::abort();
+    Plan plan;
+    buildMidpointPlan(pair, arap, &plan);
+    benchmark::DoNotOptimize(plan.records.data());
+  }
+  state.counters["vertices"] = double(pair.vertexCount());
+}
+BENCHMARK(BM_MidpointPreprocess)->ArgName("vertices")->Arg(10002)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MidpointPreprocess)->ArgName("vertices")->Arg(100002)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The factorisation alone (ArapInterpolation::create).
+void BM_ArapFactorise(benchmark::State& state) {
+  const MeshPair& pair = bentCapsuleVertices(int(state.range(0)));
+  for (auto _ : state) {
+    ArapInterpolation arap;
+    if (!ArapInterpolation::create(pair, &arap)) std::abort();
+    benchmark::DoNotOptimize(&arap);
+  }
+  state.counters["vertices"] = double(pair.vertexCount());
+}
+BENCHMARK(BM_ArapFactorise)->ArgName("vertices")->Arg(10002)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArapFactorise)->ArgName("vertices")->Arg(100002)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// One frame: `--method arap` (right-hand side + triangular solves, to float)
+// against the CPU evaluation of the midpoint arcs (the same as the GPU kernel
+// runs) on the same mesh; arg 1: 0 = ARAP solve, 1 = midpoint arcs.
+void BM_MidpointFrame(benchmark::State& state) {
+  const MeshPair& pair = bentCapsuleVertices(int(state.range(0)));
+  static std::map<int, std::pair<ArapInterpolation, Plan>> built;
+  auto& [arap, plan] = built[int(state.range(0))];
+  if (plan.records.empty()) {
+    if (!ArapInterpolation::create(pair, &arap)) std::abort();
+    buildMidpointPlan(pair, arap, &plan);
+  }
+  const bool solve = state.range(1) == 0;
+  std::vector<glm::vec3> out(pair.vertexCount());
+  for (auto _ : state) {
+    if (solve) arap.shape(0.37, out.data());
+    else evaluate(plan, 0.37f, Method::Uniform, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(pair.vertexCount()));
+  state.SetLabel(solve ? "arap solve" : "midpoint arcs");
+}
+BENCHMARK(BM_MidpointFrame)
+    ->ArgNames({"vertices", "solve0_arcs1"})
+    ->Args({10002, 0})->Args({10002, 1})->Args({100002, 0})->Args({100002, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -33,9 +33,8 @@ struct Face {
   Mat3 s;            // S_f
 };
 
-// Rodrigues: v turned by `angle` about the unit `axis`.
-Vec3 turn(const Vec3& axis, double angle, const Vec3& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
+// Rodrigues: v turned about the unit `axis` by the angle with cosine c and sine s.
+Vec3 turn(const Vec3& axis, double c, double s, const Vec3& v) {
   return c * v + s * axis.cross(v) + ((1.0 - c) * axis.dot(v)) * axis;
 }
 
@@ -251,12 +250,12 @@ void ArapInterpolation::shape(double t, glm::dvec3* out) const {
   const size_t rows = m.stats.free_vertices;
   Eigen::MatrixX3d b = Eigen::MatrixX3d::Zero(Eigen::Index(rows), 3);
   for (const Face& f : m.faces) {
-    const double phi = t * f.angle;
+    const double phi = t * f.angle, c = std::cos(phi), s = std::sin(phi);
     for (int i = 0; i < 3; ++i) {
       const uint32_t r = m.row[f.v[i]];
       if (r == Impl::kPinned) continue;
       // A_f(t)·a∇φ_i = R(tφ)·((1 − t)·a∇φ_i + t·S·a∇φ_i)
-      b.row(r) += turn(f.axis, phi, (1.0 - t) * f.agrad[i] + t * f.sagrad[i]).transpose();
+      b.row(r) += turn(f.axis, c, s, (1.0 - t) * f.agrad[i] + t * f.sagrad[i]).transpose();
     }
   }
   Eigen::MatrixX3d x;
