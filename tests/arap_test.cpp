@@ -303,5 +303,48 @@ TEST(Arap, EquivariantUnderSimilarity) {
   }
 }
 
+// A mirrored target (x → −x): with the normal column taken from each target
+// triangle's own edges, A_f = mirror · (reflection of the normal), det > 0 —
+// the identity for the faces x = ±1 (normal ±x), a half turn about the
+// remaining in-plane axis for the other four faces. Those half turns are
+// counted, and the in-between shapes stay finite. Collapsing one target
+// triangle makes its map singular.
+TEST(Arap, MirroredAndCollapsedTargets) {
+  const Mesh cube = cubeMesh(2);
+  Mesh mirrored = cube;
+  for (glm::vec3& p : mirrored.positions) p.x = -p.x;
+  const MeshPair pair = pairOf(cube, mirrored);
+  const ArapInterpolation arap = interpolationOf(pair);
+  EXPECT_EQ(arap.stats().singular_triangles, 0u);
+  EXPECT_EQ(arap.stats().half_turns, pair.triangles.size() * 2 / 3);
+  EXPECT_NEAR(arap.stats().max_angle, kPi, 1e-6);
+  std::vector<glm::dvec3> x(pair.vertexCount());
+  for (double t : {0.25, 0.5, 0.75}) {
+    arap.shape(t, x.data());
+    for (const glm::dvec3& p : x) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  }
+  Mesh collapsed = cube;
+  const Triangle t0 = cube.triangles[0];
+  collapsed.positions[t0[2]] = 0.5f * (collapsed.positions[t0[0]] + collapsed.positions[t0[1]]);
+  const ArapInterpolation c = interpolationOf(pairOf(cube, collapsed));
+  EXPECT_GE(c.stats().singular_triangles, 1u);
+}
+
+// Nothing but degenerate triangles: no system at all, every vertex linear.
+TEST(Arap, OnlyDegenerateTrianglesMoveLinearly) {
+  Mesh from, to;
+  from.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  to.positions = {{0, 1, 0}, {1, 3, 0}, {2, 5, 1}};
+  from.triangles = to.triangles = {{0, 1, 2}};
+  const MeshPair pair = pairOf(from, to);
+  const ArapInterpolation arap = interpolationOf(pair);
+  EXPECT_EQ(arap.stats().components, 0u);
+  EXPECT_EQ(arap.stats().linear_vertices, 3u);
+  EXPECT_LE(worstOver(arap, pair, [&](size_t i, double t) {
+              return (1.0 - t) * glm::dvec3(pair.from[i]) + t * glm::dvec3(pair.to[i]);
+            }),
+            1e-15);
+}
+
 }  // namespace
 }  // namespace morph

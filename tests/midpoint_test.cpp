@@ -191,6 +191,32 @@ TEST(MidpointPlan, TranslationFitLowersTheResidual) {
   EXPECT_LT(squares(fitted), 0.5 * squares(raw));
 }
 
+// Moving, turning and scaling the pair moves, turns and scales the frames.
+TEST(MidpointPlan, EquivariantUnderSimilarity) {
+  const Mesh rod = capsuleMesh(10, 12, 3, 0.3, 3.0);
+  const Mesh bend = bent(rod, kPi / 2, 0.5, 3.0);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, 1, -0.4)), shift(7.0, -3.0, 11.0);
+  const double scale = 3.7;
+  auto moved = [&](const Mesh& m) { return rotated(m, axis, 1.1); };
+  auto similar = [&](const glm::dvec3& p) {
+    const double c = std::cos(1.1), s = std::sin(1.1);
+    return shift + scale * (c * p + s * glm::cross(axis, p) + (1 - c) * glm::dot(axis, p) * axis);
+  };
+  Mesh a = moved(rod), b = moved(bend);
+  for (Mesh* m : {&a, &b})
+    for (glm::vec3& p : m->positions) p = glm::vec3(shift + scale * glm::dvec3(p));
+  const MeshPair pair = pairOf(rod, bend), pair2 = pairOf(a, b);
+  Plan plan, plan2;
+  ASSERT_TRUE(buildMidpointPlan(pair, &plan).ok());
+  ASSERT_TRUE(buildMidpointPlan(pair2, &plan2).ok());
+  for (float t : {0.3f, 0.5f}) {
+    const std::vector<glm::vec3> x = evaluate(plan, t, Method::Uniform), y = evaluate(plan2, t, Method::Uniform);
+    double worst = 0.0;
+    for (size_t i = 0; i < x.size(); ++i) worst = std::max(worst, glm::length(glm::dvec3(y[i]) - similar(glm::dvec3(x[i]))));
+    EXPECT_LE(worst / boundingDiagonal(pair2), 1e-5) << "t = " << t;
+  }
+}
+
 TEST(MidpointPlan, BuildPlanDispatchesAndEndpointsAreExact) {
   const Mesh rod = capsuleMesh(8, 10, 3, 0.3, 3.0);
   const MeshPair pair = pairOf(rod, twisted(rod, kPi / 2, 3.0));

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <string>
 
+#include "morph/arap.h"
 #include "morph/evaluate.h"
 #include "morph/io.h"
+#include "morph/midpoint.h"
 #include "morph/plan.h"
 #include "morph/volume.h"
 
@@ -89,6 +91,47 @@ TEST(RealData, BendingRodKeepsVolumeBetterThanLinear) {
     EXPECT_LT(volumeDeviation(pair, plan, Method::Uniform), 0.5 * linear) << planes << " planes";
     EXPECT_LT(volumeDeviation(pair, plan, Method::Paper), 0.5 * linear) << planes << " planes";
   }
+}
+
+// The ARAP reference and the arcs through its midpoint on the same real rod
+// bend: both keep the volume better than straight lines.
+TEST(RealData, BendingRodArapAndMidpoint) {
+  MeshPair pair;
+  LOAD_PAIR_OR_SKIP("khronos-riggedsimple/baked/rest.obj",
+                    "khronos-riggedsimple/baked/frame_004_t1.042.obj", pair);
+  ArapInterpolation arap;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
+  Plan plan;
+  ASSERT_TRUE(buildMidpointPlan(pair, arap, &plan).ok());
+  expectExactEndpointsAndFiniteFrames(pair, plan);
+  const double linear = volumeDeviation(pair, plan, Method::Linear);
+  EXPECT_LT(volumeDeviation(pair, plan, Method::Uniform), 0.5 * linear);
+  const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+  std::vector<glm::vec3> x(pair.vertexCount());
+  double worst = 0.0;
+  for (int k = 1; k < 20; ++k) {
+    const double t = k / 20.0;
+    arap.shape(t, x.data());
+    const double ref = (1 - t) * plan.volume_initial + t * plan.volume_target;
+    worst = std::max(worst, std::abs(cappedVolume(x, pair.triangles, boundary) - ref));
+  }
+  EXPECT_LT(worst / (0.5 * (std::abs(plan.volume_initial) + std::abs(plan.volume_target))), 0.5 * linear);
+}
+
+// The open face of many parts: ARAP and the midpoint plan are defined, finite
+// and exact at the ends.
+TEST(RealData, FaceRigArapAndMidpoint) {
+  MeshPair pair;
+  LOAD_PAIR_OR_SKIP("ict-facekit/generic_neutral_mesh.obj", "ict-facekit/jawOpen.obj", pair);
+  ArapInterpolation arap;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
+  EXPECT_GT(arap.stats().components, 1u);
+  Plan plan;
+  ASSERT_TRUE(buildMidpointPlan(pair, arap, &plan).ok());
+  expectExactEndpointsAndFiniteFrames(pair, plan);
+  std::vector<glm::vec3> x(pair.vertexCount());
+  arap.shape(0.5, x.data());
+  for (const glm::vec3& p : x) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
 
 }  // namespace

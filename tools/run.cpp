@@ -196,7 +196,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
                              {"arap_components", a.components},
                              {"arap_linear_vertices", a.linear_vertices},
                              {"arap_skipped_triangles", a.skipped_triangles},
-                             {"arap_reversed_triangles", a.reversed_triangles},
+                             {"arap_singular_triangles", a.singular_triangles},
+                             {"arap_half_turn_triangles", a.half_turns},
                              {"arap_max_angle_degrees", a.max_angle * 180.0 / 3.14159265358979323846}};
   }
   if (arap) {

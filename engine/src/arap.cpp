@@ -114,7 +114,7 @@ Status ArapInterpolation::create(const MeshPair& pair, ArapInterpolation* out) {
     Mat3 d = Mat3::Identity();
     const double det_uv = (svd.matrixU() * svd.matrixV().transpose()).determinant();
     if (det_uv < 0.0) d(2, 2) = -1.0;
-    if (!(a.determinant() > 0.0)) ++st.reversed_triangles;
+    if (!(a.determinant() > 0.0)) ++st.singular_triangles;
     const Mat3 r = svd.matrixU() * d * svd.matrixV().transpose();
     f.s = svd.matrixV() * d * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
     f.s = 0.5 * (f.s + f.s.transpose());
@@ -125,6 +125,7 @@ Status ArapInterpolation::create(const MeshPair& pair, ArapInterpolation* out) {
     f.angle = 2.0 * std::atan2(vn, q.w());
     f.axis = vn > 0.0 ? Vec3(q.vec() / vn) : Vec3(0.0, 0.0, 1.0);
     st.max_angle = std::max(st.max_angle, f.angle);
+    if (f.angle > 3.14159265358979323846 - 1e-3) ++st.half_turns;
     for (int i = 0; i < 3; ++i) {
       f.agrad[i] = f.area * f.grad[i];
       f.sagrad[i] = f.s * f.agrad[i];

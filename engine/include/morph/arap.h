@@ -12,8 +12,9 @@
 //     length, so a uniform scaling by s gives A_f = s·I);
 //  2. the polar decomposition A_f = R_f·S_f (via the SVD A = UΣVᵀ:
 //     R = U·D·Vᵀ, S = V·D·Σ·Vᵀ, D = diag(1, 1, det(UVᵀ)), so R is a proper
-//     rotation; S is symmetric, and positive semi-definite unless the
-//     triangle's map reverses orientation, det A_f ≤ 0, counted in the stats);
+//     rotation; S is symmetric positive semi-definite, since det A_f > 0
+//     unless the target triangle is degenerate — a mirrored target triangle
+//     has its normal column mirrored too and becomes a half-turn flip);
 //  3. A_f(t) = R_f(t)·((1 − t)·I + t·S_f), R_f(t) the rotation by t·φ_f about
 //     R_f's axis — the slerp of R_f's unit quaternion (taken with w ≥ 0) from
 //     the identity, so 0 ≤ φ_f ≤ π, the shorter way round. Near φ = π the
@@ -82,7 +83,11 @@ struct ArapStats {
   size_t free_vertices = 0;        ///< unknowns of the factorised system
   size_t linear_vertices = 0;      ///< vertices in no non-degenerate triangle
   size_t skipped_triangles = 0;    ///< degenerate in the initial mesh: no weight
-  size_t reversed_triangles = 0;   ///< det A_f ≤ 0 (degenerate or flipped in the target)
+  /// det A_f ≤ 0: the target triangle is degenerate. (A mirrored triangle is
+  /// not: its normal column comes from its own edges, so it becomes a flip, a
+  /// half turn about an in-plane axis.)
+  size_t singular_triangles = 0;
+  size_t half_turns = 0;           ///< φ_f within 1e-3 rad of π: the sense is near-ambiguous
   double max_angle = 0.0;          ///< the largest per-triangle turn φ_f, radians
 };
 
