@@ -12,6 +12,11 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 pass=0 fail=0
 check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+# close_frames DIR_A DIR_B FRAME: every coordinate within 1e-5 · (1 + |value|).
+close_frames() {
+  paste -d" " <(grep "^v " "$1/$3") <(grep "^v " "$2/$3") | awk '{ for (c = 2; c <= 4; c++) { d = $c - $(c + 4);
+    if (d < 0) d = -d; m = ($c < 0 ? -$c : $c); if (d > 1e-5 * (1 + m)) bad = 1 } } END { exit bad }'
+}
 
 # A tube of 8 × 6 quads twisted by 90° (written with awk, no data files).
 awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
@@ -27,9 +32,15 @@ fi
 check "cpu run" '"$morph" run a.obj b.obj -o cpu --device cpu -n 7 -q'
 for k in 0 1 2 3 4 5 6; do
   f=frame_000$k.obj
-  check "frame $k within tolerance" 'paste -d" " <(grep "^v " cpu/$f) <(grep "^v " gpu/$f) | awk "{ for (c = 2; c <= 4; c++) { d = \$c - \$(c + 4); if (d < 0) d = -d; m = (\$c < 0 ? -\$c : \$c); if (d > 1e-5 * (1 + m)) bad = 1 } } END { exit bad }"'
+  check "frame $k within tolerance" 'close_frames cpu gpu $f'
 done
 check "endpoints bit-exact" 'cmp -s <(grep "^v " cpu/frame_0000.obj) <(grep "^v " gpu/frame_0000.obj) && cmp -s <(grep "^v " cpu/frame_0006.obj) <(grep "^v " gpu/frame_0006.obj)'
+# The midpoint arcs are an ordinary plan: the same kernel, the same tolerance.
+check "midpoint runs on the gpu" '"$morph" run a.obj b.obj -o gpu_mid --device gpu -n 7 --method midpoint -q && "$morph" run a.obj b.obj -o cpu_mid --device cpu -n 7 --method midpoint -q'
+for k in 1 3 5; do
+  f=frame_000$k.obj
+  check "midpoint frame $k within tolerance" 'close_frames cpu_mid gpu_mid $f'
+done
 check "report names the gpu" 'grep -q "\"device\": \"gpu: " gpu/report.json'
 "$morph" run a.obj b.obj -o none --device gpu --vk-device no-such-device-xyz >out.txt 2>err.txt
 rc=$?
