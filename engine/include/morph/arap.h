@@ -43,9 +43,10 @@
 // component, a turn about any axis, through the centroid or not, is followed
 // exactly at every t. Where no rotation is determined (a collinear
 // component) or φ_g < 1e-9 rad the centroid moves on the straight line, which
-// is Alexa et al.'s rule. (A straight centroid path would turn a rigid turn
-// about an off-centroid axis into the right shapes, shifted by chord point −
-// arc point of the centroid, and drags the fixed base of a bend along.)
+// is Alexa et al.'s rule. (A straight centroid path everywhere would give a
+// rigid turn about an off-centroid axis the right shapes, shifted by chord
+// point − arc point of the centroid.) Volumes do not depend on this choice;
+// paths and the midpoint arcs do (morph/midpoint.h refits the translation).
 //
 // Defined behaviour for meshes as they come:
 //  - components: triangles sharing a vertex are in one component; each is
