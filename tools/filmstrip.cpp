@@ -2,6 +2,8 @@
 // cell: evaluation on the CPU, surfaces on the GPU, outlines and text here.
 #include "filmstrip.h"
 
+#include "morph/arap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +26,11 @@ bool lookupMethod(const std::string& name, FilmstripMethod* out) {
   if (name == "axis") {
     m.method = Method::Uniform;
     m.centres = Centres::VertexAxis;
+  } else if (name == "midpoint") {
+    m.method = Method::Uniform;
+    m.centres = Centres::ArapMidpoint;
+  } else if (name == "arap") {
+    m.arap = true;
   } else if (!parseMethod(name, &m.method)) {
     return false;
   }
@@ -57,7 +64,7 @@ Status parseMethods(const std::string& list, std::vector<FilmstripMethod>* out) 
     const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     FilmstripMethod m;
     if (!lookupMethod(name, &m))
-      return Status::failure("--method: '" + name + "' is not linear, paper, uniform or axis (in '" + list + "')");
+      return Status::failure("--method: '" + name + "' is not linear, paper, uniform, axis, midpoint or arap (in '" + list + "')");
     for (const FilmstripMethod& seen : methods)
       if (seen.name == name) return Status::failure("--method: '" + name + "' is listed twice (in '" + list + "')");
     methods.push_back(m);
@@ -116,16 +123,22 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   FilmstripLayout layout;
   if (Status s = filmstripLayout(o.width, o.height, rows, o.frames, &layout); !s) return s;
 
-  // Frames of every row, on the CPU; one plan per kind of centres.
-  Plan plans[2];
-  bool built[2] = {false, false};
+  // Frames of every row, on the CPU; one plan per kind of centres, and the
+  // ARAP interpolation for its row.
+  Plan plans[3];
+  bool built[3] = {false, false, false};
+  std::unique_ptr<ArapInterpolation> arap;
   std::vector<RasterMesh> meshes;  // meshes[r * frames + k]
   const VertexFaces vertex_faces = buildVertexFaces(pair.vertexCount(), pair.triangles);
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   std::string plane;
   for (const FilmstripMethod& m : o.methods) {
-    const int which = m.centres == Centres::VertexAxis ? 1 : 0;
-    if (!built[which]) {
+    const int which = m.centres == Centres::VertexAxis ? 1 : m.centres == Centres::ArapMidpoint ? 2 : 0;
+    if (m.arap && !arap) {
+      arap = std::make_unique<ArapInterpolation>();
+      if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
+    }
+    if (!m.arap && !built[which]) {
       PlanOptions po = plan_options;
       po.centres = m.centres;
       if (Status s = buildPlan(pair, po, &plans[which]); !s) return s;
@@ -135,7 +148,12 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
     for (int k = 0; k < o.frames; ++k) {
       const float t = float(k) / float(o.frames - 1);
       RasterMesh mesh;
-      mesh.positions = evaluate(plans[which], t, m.method);
+      if (m.arap) {
+        mesh.positions.resize(pair.vertexCount());
+        arap->shape(double(t), mesh.positions.data());
+      } else {
+        mesh.positions = evaluate(plans[which], t, m.method);
+      }
       mesh.normals.resize(mesh.positions.size());
       smoothNormals(mesh.positions.data(), pair.triangles, vertex_faces, mesh.normals.data());
       for (const glm::vec3& p : mesh.positions) {

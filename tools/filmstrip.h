@@ -34,13 +34,15 @@ constexpr double kFilmstripMargin = 0.04;
 
 /// One row: a method as `morph run --method` names it.
 struct FilmstripMethod {
-  std::string name;                  ///< "linear", "paper", "uniform", "axis"
+  std::string name;                  ///< "linear", "paper", "uniform", "axis", "midpoint", "arap"
   Method method = Method::Uniform;
-  Centres centres = Centres::Paper;  ///< axis: Centres::VertexAxis with Method::Uniform
+  Centres centres = Centres::Paper;  ///< axis: VertexAxis, midpoint: ArapMidpoint (both Uniform)
+  bool arap = false;                 ///< arap: frames from morph/arap.h, not from a plan
 };
 
-/// Parses a comma-separated list such as "linear,paper,uniform,axis" (no
-/// spaces, no repeats, at least one). Errors name the bad entry.
+/// Parses a comma-separated list such as "linear,paper,uniform,axis" (also
+/// "midpoint" and "arap"; no spaces, no repeats, at least one). Errors name
+/// the bad entry.
 Status parseMethods(const std::string& list, std::vector<FilmstripMethod>* out);
 
 /// The default rows: linear, paper, uniform, axis (the columns of `morph demo`).

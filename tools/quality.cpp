@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "filmstrip.h"
 #include "interrupt.h"
+#include "morph/arap.h"
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/quality.h"
@@ -29,7 +30,7 @@ double msSince(Clock::time_point start) {
 
 struct QualityCli {
   PairCli pair;
-  std::string reference, json, png, svg, methods = "linear,paper,uniform,axis", size = "960x600";
+  std::string reference, json, png, svg, methods = "linear,paper,uniform,axis,midpoint,arap", size = "960x600";
   int frames = 31;
   bool quiet = false;
 };
@@ -123,10 +124,12 @@ int runQuality(const QualityCli& o) {
     PlanOptions options = plan_options;
     options.centres = m.centres;
     Plan plan;
+    ArapInterpolation arap;  // m.arap: frames from a solve each
     const auto start = Clock::now();
     {
       Progress progress("morph quality: preprocessing for " + m.name, 0);
-      if (Status s = buildPlan(pair, options, &plan); !s) return fail(1, s.message);
+      Status s = m.arap ? ArapInterpolation::create(pair, &arap) : buildPlan(pair, options, &plan);
+      if (!s) return fail(1, s.message);
     }
     r.preprocess_ms = msSince(start);
     QualityMeter meter(pair, o.reference.empty() ? nullptr : &reference.positions);
@@ -137,7 +140,8 @@ int runQuality(const QualityCli& o) {
       if (Status s = checkInterrupted(); !s) return fail(1, s.message);
       const float t = float(k) / float(o.frames - 1);
       const auto t0 = Clock::now();
-      evaluate(plan, t, m.method, frame.data());
+      if (m.arap) arap.shape(double(t), frame.data());
+      else evaluate(plan, t, m.method, frame.data());
       total += msSince(t0);
       meter.add(t, frame);
     }

@@ -22,11 +22,11 @@ awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 5; printf "v %.6f %.6
 "$morph" quality a.obj b.obj --json q.json --plot q.png --svg q.svg -n 11 >out.txt 2>err.txt
 check "runs" '[ $? -eq 0 ] && [ ! -s err.txt ]'
 col() { awk -v m="$1" -v c="$2" '$1 == m { gsub("%", "", $c); print $c }' out.txt; }
-check "four methods in the table" '[ "$(grep -cE "^(linear|paper|uniform|axis) " out.txt)" -eq 4 ]'
+check "six methods in the table" '[ "$(grep -cE "^(linear|paper|uniform|axis|midpoint|arap) " out.txt)" -eq 6 ]'
 for c in 2 3 4; do
   check "linear loses more than uniform (column $c)" 'awk -v a="$(col linear $c)" -v b="$(col uniform $c)" "BEGIN { exit !(a > 5 * b && a > 1) }"'
 done
-check "json has the curves" 'grep -q "\"max_edge_distortion\"" q.json && [ "$(grep -c "\"method\"" q.json)" -eq 4 ]'
+check "json has the curves" 'grep -q "\"max_edge_distortion\"" q.json && [ "$(grep -c "\"method\"" q.json)" -eq 6 ]'
 check "chart written" '[ "$(head -c 4 q.png | tail -c 3)" = "PNG" ] && grep -q "<svg" q.svg'
 
 "$morph" quality a.obj b.obj --reference b.obj -n 3 --method linear,uniform >out.txt 2>err.txt
