@@ -148,7 +148,17 @@ inline bool samePlan(const Plan& a, const Plan& b) {
 /// t = 0, 0.5, 1 (twice at 0.5), checking the properties in the file comment.
 inline void checkPlan(const MeshPair& pair, const PlanOptions& options) {
   Plan plan, again;
-  MORPH_FUZZ_CHECK(buildPlan(pair, options, &plan).ok());
+  const Status built = buildPlan(pair, options, &plan);
+  if (options.centres == Centres::ArapMidpoint && !built) {
+    // The one documented failure (morph/arap.h): a stiffness matrix that is
+    // not positive definite in floating point (near-degenerate triangles).
+    // It must be one line, say so, and be reproducible.
+    MORPH_FUZZ_CHECK(built.message.find('\n') == std::string::npos);
+    MORPH_FUZZ_CHECK(built.message.rfind("arap: ", 0) == 0);
+    MORPH_FUZZ_CHECK(!buildPlan(pair, options, &again).ok());
+    return;
+  }
+  MORPH_FUZZ_CHECK(built.ok());
   MORPH_FUZZ_CHECK(buildPlan(pair, options, &again).ok());
   MORPH_FUZZ_CHECK(samePlan(plan, again));
   const size_t n = pair.vertexCount();

@@ -6,7 +6,7 @@
 //     degenerate faces), 3 int8 · 2^-20 (tiny meshes); bit 2: the target is
 //     the initial shape turned (angle and axis from the next byte) instead of
 //     its own coordinates; bit 3: the target's triangle list differs in one
-//     index; bits 4–5: normal weighting; bit 6: per-vertex axis centres
+//     index; bits 4–5: normal weighting; bit 6: per-vertex axis centres (ARAP-midpoint arcs when the triangle count is odd)
 //     instead of the paper's; bit 7: the target has one vertex more;
 //   vertex count n (a byte, mod 65), triangle count m (a byte, mod 129), then
 //   3m indices (a byte each: below 250 → byte mod n, else n + byte − 250, out
@@ -134,7 +134,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (int planes : {3, 9, 12}) {
     PlanOptions options = fuzz::optionsWithPlanes(planes);
     options.normals = weighting;
-    if (vertexAxis) options.centres = Centres::VertexAxis;
+    // The single-trial builders, which use no planes: per-vertex axes, or
+    // arcs through the ARAP midpoint (morph/midpoint.h) for odd triangle counts.
+    if (vertexAxis) options.centres = m % 2 ? Centres::ArapMidpoint : Centres::VertexAxis;
     fuzz::checkPlan(pair, options);
     if (vertexAxis) break;  // planes are not used
   }
