@@ -7,6 +7,14 @@
 namespace morph::tools {
 namespace {
 bool g_enabled = false;
+bool g_line_drawn = false;  // a progress line is on the terminal now
+}
+
+void clearProgressLine() {
+  if (!g_line_drawn) return;
+  std::fprintf(stderr, "\r\033[K");
+  std::fflush(stderr);
+  g_line_drawn = false;
 }
 
 void enableProgress(bool on) { g_enabled = on; }
@@ -20,10 +28,7 @@ Progress::Progress(std::string label, size_t total)
 }
 
 Progress::~Progress() {
-  if (shown_) {
-    std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-  }
+  if (shown_) clearProgressLine();
 }
 
 void Progress::update(size_t done) {
@@ -42,6 +47,7 @@ void Progress::draw(size_t done) {
   else
     std::fprintf(stderr, "\r\033[K%s… %.1f s", label_.c_str(), seconds);
   std::fflush(stderr);
+  g_line_drawn = true;
 }
 
 }  // namespace morph::tools

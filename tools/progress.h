@@ -18,6 +18,10 @@ namespace morph::tools {
 void enableProgress(bool on);
 /// Whether progress lines are being shown.
 bool progressShown();
+/// Erases the progress line now, if one is on the terminal, so that a
+/// message can be printed on a line of its own (the next update redraws it).
+/// Commands call it before printing an error.
+void clearProgressLine();
 
 /// One piece of long work: `label` and, when `total` > 0, "done/total (p %)".
 class Progress {

@@ -88,6 +88,7 @@ int runQuality(const QualityCli& o) {
   InterruptScope interrupt_scope;
   enableProgress(!o.quiet);
   auto fail = [](int code, const std::string& message) {
+    clearProgressLine();
     std::fprintf(stderr, "morph quality: %s\n", message.c_str());
     return exitCodeAfterFailure(code);
   };

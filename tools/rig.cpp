@@ -16,7 +16,9 @@
 #include "morph/rig_io.h"
 #include "morph/vk/context.h"
 #include "morph/vk/rig.h"
+#include "interrupt.h"
 #include "output.h"
+#include "progress.h"
 
 namespace morph::tools {
 namespace {
@@ -81,11 +83,14 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 
 int fail(const std::string& message) {
+  clearProgressLine();
   std::fprintf(stderr, "morph rig: %s\n", message.c_str());
-  return 1;
+  return exitCodeAfterFailure(1);
 }
 
 int runRig(const RigOptions& o) {
+  InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
+  enableProgress(!o.quiet);
   PlanOptions plan_options;
   Method method = Method::Uniform;
   if (o.method == "axis") {
@@ -152,7 +157,10 @@ int runRig(const RigOptions& o) {
 
   std::vector<glm::vec3> shape(rig.vertexCount());
   double eval_total = 0.0;
+  auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, weights.frames.size());
   for (size_t f = 0; f < weights.frames.size(); ++f) {
+    progress->update(f);
+    if (Status s = checkInterrupted(); !s) return fail(s.message);
     const auto t1 = std::chrono::steady_clock::now();
     if (gpu) {
       if (Status s = gpu->evaluate(weights.frames[f], shape.data()); !s) return fail(s.message);
@@ -189,6 +197,7 @@ int runRig(const RigOptions& o) {
   std::string path;
   if (Status s = out.stagedPath("report.json", &path); !s) return fail(s.message);
   if (Status s = writeFileAtomic(path, report.dump(2) + "\n"); !s) return fail(o.out_dir + "/report.json: cannot write");
+  if (Status s = checkInterrupted(); !s) return fail(s.message);
   if (Status s = out.commit(); !s) return fail(s.message);
   if (!o.quiet)
     std::printf("morph rig: %zu vertices, %zu targets (%zu entries); %s on %s: %zu frames and report.json in %s "

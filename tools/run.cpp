@@ -114,6 +114,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
   auto fallBack = [&](const std::string& why) {
     fallback = why;
     gpu.reset();
+    clearProgressLine();
     std::fprintf(stderr, "morph run: --device auto: %s; evaluating on the CPU\n", why.c_str());
   };
   if (device != "cpu") {

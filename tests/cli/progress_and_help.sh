@@ -27,6 +27,12 @@ if command -v script >/dev/null 2>&1; then
   check "terminal: progress erased (\\r ESC[K) before the summary" 'grep -aq $'"'"'\r\033\[K'"'"' tty.txt && grep -av "^Script " tty.txt | tr -d "\r" | grep -av "^$" | tail -n 1 | grep -aq "^morph run: wrote 40 frames"'
   script -qec "'$morph' run a.obj b.obj -o ttyq -n 40 -q" ttyq.txt >/dev/null 2>&1
   check "terminal with -q: nothing" '[ -z "$(grep -av "^Script " ttyq.txt | tr -d "\r\n")" ] && [ -e ttyq/frame_0039.obj ]'
+  # A message in the middle of the work gets a line of its own (the device
+  # lost after 3 frames: --device auto's notice), not the end of a progress line.
+  MORPH_VK_FAULT=device-lost:3 script -qec "'$morph' run a.obj b.obj -o ttyauto -n 40 --device auto" auto.txt >/dev/null 2>&1
+  if grep -aq "evaluating on the CPU" auto.txt; then
+    check "terminal: a notice is not glued to a progress line" '! tr "\r" "\n" < auto.txt | grep -a "evaluating on the CPU" | grep -aq "writing frames"'
+  fi
 else
   echo "script(1) not found: the terminal checks are skipped"
 fi
