@@ -39,6 +39,7 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   m.vkGetPhysicalDeviceQueueFamilyProperties(info.physical_device, &families, props.data());
   if (info.queue_family >= families || !(props[info.queue_family].queueFlags & VK_QUEUE_COMPUTE_BIT))
     return Status::failure(m.name + ": queue family " + std::to_string(info.queue_family) + " does not support compute");
+  m.graphics_queue = (props[info.queue_family].queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0;
   m.max_groups = m.properties.limits.maxComputeWorkGroupCount[0];
   if (info.max_workgroups_per_dispatch) m.max_groups = std::min(m.max_groups, info.max_workgroups_per_dispatch);
 

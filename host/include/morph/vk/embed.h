@@ -28,6 +28,11 @@
 // positions (vec4: xyz, w = 1; stride 16) and is ready to be read as a vertex
 // buffer, by a shader, by a transfer, or by the host once the caller's fence
 // has signalled.
+// On a queue family without graphics (a dedicated compute queue) the vertex
+// stages and VERTEX_ATTRIBUTE_READ are left out of both barriers — such a
+// queue cannot name them — and making the output visible to vertex fetch on
+// the graphics queue is the host's part of the queue handover (a semaphore
+// and, with exclusive sharing, a queue-family ownership transfer).
 // The call changes the command buffer's bound compute pipeline and push
 // constants; a host that relies on its own compute state must bind it again.
 // The plan's buffers must stay alive until the command buffer has completed.
