@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
+  run_cmd->add_flag("--per-part-planes", run.per_part_planes,
+                    "beyond the paper: every connected part of the mesh chooses its own plane among the "
+                    "candidates, by the paper's t = 0.5 volume criterion applied to that part (paper, uniform)");
   run_cmd->add_option("--normals", normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
   run_cmd->add_option("--target", run.target, "glTF morph target: name (extras.targetNames) or 0-based index");
   run_cmd->add_option("--device", run.device,

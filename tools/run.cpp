@@ -220,7 +220,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
       {"volume_reference_half", 0.5 * (v0 + v1)},
       {"planes", planes},
       {"chosen_plane", plan.chosenTrial().plane.name},
-      {"counts", countsJson(plan.chosenTrial().counts, pair.vertexCount())},
+      {"counts", countsJson(plan.part_planes.empty() ? plan.chosenTrial().counts : plan.part_counts,
+                            pair.vertexCount())},
       {"volume_per_frame", volumes},
       {"max_volume_deviation", {{"method", r->max_deviation_method}, {"linear", r->max_deviation_linear}}},
       {"timing_ms",
@@ -230,6 +231,14 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
         {"linear_per_frame_mean", r->linear_ms_mean}}},
   };
   if (Status s = checkInterrupted(); !s) return s;
+  if (!plan.part_planes.empty()) {
+    // The packed plan uses these; "chosen_plane" stays the best single plane.
+    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+    for (const PartPlane& pp : plan.part_planes)
+      parts.push_back({{"vertices", pp.vertices}, {"plane", plan.trials[pp.trial].plane.name},
+                       {"deviation", pp.deviation}});
+    r->report["per_part_planes"] = std::move(parts);
+  }
   if (plan.midpoint.used) {
     const double diagonal = boundingDiagonal(pair);
     const ArapStats& a = plan.midpoint.arap;
@@ -273,6 +282,11 @@ int runCommand(const RunOptions& o) {
   PlanOptions plan_options;
   plan_options.normals = o.normals;
   plan_options.centres = o.centres;
+  plan_options.per_part_planes = o.per_part_planes;
+  if (o.per_part_planes && (o.centres != Centres::Paper || o.frames_from != FrameSource::Plan)) {
+    std::fprintf(stderr, "morph run: --per-part-planes applies to --method paper, uniform or linear (the others use no planes)\n");
+    return 2;
+  }
   if (!o.plane.empty()) {
     Plane plane;
     std::string error;

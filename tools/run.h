@@ -47,6 +47,9 @@ struct RunOptions {
   double gltf_tolerance = 1e-3;
   /// `--gltf-plan`: also store the plan as `_MORPH_*` vertex attributes.
   bool gltf_plan = false;
+  /// `--per-part-planes`: every connected part its own plane
+  /// (PlanOptions::per_part_planes; paper, uniform and linear only).
+  bool per_part_planes = false;
 };
 
 /// The numbers of one morph, as written to report.json.

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "morph/evaluate.h"
+#include "morph/parts.h"
 #include "morph/midpoint.h"
 #include "morph/topology.h"
 #include "morph/vertex_axis.h"
@@ -117,6 +118,8 @@ struct Stage {
   double tiny = 0.0;
   double volume_initial = 0.0, volume_target = 0.0;
   glm::dvec3 apex{0.0};  // the initial shape's mean position, for trial volumes
+  MeshParts parts;       // PlanOptions::per_part_planes only
+  std::vector<double> part_reference;  // (V0 + V1)/2 of each part
 };
 
 Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
@@ -153,6 +156,11 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
     circles();
     topology();
   }
+  if (options.per_part_planes) {
+    s.parts = findParts(n, pair.triangles);
+    for (const MeshPart& part : s.parts.parts)
+      s.part_reference.push_back(0.5 * (partVolume(part, pair.from) + partVolume(part, pair.to)));
+  }
   return s;
 }
 
@@ -173,12 +181,14 @@ NearestSource donorsFor(const MeshPair& pair, const PlanOptions& options, const 
 // for every vertex in order, so trials need not store them.
 template <typename Visit>
 void forEachPlaneArc(const MeshPair& pair, const PlanOptions& options, const Stage& s,
-                     const Plane& plane, KindCounts* counts, Visit visit) {
+                     const Plane& plane, KindCounts* counts, Visit visit,
+                     const std::vector<uint8_t>* include = nullptr) {
   const size_t n = pair.vertexCount();
   const glm::dvec3 u = plane.normal;
   std::vector<uint8_t> directory;
   const NearestSource nearest = donorsFor(pair, options, s, u, &directory);
   for (size_t v = 0; v < n; ++v) {
+    if (include && !(*include)[v]) continue;  // neither counted nor visited
     Arc arc;
     uint32_t kind = gpu::MORPH_KIND_LINE;
     if (directory[v]) {
@@ -261,6 +271,7 @@ PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stag
   }
   trial.volume_half = cappedVolume(half, pair.triangles, s.boundary, s.apex);
   trial.deviation = std::abs(0.5 * (s.volume_initial + s.volume_target) - trial.volume_half);
+  for (const MeshPart& part : s.parts.parts) trial.part_volume_half.push_back(partVolume(part, half));
   return trial;
 }
 
@@ -276,6 +287,32 @@ void packPlan(const MeshPair& pair, const PlanOptions& options, const Stage& s, 
     packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
     countKind(gpu::morphKind(plan->axes[v]), &packed);
   });
+  plan->targets = pair.to;
+  *counts = packed;
+}
+
+// Packs each part's arcs from the trial of the plane it chose (parts_trial[p]),
+// one pass of forEachPlaneArc per distinct plane.
+void packPerPart(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                 const std::vector<size_t>& part_trial, Plan* plan, KindCounts* counts) {
+  const size_t n = pair.vertexCount();
+  plan->records.resize(n);
+  plan->axes.resize(n);
+  KindCounts packed;
+  std::vector<size_t> planes(part_trial);
+  std::sort(planes.begin(), planes.end());
+  planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
+  std::vector<uint8_t> include(n);
+  for (size_t k : planes) {
+    for (size_t v = 0; v < n; ++v) include[v] = part_trial[s.parts.part_of[v]] == k;
+    forEachPlaneArc(
+        pair, options, s, options.planes[k], &packed,
+        [&](size_t v, const Arc& arc, uint32_t kind) {
+          packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
+          countKind(gpu::morphKind(plan->axes[v]), &packed);
+        },
+        &include);
+  }
   plan->targets = pair.to;
   *counts = packed;
 }
@@ -319,7 +356,23 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   plan.chosen = 0;
   for (size_t k = 1; k < k_count; ++k)
     if (trials[k].deviation < trials[plan.chosen].deviation) plan.chosen = k;
-  packPlan(pair, options, s, options.planes[plan.chosen], &plan, &trials[plan.chosen].counts);
+  if (options.per_part_planes) {
+    std::vector<size_t> part_trial(s.parts.parts.size(), 0);
+    for (size_t p = 0; p < part_trial.size(); ++p) {
+      PartPlane pp;
+      pp.vertices = s.parts.parts[p].vertices.size();
+      pp.deviation = std::abs(s.part_reference[p] - trials[0].part_volume_half[p]);
+      for (size_t k = 1; k < k_count; ++k) {
+        const double d = std::abs(s.part_reference[p] - trials[k].part_volume_half[p]);
+        if (d < pp.deviation) pp.deviation = d, pp.trial = k;
+      }
+      part_trial[p] = pp.trial;
+      plan.part_planes.push_back(pp);
+    }
+    packPerPart(pair, options, s, part_trial, &plan, &plan.part_counts);
+  } else {
+    packPlan(pair, options, s, options.planes[plan.chosen], &plan, &trials[plan.chosen].counts);
+  }
   plan.trials = std::move(trials);
   finish(s, &plan);
   *out = std::move(plan);

@@ -81,6 +81,22 @@ struct PlanOptions {
   /// plane); 0: one per core, at most one per plane. The plan is bit-identical
   /// for every value: the trials are independent and combined in plane order.
   unsigned threads = 0;
+  /// Beyond the paper (its "future work": planes per region), Centres::Paper
+  /// only: every connected part of the mesh (morph/parts.h) gets its own
+  /// plane, chosen among the candidates by the paper's criterion applied to
+  /// that part alone — the candidate whose t = 0.5 shape gives the part the
+  /// capped volume nearest (V_part,initial + V_part,target)/2; ties go to the
+  /// earlier candidate. θ stealing never crosses parts (no edge joins them),
+  /// so each part's arcs are exactly those of its plane's trial. A mesh of
+  /// one part gets the same plan as without this option.
+  bool per_part_planes = false;
+};
+
+/// With PlanOptions::per_part_planes: the plane one part chose.
+struct PartPlane {
+  size_t vertices = 0;      ///< the part's vertex count
+  size_t trial = 0;         ///< index into Plan::trials
+  double deviation = 0.0;   ///< |(V0 + V1)/2 − V(0.5)| of the part with that plane
 };
 
 /// Counts of the kinds of vertex for one candidate plane.
@@ -99,6 +115,9 @@ struct PlaneTrial {
   double volume_half = 0.0;  ///< capped volume of the t = 0.5 shape
   double deviation = 0.0;    ///< |V_ref − volume_half|
   KindCounts counts;
+  /// With PlanOptions::per_part_planes: each part's capped volume at t = 0.5
+  /// with this plane (morph/parts.h order); empty otherwise.
+  std::vector<double> part_volume_half;
 };
 
 /// How well a Centres::ArapMidpoint plan meets its ARAP midpoint M
@@ -127,6 +146,14 @@ struct Plan {
   double volume_target = 0.0;   ///< capped volume of the target shape
   size_t missing_normals = 0;   ///< vertices without a normal (morph/normals.h)
   MidpointFit midpoint;         ///< Centres::ArapMidpoint only
+
+  /// With PlanOptions::per_part_planes: one entry per connected part, in the
+  /// order of their smallest vertex index (empty otherwise). `chosen` is then
+  /// still the best single plane for the whole mesh, for comparison.
+  std::vector<PartPlane> part_planes;
+  /// With PlanOptions::per_part_planes: the kinds of vertex in the packed
+  /// records (over all parts, each with its plane).
+  KindCounts part_counts;
 
   size_t vertexCount() const { return records.size(); }
   const PlaneTrial& chosenTrial() const { return trials[chosen]; }
