@@ -10,11 +10,7 @@
 #    Vulkan device unless MORPH_REQUIRE_GPU is set.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+source "$(dirname "$0")/lib.sh"
 same_dirs() {  # frames and glTF byte-identical, report.json identical but for timing_ms
   local a=$1 b=$2 f
   for f in "$a"/frame_*.obj; do cmp -s "$f" "$b/${f#$a/}" || return 1; done
@@ -58,5 +54,4 @@ for m in paper uniform; do
   done
 done
 check "gpu uniform: two runs identical" 'same_dirs gpu-uniform-2 gpu-uniform-again'
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

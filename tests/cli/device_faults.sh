@@ -11,18 +11,10 @@
 # MORPH_REQUIRE_GPU is set.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1 (stderr: $(cat err.txt 2>/dev/null))"; fi; }
+source "$(dirname "$0")/lib.sh"
 
 # A tube of 8 × 6 quads twisted by 90°.
-awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
-  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j }
-  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
-    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > a.obj
-awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 5; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' a.obj > b.obj
+twisted_tube 8 6 1 0.5 5
 
 if ! "$morph" run a.obj b.obj -o probe --device gpu -n 2 -q 2>err.txt; then
   if [ -z "${MORPH_REQUIRE_GPU:-}" ]; then echo "skipped: no working Vulkan device: $(cat err.txt)"; exit 77; fi
@@ -74,5 +66,4 @@ rm -rf out
 rc=$?
 check "unknown --device" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "cpu, gpu or auto" err.txt && [ ! -e out ]'
 
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

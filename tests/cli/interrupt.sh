@@ -6,19 +6,11 @@
 # glTF exactly as they were.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1 (stderr: $(cat err.txt 2>/dev/null))"; fi; }
+source "$(dirname "$0")/lib.sh"
 
 # A tube of 160 × 120 quads (19,200 vertices), twisted by 90°: each frame is
 # about 1 MB, so thousands of frames take far longer than the test waits.
-awk 'BEGIN { pi = atan2(0, -1); n = 160; r = 120
-  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j / 10 }
-  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
-    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > a.obj
-awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 12; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' a.obj > b.obj
+twisted_tube 160 120 0.1 0.5 12
 
 # interrupt SIGNAL DIR ARGS... : starts a long run into DIR, waits until at
 # least two frames are staged, sends SIGNAL, and sets $rc to the exit status.
@@ -59,5 +51,4 @@ check "SIGTERM: no hidden partial files beside the glTF" '[ -z "$(ls -A | grep m
 "$morph" run a.obj b.obj -o kept -n 2 -q --gltf kept.glb 2>err.txt
 check "uninterrupted run replaces the results" '[ "$(head -c 9 kept/frame_0000.obj)" != "old frame" ] && [ "$(head -c 4 kept.glb)" = "glTF" ]'
 
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

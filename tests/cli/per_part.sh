@@ -5,11 +5,7 @@
 # option is refused where no planes are used.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1 ($(cat err.txt 2>/dev/null))"; fi; }
+source "$(dirname "$0")/lib.sh"
 
 # Tube A: 8 × 6 quads along z; tube B: the same along x, 5 units away in y.
 # The target turns A's ring at height z by 90°·z/5 about z, and B's ring at x
@@ -33,5 +29,4 @@ check "the frames differ from one plane's" '! cmp -s out/frame_0002.obj single/f
 "$morph" run a.obj b.obj -o bad --method axis --per-part-planes >out.txt 2>err.txt
 rc=$?
 check "refused with axis" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "per-part-planes" err.txt && [ ! -e bad ]'
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

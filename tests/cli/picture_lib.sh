@@ -9,11 +9,7 @@
 #   bad NAME EXPECTED ARGS…  `morph $subcommand ARGS…` fails: non-zero exit,
 #                          one line on stderr containing EXPECTED, nothing on
 #                          stdout, no out.* and no staging files left
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"  # the work folder, check, finish
 
 cat > a.obj <<'OBJ'
 v -1 -1 -1

@@ -9,17 +9,9 @@
 #    description, and options that have a default show it.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+source "$(dirname "$0")/lib.sh"
 
-awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
-  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j }
-  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
-    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > a.obj
-awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 5; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' a.obj > b.obj
+twisted_tube 8 6 1 0.5 5
 
 if command -v script >/dev/null 2>&1; then
   script -qec "'$morph' run a.obj b.obj -o tty -n 40" tty.txt >/dev/null 2>&1
@@ -51,5 +43,4 @@ for cmd in $("$morph" --help | sed -n '/Subcommands:/,$p' | awk 'NR > 1 && /^  [
   check "$cmd --help: every option described (missing: $undocumented)" '[ -z "$undocumented" ]'
 done
 check "run --help shows defaults" 'grep -q -- "-n,--frames INT=30" <("$morph" run --help) && grep -q -- "--device TEXT=cpu" <("$morph" run --help)'
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

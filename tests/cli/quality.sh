@@ -6,17 +6,9 @@
 # written; bad input gets one line and writes nothing.
 set -u
 morph=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1 ($(cat err.txt 2>/dev/null))"; fi; }
+source "$(dirname "$0")/lib.sh"
 
-awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
-  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j }
-  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
-    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > a.obj
-awk 'BEGIN { pi = atan2(0, -1) } /^v / { t = pi / 2 * $4 / 5; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' a.obj > b.obj
+twisted_tube 8 6 1 0.5 5
 { cat a.obj; echo "v 9 9 9"; } > short.obj  # one vertex more
 
 "$morph" quality a.obj b.obj --json q.json --plot q.png --svg q.svg -n 11 >out.txt 2>err.txt
@@ -42,5 +34,4 @@ check "unknown method" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep 
 "$morph" quality a.obj b.obj -n 1 >out.txt 2>err.txt
 rc=$?
 check "-n 1" '[ $rc -ne 0 ] && grep -q "at least 2\|between 2" err.txt'
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish
