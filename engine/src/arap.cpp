@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "morph/circle.h"
+#include "union_find.h"
 
 namespace morph {
 namespace {
@@ -38,13 +39,7 @@ Vec3 turn(const Vec3& axis, double c, double s, const Vec3& v) {
   return c * v + s * axis.cross(v) + ((1.0 - c) * axis.dot(v)) * axis;
 }
 
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
+using detail::findRoot;
 
 }  // namespace
 

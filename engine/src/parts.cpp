@@ -2,18 +2,11 @@
 
 #include <numeric>
 
+#include "union_find.h"
+
 namespace morph {
-namespace {
 
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
-
-}  // namespace
+using detail::findRoot;
 
 MeshParts findParts(size_t vertex_count, const std::vector<Triangle>& triangles) {
   std::vector<uint32_t> parent(vertex_count);

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include <glm/geometric.hpp>
+#include "union_find.h"
 
 namespace morph {
 namespace {
@@ -14,13 +15,7 @@ double tet(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   return glm::dot(a, glm::cross(b, c));
 }
 
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
+using detail::findRoot;
 
 }  // namespace
 

@@ -21,39 +21,38 @@ namespace {
 struct FailingAllocator {
   long budget = 0, made = 0, live = 0;
   bool failed = false;
+
+  // One block within the budget (counted in `live`), or nullptr past it.
+  void* take(size_t size, size_t alignment) {
+    if (made >= budget) {
+      failed = true;
+      return nullptr;
+    }
+    ++made;
+    void* p = nullptr;
+    if (posix_memalign(&p, std::max<size_t>(alignment, sizeof(void*)), size ? size : 1) != 0) return nullptr;
+    ++live;
+    return p;
+  }
+
   VkAllocationCallbacks callbacks() {
     VkAllocationCallbacks c{};
     c.pUserData = this;
     c.pfnAllocation = [](void* user, size_t size, size_t alignment, VkSystemAllocationScope) -> void* {
-      auto* self = static_cast<FailingAllocator*>(user);
-      if (self->made >= self->budget) {
-        self->failed = true;
-        return nullptr;
-      }
-      ++self->made;
-      void* p = nullptr;
-      if (posix_memalign(&p, std::max<size_t>(alignment, sizeof(void*)), size ? size : 1) != 0) return nullptr;
-      ++self->live;
-      return p;
+      return static_cast<FailingAllocator*>(user)->take(size, alignment);
     };
     c.pfnReallocation = [](void* user, void* old, size_t size, size_t alignment, VkSystemAllocationScope) -> void* {
       auto* self = static_cast<FailingAllocator*>(user);
-      if (self->made >= self->budget) {
-        self->failed = true;
-        return nullptr;
-      }
-      ++self->made;
-      void* p = nullptr;
-      if (posix_memalign(&p, std::max<size_t>(alignment, sizeof(void*)), size ? size : 1) != 0) return nullptr;
+      void* p = self->take(size, alignment);
       // The old block's size is unknown here; Vulkan implementations only grow
       // blocks they allocated through this allocator, and a copy of `size`
       // bytes could read past a smaller old block, so refuse to guess.
-      if (old) {
+      if (p && old) {
         std::free(p);
+        --self->live;
         self->failed = true;
         return nullptr;
       }
-      ++self->live;
       return p;
     };
     c.pfnFree = [](void* user, void* p) {
