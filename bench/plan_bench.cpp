@@ -9,6 +9,9 @@
 // 100,002 vertices.
 #include <benchmark/benchmark.h>
 
+#include <sys/mman.h>
+#include <sys/resource.h>
+
 #include <cmath>
 #include <map>
 
@@ -37,18 +40,52 @@ const MeshPair& bentCapsule(int triangles) {
   return cache.emplace(triangles, std::move(pair)).first->second;
 }
 
+// Minor page faults of the whole process so far (every thread).
+long minorFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
 void BM_Preprocess(benchmark::State& state) {
   const MeshPair& pair = bentCapsule(int(state.range(0)));
   PlanOptions options;
   options.planes = candidatePlanes(int(state.range(1)));
+  const long faults_before = minorFaults();
   for (auto _ : state) {
     Plan plan;
     buildPlan(pair, options, &plan);
     benchmark::DoNotOptimize(plan.records.data());
   }
+  // First touches of fresh memory: glibc returns the freed plan to the kernel
+  // between iterations, so every build faults its pages in again, as a
+  // one-off build does (MALLOC_TRIM_THRESHOLD_ large: it keeps them).
+  state.counters["page_faults"] = benchmark::Counter(
+      double(minorFaults() - faults_before), benchmark::Counter::kAvgIterations);
   state.counters["triangles"] = double(pair.triangles.size());
   state.counters["vertices"] = double(pair.vertexCount());
 }
+// What one of those page faults costs here: the first write to each page of
+// a fresh anonymous mapping (the kernel's fault and zeroing of 4 KiB).
+void BM_FreshPageFault(benchmark::State& state) {
+  const size_t pages = 4096, page = 4096;
+  for (auto _ : state) {
+    void* p = mmap(nullptr, pages * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) {
+      state.SkipWithError("mmap failed");
+      break;
+    }
+    volatile char* bytes = static_cast<char*>(p);
+    for (size_t i = 0; i < pages; ++i) bytes[i * page] = 1;
+    state.PauseTiming();
+    munmap(p, pages * page);
+    state.ResumeTiming();
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(pages));
+  state.SetLabel("items = pages");
+}
+BENCHMARK(BM_FreshPageFault)->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_Preprocess)
     ->ArgNames({"triangles", "planes"})
     ->Args({9100, 3})->Args({9100, 9})->Args({9100, 12})

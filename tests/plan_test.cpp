@@ -121,10 +121,12 @@ TEST(Plan, EndpointsAreBitExactForEveryMethod) {
 }
 
 TEST(Plan, BitIdenticalForEveryThreadCount) {
-  // The candidates are tried on several threads; the plan must not depend on
-  // how many (1, 2, 5 of 12 planes — uneven shares —, 12, 64 → capped at 12,
-  // 0 = one per core).
-  const Mesh rod = rodMesh(8, 12, 0.3, 4.0);
+  // The candidates are tried on several threads, and the own circles and the
+  // packing are split in chunks of 512 vertices; the plan must not depend on
+  // how many threads (1, 2, 5 of 12 planes — uneven shares —, 12, 64 → capped,
+  // 0 = one per core). The rod has 2,430 vertices: five chunks.
+  const Mesh rod = rodMesh(30, 80, 0.3, 4.0);
+  ASSERT_GT(rod.positions.size(), 4 * 512u);
   const MeshPair pair = pairOf(rod, bent(twisted(rod, 1.2, 4.0), 1.5, 1.0, 4.0));
   PlanOptions options;
   options.planes = candidatePlanes(12);
@@ -140,6 +142,14 @@ TEST(Plan, BitIdenticalForEveryThreadCount) {
                           plan.records.size() * sizeof(plan.records[0])), 0) << threads << " threads";
     EXPECT_EQ(plan.axes, reference.axes) << threads << " threads";
     EXPECT_EQ(plan.chosen, reference.chosen) << threads << " threads";
+    const KindCounts& a = plan.trials[plan.chosen].counts;
+    const KindCounts& b = reference.trials[reference.chosen].counts;
+    EXPECT_EQ(a.own, b.own);
+    EXPECT_EQ(a.plane, b.plane);
+    EXPECT_EQ(a.fallback, b.fallback);
+    EXPECT_EQ(a.linear, b.linear);
+    EXPECT_EQ(a.directory, b.directory);
+    EXPECT_EQ(a.unreached, b.unreached);
     for (size_t k = 0; k < plan.trials.size(); ++k)
       EXPECT_EQ(plan.trials[k].volume_half, reference.trials[k].volume_half) << threads << " threads, plane " << k;
   }

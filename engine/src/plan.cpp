@@ -12,6 +12,7 @@
 #include "morph/topology.h"
 #include "morph/vertex_axis.h"
 #include "morph/volume.h"
+#include "parallel.h"
 
 namespace morph {
 
@@ -111,7 +112,9 @@ glm::dvec3 halfwayPoint(const Arc& arc, const glm::dvec3& p, const glm::dvec3& q
 struct Stage {
   VertexNormals normals;
   std::vector<Arc> own;
-  std::vector<glm::dvec3> own_half;      // own arc's t = 0.5 point (chord midpoint if none)
+  // The own arc's t = 0.5 point (chord midpoint if none), rounded to float
+  // as the trials' t = 0.5 shapes are.
+  std::vector<glm::vec3> own_half;
   std::vector<double> own_tan_quarter;   // tan(θ/4) of the own arc, 0 if none
   Adjacency adjacency;
   Boundary boundary;
@@ -128,34 +131,47 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   s.tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
   for (const glm::vec3& p : pair.from) s.apex += glm::dvec3(p);
   s.apex /= double(std::max<size_t>(n, 1));
-  // Two independent chains, one per core when there are two: normals → own
-  // circles, and adjacency → boundary → end volumes.
-  auto circles = [&] {
-    s.normals = vertexNormals(pair, options.normals);
-    s.own.reserve(n);
-    s.own_half.reserve(n);
-    s.own_tan_quarter.reserve(n);
-    for (size_t v = 0; v < n; ++v) {
-      const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
-      s.own.push_back(ownCircle(p, q, s.normals.initial[v], s.normals.target[v], s.tiny));
-      s.own_half.push_back(halfwayPoint(s.own[v], p, q));
-      s.own_tan_quarter.push_back(s.own[v].isArc() ? std::tan(0.25 * s.own[v].theta) : 0.0);
-    }
-  };
+  // Two chains: normals → own circles, and adjacency → boundary → end
+  // volumes. Worker 0 allocates the own-circle arrays (on this VM's kind of
+  // machine the first touch of fresh pages costs as much as the arithmetic)
+  // and computes the normals while worker 1 computes the topology; then every
+  // worker takes chunks of the own circles (each vertex's own, so the result
+  // does not depend on who computed it).
   auto topology = [&] {
     s.adjacency = buildAdjacency(n, pair.triangles);
     s.boundary = findBoundary(s.adjacency, pair.triangles);
     s.volume_initial = cappedVolume(pair.from, pair.triangles, s.boundary);
     s.volume_target = cappedVolume(pair.to, pair.triangles, s.boundary);
   };
-  if (std::thread::hardware_concurrency() > 1) {
-    std::thread other(topology);
-    circles();
-    other.join();
-  } else {
-    circles();
-    topology();
-  }
+  constexpr size_t kChunk = 512;
+  detail::ChunkQueue circles(n, kChunk);
+  auto ownCircles = [&] {
+    size_t begin, end;
+    while (circles.take(&begin, &end)) {
+      for (size_t v = begin; v < end; ++v) {
+        const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
+        s.own[v] = ownCircle(p, q, s.normals.initial[v], s.normals.target[v], s.tiny);
+        s.own_half[v] = glm::vec3(halfwayPoint(s.own[v], p, q));
+        s.own_tan_quarter[v] = s.own[v].isArc() ? std::tan(0.25 * s.own[v].theta) : 0.0;
+      }
+    }
+  };
+  const unsigned workers = detail::workersFor(options.threads, n, kChunk, 2);
+  detail::Countdown normals_ready(1);
+  detail::runWorkers(workers, [&](unsigned w) {
+    if (w == 0) {
+      s.own.resize(n);
+      s.own_half.resize(n);
+      s.own_tan_quarter.resize(n);
+      s.normals = vertexNormals(pair, options.normals);
+      normals_ready.arrive();
+      if (workers == 1) topology();
+    } else if (w == 1) {
+      topology();
+    }
+    normals_ready.wait();
+    ownCircles();
+  });
   if (options.per_part_planes) {
     s.parts = findParts(n, pair.triangles);
     for (const MeshPart& part : s.parts.parts)
@@ -177,38 +193,51 @@ NearestSource donorsFor(const MeshPair& pair, const PlanOptions& options, const 
   return nearestSources(s.adjacency, *directory, &pair.from);
 }
 
-// One candidate plane's arcs, in double precision: calls visit(v, arc, kind)
-// for every vertex in order, so trials need not store them.
-template <typename Visit>
-void forEachPlaneArc(const MeshPair& pair, const PlanOptions& options, const Stage& s,
-                     const Plane& plane, KindCounts* counts, Visit visit,
-                     const std::vector<uint8_t>* include = nullptr) {
-  const size_t n = pair.vertexCount();
-  const glm::dvec3 u = plane.normal;
+// One plane's donors: directory flags and each vertex's nearest source.
+struct Donors {
   std::vector<uint8_t> directory;
-  const NearestSource nearest = donorsFor(pair, options, s, u, &directory);
-  for (size_t v = 0; v < n; ++v) {
-    if (include && !(*include)[v]) continue;  // neither counted nor visited
-    Arc arc;
-    uint32_t kind = gpu::MORPH_KIND_LINE;
-    if (directory[v]) {
-      ++counts->directory;
-      arc = s.own[v];
-      if (arc.isArc()) kind = gpu::MORPH_KIND_OWN;
-    } else if (nearest.source[v] == NearestSource::kNoSource) {
-      ++counts->unreached;
-      arc.linear = LinearReason::ZeroAngle;
-    } else {
-      const Arc& donor = s.own[nearest.source[v]];
-      const double theta = donor.isArc() ? donor.theta : 0.0;
-      const double sense = donor.isArc() && glm::dot(donor.axis, u) < 0.0 ? -1.0 : 1.0;
-      const bool has_own = s.own[v].isArc();
-      arc = planeCircle(glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]), u, theta,
-                        has_own ? &s.own[v].centre : nullptr, sense, s.tiny);
-      if (arc.isArc()) kind = has_own ? gpu::MORPH_KIND_PLANE : gpu::MORPH_KIND_FALLBACK;
-    }
-    visit(v, arc, kind);
+  NearestSource nearest;
+};
+
+Donors findDonors(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                  const glm::dvec3& u) {
+  Donors d;
+  d.nearest = donorsFor(pair, options, s, u, &d.directory);
+  return d;
+}
+
+// Vertex v's arc for the plane with unit normal u, in double precision, and
+// its kind; counts the directory and unreached vertices.
+Arc planeArc(const MeshPair& pair, const Stage& s, const glm::dvec3& u, const Donors& donors,
+             size_t v, KindCounts* counts, uint32_t* kind) {
+  Arc arc;
+  *kind = gpu::MORPH_KIND_LINE;
+  if (donors.directory[v]) {
+    ++counts->directory;
+    arc = s.own[v];
+    if (arc.isArc()) *kind = gpu::MORPH_KIND_OWN;
+  } else if (donors.nearest.source[v] == NearestSource::kNoSource) {
+    ++counts->unreached;
+    arc.linear = LinearReason::ZeroAngle;
+  } else {
+    const Arc& donor = s.own[donors.nearest.source[v]];
+    const double theta = donor.isArc() ? donor.theta : 0.0;
+    const double sense = donor.isArc() && glm::dot(donor.axis, u) < 0.0 ? -1.0 : 1.0;
+    const bool has_own = s.own[v].isArc();
+    arc = planeCircle(glm::dvec3(pair.from[v]), glm::dvec3(pair.to[v]), u, theta,
+                      has_own ? &s.own[v].centre : nullptr, sense, s.tiny);
+    if (arc.isArc()) *kind = has_own ? gpu::MORPH_KIND_PLANE : gpu::MORPH_KIND_FALLBACK;
   }
+  return arc;
+}
+
+void addCounts(const KindCounts& add, KindCounts* to) {
+  to->own += add.own;
+  to->plane += add.plane;
+  to->fallback += add.fallback;
+  to->linear += add.linear;
+  to->directory += add.directory;
+  to->unreached += add.unreached;
 }
 
 void countKind(uint32_t kind, KindCounts* counts) {
@@ -239,7 +268,7 @@ PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stag
     glm::dvec3 h = 0.5 * (p + q);
     if (directory[v]) {
       ++c.directory;
-      h = s.own_half[v];
+      h = glm::dvec3(s.own_half[v]);
       ++(s.own[v].isArc() ? c.own : c.linear);
     } else if (nearest.source[v] == NearestSource::kNoSource) {
       ++c.unreached;
@@ -277,22 +306,45 @@ PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stag
 
 // Packs the winning plane's arcs. A vertex whose arc does not survive packing
 // (θ or the radius rounding to zero in float) becomes a line and is counted so.
+// Worker 0 allocates the plan's arrays while worker 1 finds the donors; then
+// all pack chunks of vertices, each counting its own and the counts summed.
 void packPlan(const MeshPair& pair, const PlanOptions& options, const Stage& s, const Plane& plane,
               Plan* plan, KindCounts* counts) {
   const size_t n = pair.vertexCount();
-  plan->records.resize(n);
-  plan->axes.resize(n);
-  KindCounts packed;
-  forEachPlaneArc(pair, options, s, plane, &packed, [&](size_t v, const Arc& arc, uint32_t kind) {
-    packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
-    countKind(gpu::morphKind(plan->axes[v]), &packed);
+  constexpr size_t kChunk = 512;
+  const unsigned workers = detail::workersFor(options.threads, n, kChunk, 2);
+  Donors donors;
+  detail::Countdown ready(2);
+  detail::ChunkQueue chunks(n, kChunk);
+  std::vector<KindCounts> packed(workers);
+  detail::runWorkers(workers, [&](unsigned w) {
+    if (w == 0) {
+      plan->records.resize(n);
+      plan->axes.resize(n);
+      plan->targets = pair.to;
+      ready.arrive();
+    }
+    if (w == 1 || (w == 0 && workers == 1)) {
+      donors = findDonors(pair, options, s, plane.normal);
+      ready.arrive();
+    }
+    ready.wait();
+    size_t begin, end;
+    while (chunks.take(&begin, &end)) {
+      for (size_t v = begin; v < end; ++v) {
+        uint32_t kind;
+        const Arc arc = planeArc(pair, s, plane.normal, donors, v, &packed[w], &kind);
+        packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
+        countKind(gpu::morphKind(plan->axes[v]), &packed[w]);
+      }
+    }
   });
-  plan->targets = pair.to;
-  *counts = packed;
+  *counts = KindCounts{};
+  for (const KindCounts& c : packed) addCounts(c, counts);
 }
 
 // Packs each part's arcs from the trial of the plane it chose (parts_trial[p]),
-// one pass of forEachPlaneArc per distinct plane.
+// one pass per distinct plane.
 void packPerPart(const MeshPair& pair, const PlanOptions& options, const Stage& s,
                  const std::vector<size_t>& part_trial, Plan* plan, KindCounts* counts) {
   const size_t n = pair.vertexCount();
@@ -302,16 +354,16 @@ void packPerPart(const MeshPair& pair, const PlanOptions& options, const Stage& 
   std::vector<size_t> planes(part_trial);
   std::sort(planes.begin(), planes.end());
   planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
-  std::vector<uint8_t> include(n);
   for (size_t k : planes) {
-    for (size_t v = 0; v < n; ++v) include[v] = part_trial[s.parts.part_of[v]] == k;
-    forEachPlaneArc(
-        pair, options, s, options.planes[k], &packed,
-        [&](size_t v, const Arc& arc, uint32_t kind) {
-          packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
-          countKind(gpu::morphKind(plan->axes[v]), &packed);
-        },
-        &include);
+    const glm::dvec3 u = options.planes[k].normal;
+    const Donors donors = findDonors(pair, options, s, u);
+    for (size_t v = 0; v < n; ++v) {
+      if (part_trial[s.parts.part_of[v]] != k) continue;  // neither counted nor packed
+      uint32_t kind;
+      const Arc arc = planeArc(pair, s, u, donors, v, &packed, &kind);
+      packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
+      countKind(gpu::morphKind(plan->axes[v]), &packed);
+    }
   }
   plan->targets = pair.to;
   *counts = packed;

@@ -77,9 +77,12 @@ struct PlanOptions {
   /// A vertex is a directory vertex when its normal is within this angle of
   /// the plane (the paper: π/180).
   double directory_angle = 3.14159265358979323846 / 180.0;
-  /// Threads that try the candidate planes (each takes every threads-th
-  /// plane); 0: one per core, at most one per plane. The plan is bit-identical
-  /// for every value: the trials are independent and combined in plane order.
+  /// Threads for preprocessing; 0: one per core. The candidate planes are
+  /// tried in parallel (each thread takes every threads-th plane, at most one
+  /// thread per plane), and so are the per-vertex stages (own circles,
+  /// packing: chunks of 512 vertices). The plan is bit-identical for every
+  /// value: every vertex and every trial is computed independently and the
+  /// results are combined in a fixed order.
   unsigned threads = 0;
   /// Beyond the paper (its "future work": planes per region), Centres::Paper
   /// only: every connected part of the mesh (morph/parts.h) gets its own
