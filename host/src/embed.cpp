@@ -42,6 +42,8 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   m.graphics_queue = (props[info.queue_family].queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0;
   m.max_groups = m.properties.limits.maxComputeWorkGroupCount[0];
   if (info.max_workgroups_per_dispatch) m.max_groups = std::min(m.max_groups, info.max_workgroups_per_dispatch);
+  m.binding_range = m.properties.limits.maxStorageBufferRange;
+  if (info.max_binding_bytes) m.binding_range = std::min<uint64_t>(m.binding_range, std::max<uint64_t>(info.max_binding_bytes, 8192));
 
   if (Status s = m.layouts(4, &m.set_layout, &m.layout); !s) return s;
   if (Status s = m.layouts(5, &m.normals_set_layout, &m.normals_layout); !s) return s;
@@ -107,7 +109,7 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
   // in chunks of whole 256-vertex blocks (so every descriptor offset is a
   // multiple of 1024 bytes, above any minStorageBufferOffsetAlignment), the
   // largest binding being the 32-byte records.
-  const uint64_t range = m.properties.limits.maxStorageBufferRange;
+  const uint64_t range = m.binding_range;
   const uint64_t chunk = std::max<uint64_t>(256, (range / sizeof(gpu::MorphArcRecord)) / 256 * 256);
   const VkBuffer first_binding = kernel == Kernel::Arc ? plan.records_ : plan.initial_;
   const VkDeviceSize first_stride = kernel == Kernel::Arc ? sizeof(gpu::MorphArcRecord) : 16;

@@ -57,6 +57,9 @@ struct Evaluator::Impl {
   VkPhysicalDeviceMemoryProperties memory{};
   std::string name;
   uint32_t max_groups = 65535;
+  /// Bytes one storage-buffer binding may span: maxStorageBufferRange, or
+  /// less with EmbedCreateInfo::max_binding_bytes.
+  uint64_t binding_range = 1u << 27;
   /// Whether the queue family has graphics: only then may barriers name the
   /// vertex stages and vertex-attribute reads (a compute-only family cannot).
   bool graphics_queue = true;

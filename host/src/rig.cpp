@@ -46,24 +46,75 @@ namespace {
 enum : int { kRecords, kAxes, kTargets, kOffsets, kEntryTargets, kWeights, kNeutral };
 }  // namespace
 
+// Splits the rig into bindings of at most `range` bytes each (the records,
+// 32 bytes per entry, are the largest per entry; neutral and output, 16 bytes
+// per vertex, per vertex): consecutive blocks of 16 vertices (so vertex
+// offsets are multiples of 256 bytes), each chunk's entries bound from the
+// multiple of 64 entries at or below its first (so entry offsets are
+// multiples of 256 bytes too: above any minStorageBufferOffsetAlignment).
+namespace {
+Status planChunks(const std::string& device, const std::vector<uint32_t>& offsets, uint64_t range,
+                  std::vector<GpuRig::Chunk>* out) {
+  constexpr uint64_t kBlock = 16, kEntryAlign = 64;
+  const uint64_t n = offsets.size() - 1;
+  const uint64_t max_entries = range / sizeof(gpu::MorphArcRecord);
+  const uint64_t max_vertices = std::max<uint64_t>(kBlock, (range / 16) / kBlock * kBlock);
+  uint64_t offset_words = 0;
+  for (uint64_t v0 = 0; v0 < n;) {
+    GpuRig::Chunk c;
+    c.first_vertex = uint32_t(v0);
+    c.entry_base = offsets[v0] / kEntryAlign * kEntryAlign;
+    uint64_t v1 = v0;
+    while (v1 < n) {
+      const uint64_t next = std::min<uint64_t>(n, v1 + kBlock);
+      if (offsets[next] - c.entry_base > max_entries || next - v0 > max_vertices) break;
+      v1 = next;
+    }
+    if (v1 == v0)
+      return Status::failure(device + ": rig vertices " + std::to_string(v0) + "–" +
+                             std::to_string(std::min<uint64_t>(n, v0 + kBlock) - 1) + " have " +
+                             std::to_string(offsets[std::min<uint64_t>(n, v0 + kBlock)] - offsets[v0]) +
+                             " entries, more than one storage-buffer binding of " + std::to_string(range) +
+                             " bytes holds");
+    c.vertices = uint32_t(v1 - v0);
+    c.entries = offsets[v1] - c.entry_base;
+    c.offset_word = offset_words;
+    offset_words += (c.vertices + 1 + kEntryAlign - 1) / kEntryAlign * kEntryAlign;
+    out->push_back(c);
+    v0 = v1;
+  }
+  return Status::success();
+}
+}  // namespace
+
 Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const {
   const Evaluator::Impl& m = *evaluator_->impl_;
   const uint64_t n = rig.vertexCount(), k = rig.targets.size(), entries = rig.entryCount();
   if (k > GpuRig::kMaxTargets)
     return Status::failure(m.name + ": a rig of " + std::to_string(k) + " targets has more than " +
                            std::to_string(GpuRig::kMaxTargets));
-  const uint64_t limit = m.properties.limits.maxStorageBufferRange;
-  const uint64_t largest = std::max<uint64_t>(entries * sizeof(gpu::MorphArcRecord), (n + 1) * 16);
-  if (n >= UINT32_MAX || entries >= UINT32_MAX || largest > limit)
+  if (n >= UINT32_MAX || entries >= UINT32_MAX)
     return Status::failure(m.name + ": a rig of " + std::to_string(n) + " vertices and " + std::to_string(entries) +
-                           " entries needs a " + std::to_string(largest) + "-byte buffer, more than maxStorageBufferRange (" +
-                           std::to_string(limit) + " bytes)");
-  const RigCsr csr = rigVertexMajor(rig);
-  std::vector<glm::vec4> targets(entries), neutral(n);
+                           " entries has more than 2^32 − 1 of one or the other");
+  RigCsr csr = rigVertexMajor(rig);
+  std::unique_ptr<GpuRig> g(new GpuRig());
+  if (Status s = planChunks(m.name, csr.offsets, m.binding_range, &g->chunks_); !s) return s;
+  // Each chunk's vertex offsets relative to its entry base, padded to 64
+  // words; the entry arrays padded by 64 entries, so that every binding's
+  // range (at least one element) lies inside its buffer.
+  std::vector<uint32_t> offsets(g->chunks_.empty() ? 1 : g->chunks_.back().offset_word + g->chunks_.back().vertices + 1);
+  for (const GpuRig::Chunk& c : g->chunks_)
+    for (uint32_t i = 0; i <= c.vertices; ++i)
+      offsets[c.offset_word + i] = uint32_t(csr.offsets[c.first_vertex + i] - c.entry_base);
+  constexpr uint64_t kPadEntries = 64;
+  const uint64_t padded = entries + kPadEntries;
+  csr.records.resize(padded, gpu::MorphArcRecord{});
+  csr.axes.resize(padded, 0u);
+  csr.entry_targets.resize(padded, 0u);
+  std::vector<glm::vec4> targets(padded, glm::vec4(0.0f)), neutral(n);
   for (uint64_t e = 0; e < entries; ++e) targets[e] = glm::vec4(csr.targets[e], 1.0f);
   for (uint64_t v = 0; v < n; ++v) neutral[v] = glm::vec4(rig.neutral[v], 1.0f);
   const std::vector<float> zeros(k, 0.0f);
-  std::unique_ptr<GpuRig> g(new GpuRig());
   g->owner_ = this;
   g->vertices_ = uint32_t(n);
   g->targets_ = uint32_t(k);
@@ -74,11 +125,11 @@ Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const 
     const void* data;
   };
   const Data data[GpuRig::kBuffers] = {
-      {entries * sizeof(gpu::MorphArcRecord), csr.records.data()},
-      {entries * 4, csr.axes.data()},
-      {entries * 16, targets.data()},
-      {(n + 1) * 4, csr.offsets.data()},
-      {entries * 4, csr.entry_targets.data()},
+      {padded * sizeof(gpu::MorphArcRecord), csr.records.data()},
+      {padded * 4, csr.axes.data()},
+      {padded * 16, targets.data()},
+      {offsets.size() * 4, offsets.data()},
+      {padded * 4, csr.entry_targets.data()},
       {k * 4, zeros.data()},
       {n * 16, neutral.data()},
   };
@@ -117,18 +168,24 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
   const VkDeviceSize out_size = VkDeviceSize(n) * 16;
   m.barrierBeforeWrite(cmd, output, offset, out_size);
   m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel == RigKernel::Arc ? arc_ : linear_);
-  VkDescriptorBufferInfo infos[MORPH_RIG_BINDING_COUNT];
-  for (int i = 0; i < MORPH_RIG_BINDING_COUNT; ++i) infos[i] = {VK_NULL_HANDLE, 0, VK_WHOLE_SIZE};
-  infos[MORPH_RIG_BINDING_RECORDS].buffer = rig.buffers_[kRecords];
-  infos[MORPH_RIG_BINDING_AXES].buffer = rig.buffers_[kAxes];
-  infos[MORPH_RIG_BINDING_TARGETS].buffer = rig.buffers_[kTargets];
-  infos[MORPH_RIG_BINDING_OUTPUT] = {output, offset, out_size};
-  infos[MORPH_RIG_BINDING_OFFSETS].buffer = rig.buffers_[kOffsets];
-  infos[MORPH_RIG_BINDING_ENTRY_TARGETS].buffer = rig.buffers_[kEntryTargets];
-  infos[MORPH_RIG_BINDING_WEIGHTS].buffer = weight_buffer;
-  infos[MORPH_RIG_BINDING_NEUTRAL].buffer = rig.buffers_[kNeutral];
-  m.pushBuffers(cmd, layout_, infos, MORPH_RIG_BINDING_COUNT);
-  m.dispatchSplit(cmd, layout_, PushConstants{0.0f, uint32_t(rig.method_), 0, 0}, n);
+  // One binding set and dispatch (or several past maxComputeWorkGroupCount)
+  // per chunk, every binding a range of at most binding_range bytes.
+  for (const GpuRig::Chunk& c : rig.chunks_) {
+    const VkDeviceSize e = c.entry_base, ne = std::max<VkDeviceSize>(c.entries, 1);
+    const VkDeviceSize v = c.first_vertex, nv = c.vertices;
+    VkDescriptorBufferInfo infos[MORPH_RIG_BINDING_COUNT];
+    infos[MORPH_RIG_BINDING_RECORDS] = {rig.buffers_[kRecords], e * sizeof(gpu::MorphArcRecord),
+                                        ne * sizeof(gpu::MorphArcRecord)};
+    infos[MORPH_RIG_BINDING_AXES] = {rig.buffers_[kAxes], e * 4, ne * 4};
+    infos[MORPH_RIG_BINDING_TARGETS] = {rig.buffers_[kTargets], e * 16, ne * 16};
+    infos[MORPH_RIG_BINDING_OUTPUT] = {output, offset + v * 16, nv * 16};
+    infos[MORPH_RIG_BINDING_OFFSETS] = {rig.buffers_[kOffsets], c.offset_word * 4, (nv + 1) * 4};
+    infos[MORPH_RIG_BINDING_ENTRY_TARGETS] = {rig.buffers_[kEntryTargets], e * 4, ne * 4};
+    infos[MORPH_RIG_BINDING_WEIGHTS] = {weight_buffer, 0, VK_WHOLE_SIZE};
+    infos[MORPH_RIG_BINDING_NEUTRAL] = {rig.buffers_[kNeutral], v * 16, nv * 16};
+    m.pushBuffers(cmd, layout_, infos, MORPH_RIG_BINDING_COUNT);
+    m.dispatchSplit(cmd, layout_, PushConstants{0.0f, uint32_t(rig.method_), 0, 0}, nv);
+  }
   m.barrierAfterWrite(cmd, output, offset, out_size);
 }
 

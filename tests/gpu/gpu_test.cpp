@@ -30,12 +30,15 @@ class Gpu : public test::ValidatedGpuTest {
  protected:
   // Evaluates on the GPU into a fresh buffer with `pad` sentinel vec4s before
   // and after the output; checks the sentinels and returns the positions.
-  std::vector<glm::vec3> run(const Plan& plan, float t, Method m, uint32_t max_groups = 0, uint32_t pad = 4) {
+  // max_groups and max_binding_bytes: EmbedCreateInfo's test caps (0: none).
+  std::vector<glm::vec3> run(const Plan& plan, float t, Method m, uint32_t max_groups = 0, uint32_t pad = 4,
+                             uint64_t max_binding_bytes = 0) {
     std::unique_ptr<vk::Evaluator> local;
     const vk::Evaluator* ev = evaluator_.get();
-    if (max_groups) {
+    if (max_groups || max_binding_bytes) {
       vk::EmbedCreateInfo info = context_->embedInfo();
       info.max_workgroups_per_dispatch = max_groups;
+      info.max_binding_bytes = max_binding_bytes;
       EXPECT_TRUE(vk::Evaluator::create(info, &local).ok());
       ev = local.get();
     }
@@ -120,6 +123,21 @@ TEST_F(Gpu, LargeWorkSplitsIntoSeveralDispatches) {
   const Plan plan = randomPlan(1000, 77);
   for (uint32_t groups : {1u, 2u, 15u}) {
     expectWithinTolerance(plan, run(plan, 0.3f, Method::Paper, groups), 0.3f, Method::Paper);
+  }
+}
+
+TEST_F(Gpu, SmallBindingRangesGiveTheSameFrames) {
+  // Bindings capped at 8 KiB (256 vertices of 32-byte records) split 3,001
+  // vertices into 12 chunks, also with one workgroup per dispatch: the same
+  // frame bit for bit as one binding.
+  const Plan plan = randomPlan(3001, 78);
+  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+    const std::vector<glm::vec3> one = run(plan, 0.3f, m);
+    for (uint32_t groups : {0u, 1u}) {
+      const std::vector<glm::vec3> chunked = run(plan, 0.3f, m, groups, 4, 8192);
+      ASSERT_EQ(chunked.size(), one.size());
+      EXPECT_EQ(std::memcmp(chunked.data(), one.data(), one.size() * sizeof(glm::vec3)), 0) << toString(m);
+    }
   }
 }
 

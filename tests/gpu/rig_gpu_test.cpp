@@ -233,30 +233,71 @@ TEST_F(GpuRigTest, TooManyTargetsIsAClearError) {
   EXPECT_FALSE(gr);
 }
 
-TEST_F(GpuRigTest, RecordsPastMaxStorageBufferRangeAreAClearError) {
-  // One entry more than maxStorageBufferRange / 32 bytes of records: refused
-  // before anything is copied (so only the entry counts need to exist here).
-  const uint64_t limit = context_->properties().limits.maxStorageBufferRange;
-  const uint64_t entries = limit / sizeof(gpu::MorphArcRecord) + 1;
-  const uint32_t n = 4096;
-  Rig rig;
-  rig.neutral.assign(n, glm::vec3(1.0f));
-  for (uint64_t left = entries; left > 0;) {
-    RigTarget t;
-    const uint32_t m = uint32_t(std::min<uint64_t>(n, left));
-    t.vertices.resize(m);
-    for (uint32_t i = 0; i < m; ++i) t.vertices[i] = i;
-    left -= m;
-    rig.targets.push_back(std::move(t));
+TEST_F(GpuRigTest, ChunkedBindingsGiveTheSameFrames) {
+  // Bindings capped at 16 KiB (512 entries of records, 1,024 vertices) split
+  // a rig of about 30,000 entries into dozens of chunks, with every entry
+  // base a multiple of 64 at or below the chunk's first entry: the frames are
+  // the unchunked ones bit for bit (the same invocations, the same entries),
+  // and within tolerance of the CPU reference; also with one workgroup per
+  // dispatch, so that the two splits combine.
+  const Rig rig = randomRig(5003, 12, 0.5, 31);
+  const std::vector<float> w = randomWeights(rig.targets.size(), 32);
+  for (uint32_t groups : {0u, 1u}) {
+    vk::EmbedCreateInfo info = context_->embedInfo();
+    info.max_binding_bytes = 16384;
+    info.max_workgroups_per_dispatch = groups;
+    std::unique_ptr<vk::Evaluator> ev;
+    std::unique_ptr<vk::RigEvaluator> rev;
+    ASSERT_TRUE(vk::Evaluator::create(info, &ev).ok());
+    ASSERT_TRUE(vk::RigEvaluator::create(*ev, &rev).ok());
+    std::unique_ptr<vk::GpuRig> gr;
+    ASSERT_TRUE(rev->upload(rig, &gr).ok());
+    EXPECT_GE(gr->chunkCount(), rig.entryCount() / 512);
+    std::unique_ptr<vk::GpuRig> whole;
+    ASSERT_TRUE(rig_evaluator_->upload(rig, &whole).ok());
+    EXPECT_EQ(whole->chunkCount(), 1u);
+    for (vk::RigKernel kernel : {vk::RigKernel::Arc, vk::RigKernel::Linear}) {
+      const std::vector<glm::vec3> chunked = run(rig, w, kernel, rev.get());
+      const std::vector<glm::vec3> one = run(rig, w, kernel);
+      ASSERT_EQ(chunked.size(), one.size());
+      EXPECT_EQ(std::memcmp(chunked.data(), one.data(), one.size() * sizeof(glm::vec3)), 0);
+      expectWithinTolerance(rig, w, kernel, chunked);
+    }
   }
-  ASSERT_EQ(rig.entryCount(), entries);
+}
+
+TEST_F(GpuRigTest, SixteenVerticesPastOneBindingAreAClearError) {
+  // With 8 KiB bindings (256 entries of records), 16 vertices moved by 20
+  // targets each (320 entries) cannot be bound: refused, naming the range.
+  vk::EmbedCreateInfo info = context_->embedInfo();
+  info.max_binding_bytes = 8192;
+  std::unique_ptr<vk::Evaluator> ev;
+  std::unique_ptr<vk::RigEvaluator> rev;
+  ASSERT_TRUE(vk::Evaluator::create(info, &ev).ok());
+  ASSERT_TRUE(vk::RigEvaluator::create(*ev, &rev).ok());
+  const Rig rig = randomRig(16, 20, 1.0, 41);
+  ASSERT_EQ(rig.entryCount(), 320u);
   std::unique_ptr<vk::GpuRig> gr;
-  const Status s = rig_evaluator_->upload(rig, &gr);
-  EXPECT_NE(s.message.find(std::to_string(entries) + " entries needs a " + std::to_string(entries * 32) +
-                           "-byte buffer, more than maxStorageBufferRange (" + std::to_string(limit) + " bytes)"),
+  const Status s = rev->upload(rig, &gr);
+  EXPECT_NE(s.message.find("rig vertices 0–15 have 320 entries, more than one storage-buffer binding of 8192 bytes holds"),
             std::string::npos)
       << s.message;
   EXPECT_FALSE(gr);
+}
+
+TEST_F(GpuRigTest, RecordsPastMaxStorageBufferRangeAreBoundInChunks) {
+  // More entries than maxStorageBufferRange / 32 bytes of records (lavapipe:
+  // 4,194,304): 65,536 vertices, each moved by all of 66 targets. Uploaded in
+  // two or more chunks and evaluated within tolerance of the CPU reference.
+  const uint64_t limit = context_->properties().limits.maxStorageBufferRange;
+  const Rig rig = randomRig(65536, 66, 1.0, 51);
+  ASSERT_GT(rig.entryCount(), limit / sizeof(gpu::MorphArcRecord)) << "the rig must not fit one binding";
+  std::unique_ptr<vk::GpuRig> gr;
+  ASSERT_TRUE(rig_evaluator_->upload(rig, &gr).ok());
+  EXPECT_GE(gr->chunkCount(), 2u);
+  gr.reset();
+  const std::vector<float> w = randomWeights(rig.targets.size(), 52);
+  expectWithinTolerance(rig, w, vk::RigKernel::Arc, run(rig, w, vk::RigKernel::Arc));
 }
 
 TEST_F(GpuRigTest, FaceRigMatchesTheCpuReference) {

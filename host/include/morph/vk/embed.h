@@ -70,6 +70,11 @@ struct EmbedCreateInfo {
   /// For tests: cap on workgroups per dispatch (0: the device's limit), so
   /// that the splitting of large dispatches can be exercised on small inputs.
   uint32_t max_workgroups_per_dispatch = 0;
+  /// For tests: cap on the bytes of one storage-buffer binding (0: the
+  /// device's maxStorageBufferRange; values below 8192 count as 8192), so
+  /// that the chunked binding of large plans and rigs can be exercised on
+  /// small inputs.
+  uint64_t max_binding_bytes = 0;
 };
 
 /// Which kernel cmdEvaluate records.

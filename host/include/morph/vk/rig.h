@@ -1,5 +1,6 @@
 // morph/vk/rig.h — evaluating a face rig (morph/rig.h) on the GPU inside a
-// host renderer: one dispatch per frame for all targets.
+// host renderer: one dispatch per frame for all targets (one per chunk of
+// vertices past maxStorageBufferRange).
 //
 // A sibling of morph/vk/embed.h with the same contract: a RigEvaluator borrows
 // an Evaluator's device and function table (the Evaluator must outlive it and
@@ -40,6 +41,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "morph/rig.h"
 #include "morph/status.h"
@@ -75,6 +77,20 @@ class GpuRig {
   /// Maximum number of targets (vkCmdUpdateBuffer copies at most 65536 bytes).
   static constexpr uint32_t kMaxTargets = 16384;
 
+  /// A range of vertices bound and dispatched together: its entries, from a
+  /// multiple of 64 at or below its first vertex's, fit one storage-buffer
+  /// binding (maxStorageBufferRange).
+  struct Chunk {
+    uint32_t first_vertex = 0, vertices = 0;
+    uint64_t entry_base = 0;   ///< first entry bound
+    uint64_t entries = 0;      ///< entries bound, from entry_base to the chunk's last
+    uint64_t offset_word = 0;  ///< where its relative vertex offsets start in the offsets buffer
+  };
+  /// The chunks a frame binds: one for a rig whose records fit one binding
+  /// (on lavapipe, 128 MiB: about 4.2 million entries), more past that; none
+  /// for a rig without vertices.
+  size_t chunkCount() const { return chunks_.size(); }
+
  private:
   friend class RigEvaluator;
   GpuRig() = default;
@@ -82,6 +98,7 @@ class GpuRig {
   uint32_t vertices_ = 0, targets_ = 0, entries_ = 0;
   Method method_ = Method::Uniform;
   static constexpr int kBuffers = 7;  // records, axes, targets, offsets, entry targets, weights, neutral
+  std::vector<Chunk> chunks_;
   VkBuffer buffers_[kBuffers] = {};
   VkDeviceMemory memories_[kBuffers] = {};
 };
@@ -97,19 +114,23 @@ class RigEvaluator {
   RigEvaluator& operator=(const RigEvaluator&) = delete;
 
   /// Copies the rig, vertex-major (morph/rig.h rigVertexMajor), into new
-  /// device buffers through a mapping (no commands). Fails, naming the device,
-  /// on an allocation the device refuses, more than GpuRig::kMaxTargets
-  /// targets, or a buffer larger than the device's maxStorageBufferRange (the
-  /// records, 32 bytes per entry, are the largest: 128 MiB on lavapipe is
-  /// about 4.2 million entries) — rig buffers are bound whole, not in chunks.
+  /// device buffers through a mapping (no commands). Buffers larger than the
+  /// device's maxStorageBufferRange are bound in chunks of vertices
+  /// (GpuRig::Chunk; the records, 32 bytes per entry, are the largest: 128 MiB
+  /// on lavapipe is about 4.2 million entries). Fails, naming the device, on
+  /// an allocation the device refuses (a buffer above maxBufferSize or
+  /// maxMemoryAllocationSize, or memory the device lacks), more than
+  /// GpuRig::kMaxTargets targets, 2^32 − 1 or more vertices or entries, or
+  /// 16 consecutive vertices with more entries than one binding holds.
   Status upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const;
 
   /// Records one frame of `rig` for `weights` (rig.targetCount() floats; ≤ 0
   /// or NaN inactive, ≥ 1 the whole target) into `cmd` (recording, outside a
   /// render pass, on a queue of the Evaluator's family): vertexCount() vec4
   /// positions at `output` + `offset` (a multiple of
-  /// minStorageBufferOffsetAlignment and of 16). Past
-  /// maxComputeWorkGroupCount[0] workgroups, several dispatches. See the
+  /// minStorageBufferOffsetAlignment and of 16). One binding set and
+  /// dispatch per GpuRig::Chunk, and several dispatches past
+  /// maxComputeWorkGroupCount[0] workgroups. See the
   /// synchronisation contract above. A rig of 0 vertices records nothing.
   void cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, VkBuffer output,
                    VkDeviceSize offset, RigKernel kernel = RigKernel::Arc) const;
