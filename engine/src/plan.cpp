@@ -180,6 +180,16 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   return s;
 }
 
+// Frees what only the own circles and the trials read, before the plan's
+// arrays are allocated: they then reuse that memory instead of touching fresh
+// pages (a page fault costs as much as many vertices' arithmetic on some
+// machines; morph_bench's page_faults counter).
+void releaseTrialData(Stage* s) {
+  std::vector<glm::dvec3>().swap(s->normals.target);
+  std::vector<glm::vec3>().swap(s->own_half);
+  std::vector<double>().swap(s->own_tan_quarter);
+}
+
 // Classifies the vertices for one plane: directory flags and nearest donors.
 NearestSource donorsFor(const MeshPair& pair, const PlanOptions& options, const Stage& s,
                         const glm::dvec3& u, std::vector<uint8_t>* directory) {
@@ -388,7 +398,7 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   if (options.centres == Centres::VertexAxis) return buildVertexAxisPlan(pair, out);
   if (options.centres == Centres::ArapMidpoint) return buildMidpointPlan(pair, out);
   if (options.planes.empty()) return Status::failure("no candidate planes");
-  const Stage s = makeStage(pair, options);
+  Stage s = makeStage(pair, options);
   const size_t k_count = options.planes.size();
   std::vector<PlaneTrial> trials(k_count);
   // Candidates are independent: try them on all cores. Each thread takes
@@ -404,6 +414,7 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   work(0);
   for (std::thread& t : pool) t.join();
 
+  releaseTrialData(&s);
   Plan plan;
   plan.chosen = 0;
   for (size_t k = 1; k < k_count; ++k)
