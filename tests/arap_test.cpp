@@ -8,8 +8,10 @@
 #include <random>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "morph/arap.h"
+#include "morph/midpoint.h"
 #include "morph/shapes.h"
 #include "morph/volume.h"
 #include "rigid_turn.h"
@@ -76,6 +78,85 @@ TEST_P(ArapRigid, EqualsTheTurnThroughTheCentroid) {
 INSTANTIATE_TEST_SUITE_P(Axes, ArapRigid,
                          ::testing::Values(Turn{{0, 0, 1}, 30}, Turn{{1, 2, 3}, 30}, Turn{{1, 2, 3}, 120},
                                            Turn{{-2, 1, 0.5}, 175}, Turn{{0, 1, 0}, 175}, Turn{{1, 1, 0}, 90}));
+
+// A rigid turn of 180° (and just below) about any axis, through any point.
+// At exactly 180° both senses are the same rotation and equally short: the
+// header's rule picks one for the whole component (halfTurnSense computes it
+// from the rule's words), so every triangle and the centroid turn the same
+// way and the in-between shapes are the mesh turned by t·180° that way. The
+// other sense, at t = 0.5, is a visibly different shape (the test can fail).
+// 179.9° is outside the half-turn tolerance: the shorter way, always.
+using test::RigidTurn;
+
+class ArapHalfTurn : public ::testing::TestWithParam<RigidTurn> {};
+
+TEST_P(ArapHalfTurn, FollowsTheTurnOneWay) {
+  const RigidTurn turn = GetParam();
+  const glm::dvec3 axis = glm::normalize(turn.axis);
+  const double angle = turn.degrees * kPi / 180.0;
+  const bool half = turn.degrees == 180.0;
+  for (const Mesh& mesh : {cubeMesh(3), capsuleMesh(12, 10, 4, 0.4, 2.0)}) {
+    const MeshPair pair = pairOf(mesh, rotated(mesh, axis, angle, turn.origin));
+    const ArapInterpolation arap = interpolationOf(pair);
+    ASSERT_EQ(arap.stats().components, 1u);
+    EXPECT_EQ(arap.stats().half_turn_components, half ? 1u : 0u);
+    EXPECT_EQ(arap.stats().half_turns, half ? pair.triangles.size() : 0u);
+    const double sense = half ? test::halfTurnSense(mesh, axis) : 1.0;
+    const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+    const double v0 = cappedVolume(pair.from, pair.triangles, boundary);
+    const double diagonal = boundingDiagonal(pair);
+    std::vector<glm::dvec3> got(pair.vertexCount());
+    for (double t : {0.25, 0.5, 0.75}) {
+      arap.shape(t, got.data());
+      double worst = 0.0, other = 0.0;
+      for (size_t i = 0; i < got.size(); ++i) {
+        const glm::dvec3 p(pair.from[i]);
+        worst = std::max(worst, glm::length(got[i] - turnAbout(p, axis, sense * t * angle, turn.origin)));
+        other = std::max(other, glm::length(got[i] - turnAbout(p, axis, -sense * t * angle, turn.origin)));
+      }
+      EXPECT_LE(worst / diagonal, 2e-6) << "t = " << t << ", sense " << sense;
+      EXPECT_GT(other / diagonal, 0.1) << "t = " << t;
+      const std::vector<glm::vec3> rounded(got.begin(), got.end());  // as frames are written
+      const double v = cappedVolume(rounded, pair.triangles, boundary);
+      EXPECT_LE(std::abs(v - v0) / std::abs(v0), 1e-6) << "t = " << t;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Turns, ArapHalfTurn, ::testing::ValuesIn(test::halfTurnCases()));
+
+// A rod twisted by 180° (both meshes then turned by 1.1 rad about an oblique
+// axis, so that nothing is aligned with the coordinates): its far cap turns
+// by exactly π, its middle by about π/2 — the component's best fit is no half
+// turn, and the cap's triangles, ambiguous on their own, must turn its way,
+// the twist's. So at t = 0.25, 0.5, 0.75 every vertex of the cap's ring has
+// turned about the rod's axis by the same angle (a cap that tore would spread
+// over tens of degrees), in the twist's sense and within 45° of t·180° (ARAP
+// is not the linear twist: it lags at the ends).
+TEST(Arap, HalfTwistTurnsTheCapWithTheTwist) {
+  const double length = 3.0, angle = 1.1;
+  const glm::dvec3 g = glm::normalize(glm::dvec3(3.0, 0.0, 1.1));
+  const Mesh rod = rodMesh(8, 13, 0.4, length);
+  const MeshPair pair = pairOf(rotated(rod, g, angle), rotated(twisted(rod, kPi, length), g, angle));
+  const ArapInterpolation arap = interpolationOf(pair);
+  EXPECT_EQ(arap.stats().half_turn_components, 0u);
+  EXPECT_GE(arap.stats().half_turns, 6u);  // the far cap's fan, at least
+  std::vector<glm::dvec3> got(pair.vertexCount());
+  for (double t : {0.25, 0.5, 0.75}) {
+    arap.shape(t, got.data());
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < got.size(); ++i) {
+      const glm::vec3& p = rod.positions[i];
+      if (!(p.z > float(length) - 1e-4f) || glm::length(glm::dvec2(p.x, p.y)) < 1e-3) continue;  // the ring only
+      const glm::dvec3 q = turnAbout(got[i], g, -angle, glm::dvec3(0.0));  // back in the rod's frame
+      const double turned = std::remainder(std::atan2(q.y, q.x) - std::atan2(double(p.y), double(p.x)), 2.0 * kPi);
+      lo = std::min(lo, turned);
+      hi = std::max(hi, turned);
+    }
+    EXPECT_LE(hi - lo, kPi / 180.0) << "t = " << t;
+    EXPECT_NEAR(0.5 * (lo + hi), t * kPi, kPi / 4.0) << "t = " << t;
+  }
+}
 
 // A quarter turn about z of the cube [-1, 1]³ is exact in float (x, y, z) →
 // (−y, x, z): then the interpolation is the turn to double precision.
@@ -328,6 +409,36 @@ TEST(Arap, MirroredAndCollapsedTargets) {
   collapsed.positions[t0[2]] = 0.5f * (collapsed.positions[t0[0]] + collapsed.positions[t0[1]]);
   const ArapInterpolation c = interpolationOf(pairOf(cube, collapsed));
   EXPECT_GE(c.stats().singular_triangles, 1u);
+}
+
+// A sliver whose smallest angle has a sine of 1.04e-8, just above the
+// degenerate threshold (tests/bad_input/obj_arap_sliver.obj): with vertex 0
+// pinned its stiffness is [[x² + y², −x], [−x, 1]] / 2y, x = 1.01,
+// y = 1.05e-8, entries near 5e7 where doubles are 7.5e-9 apart, and a last
+// pivot of about y/2 = 5e-9 that rounding loses (to exactly 0). create()
+// fails with one line naming the vertex and the thinnest triangle; the
+// midpoint plan, which starts from ARAP, too. With y = 1e-6 the same
+// triangle factorises (the control).
+TEST(Arap, SliverFailsWithOneLine) {
+  Mesh sliver;
+  sliver.positions = {{0, 0, 0}, {1, 0, 0}, {1.01f, 1.05e-8f, 0}};
+  sliver.triangles = {{0, 1, 2}};
+  const MeshPair pair = pairOf(sliver, sliver);
+  ArapInterpolation arap;
+  const Status s = ArapInterpolation::create(pair, &arap);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message.find('\n'), std::string::npos);
+  EXPECT_EQ(s.message.rfind("arap: the system matrix is not positive definite in floating point (the pivot of vertex ", 0), 0u)
+      << s.message;
+  EXPECT_TRUE(s.message.find("vertex 1 ") != std::string::npos || s.message.find("vertex 2 ") != std::string::npos)
+      << s.message;  // a free vertex: 0 is pinned
+  EXPECT_NE(s.message.find("the thinnest triangle, 0, has an angle of sine 1.04e-08)"), std::string::npos) << s.message;
+  Plan plan;
+  EXPECT_EQ(buildMidpointPlan(pair, &plan).message, s.message);
+
+  Mesh fine = sliver;
+  fine.positions[2].y = 1e-6f;
+  EXPECT_TRUE(ArapInterpolation::create(pairOf(fine, fine), &arap).ok());
 }
 
 // Nothing but degenerate triangles: no system at all, every vertex linear.

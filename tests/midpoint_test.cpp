@@ -69,9 +69,27 @@ TEST(MidpointArc, SagittaBeyondTheHalfTurnIsClamped) {
   ASSERT_TRUE(arc.isArc());
   EXPECT_TRUE(clamped);
   EXPECT_EQ(arc.theta, kMidpointMaxAngle);
-  const double sag = std::tan(0.25 * kMidpointMaxAngle);  // just below 1, the half chord
+  const double sag = std::tan(0.25 * kMidpointMaxAngle);  // 1, the half chord (to rounding)
   EXPECT_NEAR(residual, 3.0 - sag, 1e-12);
   expectNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, sag, 0}, 1e-12);
+}
+
+// A sagitta just beyond the half chord is the rounding of a half turn: the
+// arc is the half circle (θ = π) and not counted as clamped; one needing
+// θ = π + 2e-4, beyond kMidpointClampSlack, is counted.
+TEST(MidpointArc, HalfTurnRoundingIsNotClamped) {
+  for (const double extra : {5e-5, 2e-4}) {
+    const double sag = std::tan(0.25 * (kPi + extra));  // the arc through M turns by π + extra
+    double residual = 0.0;
+    bool clamped = false;
+    const Arc arc = midpointArc({-1, 0, 0}, {1, 0, 0}, {0, sag, 0}, 1e-12, &residual, &clamped);
+    ASSERT_TRUE(arc.isArc());
+    EXPECT_EQ(arc.theta, kPi);
+    EXPECT_EQ(clamped, extra > kMidpointClampSlack) << "extra " << extra;
+    EXPECT_NEAR(residual, sag - 1.0, 1e-12);
+    expectNear(arc.centre, {0, 0, 0}, 1e-12);
+    expectNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, 1, 0}, 1e-12);
+  }
 }
 
 using test::Turn;
@@ -101,6 +119,44 @@ TEST_P(MidpointRigid, FollowsTheTurn) {
 INSTANTIATE_TEST_SUITE_P(Axes, MidpointRigid,
                          ::testing::Values(Turn{{0, 0, 1}, 30}, Turn{{1, 2, 3}, 30}, Turn{{1, 2, 3}, 120},
                                            Turn{{-2, 1, 0.5}, 175}, Turn{{0, 1, 0}, 175}));
+
+// Rigid turns of 180° (and 179.9°) about any axis through any point: ARAP's
+// midpoint is the mesh turned by 90° in the sense of morph/arap.h's half-turn
+// rule (halfTurnSense), so every arc is its vertex's half circle of the turn,
+// in that one sense, and the uniform evaluation follows the turn at every t
+// (float records: ≤ 1e-4 of the diagonal) with the volume of the mesh. At
+// 180° each sagitta equals its half chord (θ = π, not clamped).
+using test::RigidTurn;
+
+class MidpointHalfTurn : public ::testing::TestWithParam<RigidTurn> {};
+
+TEST_P(MidpointHalfTurn, FollowsTheTurnOneWay) {
+  const RigidTurn turn = GetParam();
+  const glm::dvec3 axis = glm::normalize(turn.axis);
+  const double angle = turn.degrees * kPi / 180.0;
+  for (const Mesh& mesh : {cubeMesh(3), capsuleMesh(12, 10, 4, 0.4, 2.0)}) {
+    const MeshPair pair = pairOf(mesh, rotated(mesh, axis, angle, turn.origin));
+    Plan plan;
+    ASSERT_TRUE(buildMidpointPlan(pair, &plan).ok());
+    const double diagonal = boundingDiagonal(pair);
+    EXPECT_LE(plan.midpoint.residual_max, 1e-5 * diagonal);
+    EXPECT_EQ(plan.midpoint.clamped, 0u);
+    const double sense = turn.degrees == 180.0 ? test::halfTurnSense(mesh, axis) : 1.0;
+    const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+    const double v0 = cappedVolume(pair.from, pair.triangles, boundary);
+    for (float t : {0.25f, 0.5f, 0.75f}) {
+      const std::vector<glm::vec3> got = evaluate(plan, t, Method::Uniform);
+      const Mesh want = rotated(mesh, axis, sense * double(t) * angle, turn.origin);
+      double worst = 0.0;
+      for (size_t i = 0; i < got.size(); ++i)
+        worst = std::max(worst, glm::length(glm::dvec3(got[i]) - glm::dvec3(want.positions[i])));
+      EXPECT_LE(worst / diagonal, 1e-4) << "t = " << t << ", sense " << sense;
+      EXPECT_LE(std::abs(cappedVolume(got, pair.triangles, boundary) - v0) / std::abs(v0), 1e-6) << "t = " << t;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Turns, MidpointHalfTurn, ::testing::ValuesIn(test::halfTurnCases()));
 
 double maxVolumeDeviation(const MeshPair& pair, const Plan& plan, Method method) {
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);

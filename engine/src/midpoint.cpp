@@ -34,9 +34,9 @@ Arc midpointArc(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec
   }
   const glm::dvec3 up = across / sag;
   if (theta > kMidpointMaxAngle) {
+    if (clamped) *clamped = theta > kMidpointMaxAngle + kMidpointClampSlack;
     theta = kMidpointMaxAngle;
     sag = half * std::tan(0.25 * kMidpointMaxAngle);
-    if (clamped) *clamped = true;
   }
   if (residual) *residual = glm::length(m - (mid + sag * up));
   const double radius = (half * half + sag * sag) / (2.0 * sag);

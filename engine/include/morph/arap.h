@@ -17,12 +17,43 @@
 //     has its normal column mirrored too and becomes a half-turn flip);
 //  3. A_f(t) = R_f(t)·((1 − t)·I + t·S_f), R_f(t) the rotation by t·φ_f about
 //     R_f's axis — the slerp of R_f's unit quaternion (taken with w ≥ 0) from
-//     the identity, so 0 ≤ φ_f ≤ π, the shorter way round. Near φ = π the
-//     axis is still well defined (Eigen's quaternion from a matrix is
-//     Shepperd's stable method), but at φ = π exactly the two senses are the
-//     same rotation and the one taken is arbitrary per triangle: neighbouring
-//     triangles may then turn opposite ways and the in-between shapes tear.
-//     Turns up to a little below 180° are followed (tests: 175°).
+//     the identity, so 0 ≤ φ_f ≤ π, the shorter way round (Eigen's quaternion
+//     from a matrix is Shepperd's method, stable near π). Half turns are the
+//     exception, below.
+//
+// Half turns. At φ = π the two senses are the same rotation, and which one the
+// quaternion's sign picks is the rounding of that triangle's positions: left
+// alone, neighbouring triangles turn opposite ways and the in-between shapes
+// tear. So a turn within 10⁻³ rad of π (kArapHalfTurn) takes its sense from
+// its connected component instead:
+//  - the component's best-fit rotation (axis w_g, angle φ_g; the Kabsch fit
+//    below) is the reference. If φ_g is itself a half turn, w_g's sense is set
+//    by this rule, in order: (a) w_g points from the plane through the
+//    component's centroid perpendicular to w_g towards the component's first
+//    vertex (smallest index) at least 10⁻⁴ of the component's radius (its
+//    largest vertex distance from the centroid) off that plane; (b) for a
+//    component flat in that plane, w_g points to the side its triangles face
+//    (the sum of their cross products, if at least 10⁻⁴ of the sum of their
+//    lengths); (c) else w_g's largest coordinate is positive. The component
+//    then turns by +φ_g about w_g: where the fit's own sense was the other,
+//    by 2π − φ_g about −w_g, the same end rotation;
+//  - every triangle with φ_f within 10⁻³ rad of π whose axis points away from
+//    w_g (axis·w_g < 0) turns by 2π − φ_f about −axis instead: the same R_f,
+//    the component's sense. A component with no determined rotation (φ_g
+//    below 10⁻⁹ rad) leaves its triangles as the quaternion gives them.
+// So a rigid half turn — exactly 180° about any axis, through the centroid or
+// not — turns every triangle and the centroid one way: counter-clockwise
+// about the axis directed from the centroid's perpendicular plane towards the
+// first vertex off it, and the in-between shapes are the mesh turned by t·π
+// that way. That is a rule of the input (its positions and vertex order), not
+// of rounding: (a) and (b) give the same for the mesh moved, turned or
+// scaled ((c), for a flat sheet whose faces cancel, is tied to the
+// coordinates), and either sense is as short as the other. Its price: a turn within 10⁻³ rad
+// of 180° (179.943° … 180.057°) may go the longer way, by at most 0.115° more
+// than the shorter one; 179.9° and below always go the shorter way. (The
+// reverse morph, target to initial, applies the same rule to its own initial
+// mesh, so it is not necessarily this morph played backwards.)
+//
 // The positions at t minimise Σ_f a_f·‖∇_f x − A_f(t)‖², a_f the initial
 // triangle's area and ∇_f x the gradient of the piecewise-linear map of the
 // initial triangle onto the new positions (a 3×3 matrix with ∇_f x · n_f = 0,
@@ -39,7 +70,7 @@
 // motion from the initial to the target shape (Kabsch with the same weights:
 // rotation R_g by φ_g about w_g; the centroid turns by t·φ_g about the axis
 // parallel to w_g that carries it onto its target centroid, plus the linear
-// part along w_g — morph/circle.h planeCircle). So a rigid motion of a
+// part along w_g; a half turn in the rule's sense above). So a rigid motion of a
 // component, a turn about any axis, through the centroid or not, is followed
 // exactly at every t. Where no rotation is determined (a collinear
 // component) or φ_g < 1e-9 rad the centroid moves on the straight line, which
@@ -78,6 +109,10 @@
 
 namespace morph {
 
+/// A turn within this of π (radians) is a half turn, whose sense comes from
+/// its component (the header's rule), not from rounding.
+constexpr double kArapHalfTurn = 1e-3;
+
 /// What the preprocessing found.
 struct ArapStats {
   size_t components = 0;           ///< connected components (non-degenerate triangles)
@@ -88,8 +123,14 @@ struct ArapStats {
   /// not: its normal column comes from its own edges, so it becomes a flip, a
   /// half turn about an in-plane axis.)
   size_t singular_triangles = 0;
-  size_t half_turns = 0;           ///< φ_f within 1e-3 rad of π: the sense is near-ambiguous
-  double max_angle = 0.0;          ///< the largest per-triangle turn φ_f, radians
+  /// φ_f within kArapHalfTurn of π: the sense is the component's (the header's rule).
+  size_t half_turns = 0;
+  /// Components whose best-fit turn φ_g is within kArapHalfTurn of π: their
+  /// sense is set by the header's rule.
+  size_t half_turn_components = 0;
+  /// The largest per-triangle turn φ_f, radians: at most π, or below
+  /// π + kArapHalfTurn for a half turn taken in its component's sense.
+  double max_angle = 0.0;
 };
 
 /// The ARAP interpolation of one mesh pair, factorised and ready to give the
@@ -104,9 +145,15 @@ class ArapInterpolation {
 
   /// Computes the per-triangle maps and their polar decompositions and
   /// factorises the system matrix. O(T) plus the sparse Cholesky
-  /// factorisation. Fails (with a one-line message) only when the
-  /// factorisation does: a system that is not positive definite in floating
-  /// point (for example triangles so thin that their weights overflow).
+  /// factorisation. Fails (with a one-line message, "arap: the system matrix
+  /// is not positive definite in floating point (…)", naming the vertex whose
+  /// pivot is not positive and the thinnest weighted triangle) only when the
+  /// factorisation does: every pivot of the LDLT must be positive and finite.
+  /// In exact arithmetic the matrix always is (every component has a pinned
+  /// vertex); in floating point a triangle whose smallest angle has a sine
+  /// near the 1e-8 of "degenerate" loses its stiffness to rounding (a pivot
+  /// of relative size sine² ≈ 1e-16, the double epsilon) — a triangle just
+  /// above the threshold. Writes nothing to *out on failure.
   static Status create(const MeshPair& pair, ArapInterpolation* out);
 
   /// The shape at time t, in double precision: writes vertexCount() positions

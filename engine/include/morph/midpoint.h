@@ -21,10 +21,15 @@
 // plane. Q, the point of the plane nearest M, is therefore the best any plan
 // of this format can do at t = 0.5 with uniform timing; the residual |M − Q| is
 // M's offset along the chord, reported in Plan::midpoint.
-// Limits of the format: a record turns by θ < π, so the midpoint's distance
-// from the chord's midpoint (the sagitta) is below the half chord c·tan(θ/4);
-// a sagitta beyond c·tan(θ_max/4), θ_max = π − 10⁻³, is shortened to it (the
-// residual grows by the difference; counted as `clamped`). P' = P (to within
+// Limits of the format: a record turns by θ ≤ π (stored as the float below
+// π, morph/plan.h packArc), so the midpoint's distance from the chord's
+// midpoint (the sagitta) is at most the half chord c (θ = π: a half circle
+// about the chord's midpoint, which is what a rigid half turn needs); a
+// sagitta beyond c is shortened to c (the residual grows by the difference;
+// counted as `clamped` when the arc through M would have needed θ > π + 10⁻⁴,
+// beyond the rounding of a half turn's points). ARAP's midpoint of a rigid
+// half turn turns every vertex the same way (morph/arap.h, half turns), and
+// so do these arcs. P' = P (to within
 // 1e-12 of the pair's bounding diagonal) or a sagitta giving θ < 1e-9 rad
 // gives a straight line (its midpoint is the chord's). The motion is plain
 // circles, no axial part (h = 0).
@@ -45,14 +50,20 @@
 
 namespace morph {
 
-/// The largest turn a midpoint arc is given (π − 10⁻³ rad).
-constexpr double kMidpointMaxAngle = 3.14159265358979323846 - 1e-3;
+/// The largest turn a midpoint arc is given: π, a half circle.
+constexpr double kMidpointMaxAngle = 3.14159265358979323846;
+
+/// How far beyond kMidpointMaxAngle the arc through M must turn before its
+/// shortened sagitta counts as clamped (radians): less is the rounding of a
+/// half turn's points.
+constexpr double kMidpointClampSlack = 1e-4;
 
 /// The circle from P to P' whose arc midpoint is M projected onto the plane
 /// bisecting PP' (the header's construction), in double precision.
 /// `tiny` is the length below which P' = P (1e-12 × the bounding diagonal).
-/// Writes |M − Q| to `residual` and whether the sagitta was shortened to
-/// θ = kMidpointMaxAngle to `clamped` (both optional). A line has
+/// Writes |M − Q| to `residual` and to `clamped` whether the sagitta was
+/// shortened to θ = kMidpointMaxAngle from one needing more than
+/// kMidpointMaxAngle + kMidpointClampSlack (both optional). A line has
 /// LinearReason::Stationary (P' = P) or ZeroAngle (M on the chord's line).
 Arc midpointArc(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec3& m, double tiny,
                 double* residual, bool* clamped);
