@@ -130,7 +130,7 @@ int runQuality(const QualityCli& o) {
     {
       Progress progress("morph quality: preprocessing for " + m.name, 0);
       Status s = m.arap ? ArapInterpolation::create(pair, &arap) : buildPlan(pair, options, &plan);
-      if (!s) return fail(1, s.message);
+      if (!s) return fail(1, explainArapFailure(s, o.pair.input.from).message);
     }
     r.preprocess_ms = msSince(start);
     QualityMeter meter(pair, o.reference.empty() ? nullptr : &reference.positions);

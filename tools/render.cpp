@@ -62,7 +62,8 @@ int runRender(const RenderCli& o) {
     Progress progress("rendering " + std::to_string(options.methods.size()) + " rows of " +
                           std::to_string(options.frames) + " frames on " + context->deviceName(),
                       0);
-    if (Status s = renderFilmstrip(*context, pair, plan_options, options, &picture); !s) return fail(1, s.message);
+    if (Status s = renderFilmstrip(*context, pair, plan_options, options, &picture); !s)
+      return fail(1, explainArapFailure(s, o.pair.input.from).message);
   }
   if (context->validationMessages() != 0)
     return fail(1, o.png + ": not written: " + std::to_string(context->validationMessages()) +

@@ -74,6 +74,13 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
   return Status::success();
 }
 
+Status explainArapFailure(const Status& status, const std::string& from) {
+  static const std::string kPrefix = "arap: ";
+  if (status.ok() || status.message.rfind(kPrefix, 0) != 0) return status;
+  return Status::failure(from + ": ARAP preprocessing (--method arap, midpoint): " +
+                         status.message.substr(kPrefix.size()) + "; try --method axis or uniform, which need no solve");
+}
+
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
                  const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit,
@@ -96,12 +103,13 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
                                                        : ", " + std::to_string(plan_options.planes.size()) +
                                                              " plane" + (plan_options.planes.size() == 1 ? "" : "s")),
                       0);
+    const std::string from = inputs.value("from", std::string("the initial mesh"));
     if (source == FrameSource::Arap) {
       arap = std::make_unique<ArapInterpolation>();
-      if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
-      if (Status s = buildMidpointPlan(pair, *arap, &r->plan); !s) return s;
+      if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return explainArapFailure(s, from);
+      if (Status s = buildMidpointPlan(pair, *arap, &r->plan); !s) return explainArapFailure(s, from);
     } else if (Status s = buildPlan(pair, plan_options, &r->plan); !s) {
-      return s;
+      return explainArapFailure(s, from);
     }
   }
   r->preprocess_ms = msSince(start);

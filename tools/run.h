@@ -85,6 +85,15 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
 /// name the file (or both files for a mismatch between them).
 Status loadPair(const RunOptions& options, MeshPair* pair);
 
+/// A failure of ARAP's preprocessing (morph/arap.h, messages "arap: …"),
+/// which --method arap and --method midpoint (arcs through ARAP's t = 0.5
+/// shape) both start with, as the user reads it: one line naming `from` (the
+/// system matrix is built from the initial mesh's triangles alone), what is
+/// wrong, and the methods that solve no system. Any other status is returned
+/// unchanged. The command stays a hard error: a reference that silently
+/// became another method would not be one.
+Status explainArapFailure(const Status& status, const std::string& from);
+
 /// The whole `morph run`; returns the process exit code, printing errors.
 int runCommand(const RunOptions& options);
 

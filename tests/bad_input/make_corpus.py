@@ -101,6 +101,20 @@ write("obj_more_vertices.obj", obj(TETRA_V + [(5, 5, 5)], TETRA_F))
 expect("obj_more_vertices.obj", "one vertex more than good.obj", "good.obj {}", "fail: different vertex counts")
 write("obj_other_triangles.obj", obj(TETRA_V, TETRA_F[:3] + [(2, 4, 3)]))
 expect("obj_other_triangles.obj", "the last face wound the other way", "good.obj {}", "fail: different triangles")
+# A sliver: the angle at the first corner has a sine of 1.04e-8, just above
+# the 1e-8 below which ARAP drops a triangle as degenerate. With vertex 1
+# pinned its stiffness matrix is [[x² + y², −x], [−x, 1]] / 2y (x = 1.01,
+# y = 1.05e-8, the third corner): entries near 5e7, where doubles are 7.5e-9
+# apart, and a last pivot of about y/2 = 5e-9 in exact arithmetic — lost to
+# rounding, exactly 0 here, so the LDLT factorisation fails, whatever the
+# target (found by a search over such triangles; many others fail the same way).
+SLIVER_V = [(0, 0, 0), (1, 0, 0), (1.01, "1.05e-8", 0)]
+write("obj_arap_sliver.obj", obj(SLIVER_V, [(1, 2, 3)]))
+expect("obj_arap_sliver.obj", "--method arap on a sliver whose ARAP system is singular in floating point",
+       "{} {} --method arap", "fail: is not positive definite in floating point")
+write("obj_midpoint_sliver.obj", obj(SLIVER_V, [(1, 2, 3)]))
+expect("obj_midpoint_sliver.obj", "--method midpoint starts from ARAP: the same sliver fails the same way",
+       "{} {} --method midpoint", "fail: is not positive definite in floating point")
 
 # ---- PLY ------------------------------------------------------------------
 def ply_header(fmt, nv, nf):

@@ -3,7 +3,8 @@
 # morph/quality.h; on a 90° twist the straight-line morph loses far more
 # volume, area and edge length than the arcs; a reference equal to the
 # target is at distance 0 at t = 1 and not at t = 0.5; JSON and chart are
-# written; bad input gets one line and writes nothing.
+# written; bad input (files, options, a mesh ARAP cannot factorise) gets one
+# line and writes nothing.
 set -u
 morph=$1
 source "$(dirname "$0")/lib.sh"
@@ -34,4 +35,13 @@ check "unknown method" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep 
 "$morph" quality a.obj b.obj -n 1 >out.txt 2>err.txt
 rc=$?
 check "-n 1" '[ $rc -ne 0 ] && grep -q "at least 2\|between 2" err.txt'
+# The bad-input corpus's sliver, whose ARAP system is singular in floating
+# point: one line naming it and what is wrong, with the hint; nothing written.
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # ctest gives $0 as an absolute path
+rm -f q3.json
+for m in arap midpoint; do
+  "$morph" quality "$sliver" "$sliver" --method linear,$m --json q3.json >out.txt 2>err.txt
+  rc=$?
+  check "ARAP failure under --method $m: one line naming the file, nothing written" '[ $rc -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "obj_arap_sliver.obj: ARAP preprocessing (--method arap, midpoint): the system matrix is not positive definite in floating point (.*); try --method axis or uniform" err.txt && [ ! -e q3.json ] && [ ! -s out.txt ]'
+done
 finish

@@ -37,6 +37,8 @@ bad "empty method" "--method" a.obj b.obj -o out.png --method ""
 bad "bad view" "--view" a.obj b.obj -o out.png --view back
 bad "bad size" "--size" a.obj b.obj -o out.png --size 12x3
 bad "size too small for the cells" "too small" a.obj b.obj -o out.png --size 170x8000 -n 16
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # ctest gives $0 as an absolute path
+bad "ARAP failure names FROM" "obj_arap_sliver.obj: ARAP preprocessing" "$sliver" "$sliver" -o out.png --method linear,arap
 bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
 bad "too many frames" "-n" a.obj b.obj -o out.png -n 17
 bad "bad planes" "--planes" a.obj b.obj -o out.png --planes 4
