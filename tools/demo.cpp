@@ -94,7 +94,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
 
     // The volume over t of all four methods, as a picture (Fig. 4).
     VolumeCurves curves;
-    if (Status s = volumeCurves(pair, PlanOptions{}, kPlotFrames, &curves); !s) {
+    if (Status s = volumeCurves(pair, PlanOptions{}, defaultMethods(), kPlotFrames, &curves); !s) {
       std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
       return 1;
     }

@@ -11,6 +11,7 @@
 #include "canvas.h"
 #include "commands.h"
 #include "options.h"
+#include "morph/arap.h"
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/volume.h"
@@ -430,27 +431,51 @@ Status writeChart(const PlotChart& chart, const std::string& png_path, const std
   return Status::success();
 }
 
-Status volumeCurves(const MeshPair& pair, const PlanOptions& options, int frames, VolumeCurves* out) {
+Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std::vector<FilmstripMethod>& methods,
+                    int frames, VolumeCurves* out) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
-  PlanOptions paper_options = options;
-  paper_options.centres = Centres::Paper;
-  PlanOptions axis_options = options;
-  axis_options.centres = Centres::VertexAxis;
-  Plan plan, axis_plan;
-  if (Status s = buildPlan(pair, paper_options, &plan); !s) return s;
-  if (Status s = buildPlan(pair, axis_options, &axis_plan); !s) return s;
+  if (methods.empty()) return Status::failure("--method: no method given");
+  // One plan per kind of centres (paper, axis, midpoint), built once and in
+  // that order; the ARAP interpolation for arap.
+  const Centres kinds[3] = {Centres::Paper, Centres::VertexAxis, Centres::ArapMidpoint};
+  Plan plans[3];
+  bool built[3] = {false, false, false};
+  std::unique_ptr<ArapInterpolation> arap;
+  for (const FilmstripMethod& m : methods) {
+    if (m.arap) {
+      if (!arap) {
+        arap = std::make_unique<ArapInterpolation>();
+        if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
+      }
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (m.centres != kinds[k] || built[k]) continue;
+      PlanOptions po = options;
+      po.centres = kinds[k];
+      if (Status s = buildPlan(pair, po, &plans[k]); !s) return s;
+      built[k] = true;
+    }
+  }
 
   VolumeCurves& r = *out;
   r = VolumeCurves{};
-  r.volume_initial = plan.volume_initial;
-  r.volume_target = plan.volume_target;
-  r.plane = plan.chosenTrial().plane.name;
-  r.triangles = pair.triangles.size();
-  r.curves = {{"linear", {}, 0.0}, {"paper", {}, 0.0}, {"uniform", {}, 0.0}, {"axis", {}, 0.0}};
-  const Plan* plans[4] = {&plan, &plan, &plan, &axis_plan};
-  const Method methods[4] = {Method::Linear, Method::Paper, Method::Uniform, Method::Uniform};
-
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+  r.volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
+  r.volume_target = cappedVolume(pair.to, pair.triangles, boundary);
+  r.plane = "none";
+  for (int k = 2; k >= 0; --k)
+    if (built[k]) r.plane = plans[k].chosenTrial().plane.name;
+  r.triangles = pair.triangles.size();
+  std::vector<const Plan*> plan_of;
+  for (const FilmstripMethod& m : methods) {
+    r.curves.push_back({m.name, {}, 0.0});
+    const Plan* p = nullptr;
+    for (int k = 0; k < 3 && !m.arap; ++k)
+      if (m.centres == kinds[k]) p = &plans[k];
+    plan_of.push_back(p);
+  }
+
   const double v0 = r.volume_initial, v1 = r.volume_target;
   const double scale = std::max(0.5 * (std::abs(v0) + std::abs(v1)), 1e-300);
   std::vector<glm::vec3> shape(pair.vertexCount());
@@ -458,8 +483,9 @@ Status volumeCurves(const MeshPair& pair, const PlanOptions& options, int frames
     const float t = float(k) / float(frames - 1);
     r.t.push_back(t);
     const double ref = (1.0 - t) * v0 + t * v1;
-    for (int m = 0; m < 4; ++m) {
-      evaluate(*plans[m], t, methods[m], shape.data());
+    for (size_t m = 0; m < methods.size(); ++m) {
+      if (methods[m].arap) arap->shape(double(t), shape.data());
+      else evaluate(*plan_of[m], t, methods[m].method, shape.data());
       const double v = cappedVolume(shape, pair.triangles, boundary);
       r.curves[m].volume.push_back(v);
       r.curves[m].max_deviation = std::max(r.curves[m].max_deviation, std::abs(v - ref) / scale);
@@ -504,7 +530,9 @@ PlotChart volumeChart(const VolumeCurves& c, const std::string& title, int width
   const Style styles[] = {{"linear", {214, 39, 40}, 3.0},
                           {"paper", {120, 175, 230}, 9.0},
                           {"uniform", {44, 160, 44}, 5.0},
-                          {"axis", {110, 40, 160}, 2.5}};
+                          {"axis", {110, 40, 160}, 2.5},
+                          {"midpoint", {255, 127, 14}, 1.75},
+                          {"arap", {140, 86, 75}, 1.5}};
   for (const auto& curve : c.curves) {
     PlotSeries series;
     series.name = curve.name;
@@ -533,7 +561,7 @@ namespace {
 
 struct PlotCli {
   PairCli pair;
-  std::string png, svg, size = "960x600";
+  std::string png, svg, size = "960x600", methods = "linear,paper,uniform,axis";
   int frames = 61;
 };
 
@@ -556,11 +584,14 @@ int runPlot(const PlotCli& o) {
   if (Status s = parseSize(o.size, 480, 300, 8192, 8192, &width, &height); !s) return fail(2, s.message);
   PlanOptions plan_options;
   if (Status s = planOptionsFrom(o.pair, &plan_options); !s) return fail(2, s.message);
+  std::vector<FilmstripMethod> methods;
+  if (Status s = parseMethods(o.methods, &methods); !s) return fail(2, s.message);
 
   MeshPair pair;
   if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
   VolumeCurves curves;
-  if (Status s = volumeCurves(pair, plan_options, o.frames, &curves); !s) return fail(1, s.message);
+  if (Status s = volumeCurves(pair, plan_options, methods, o.frames, &curves); !s)
+    return fail(1, explainArapFailure(s, o.pair.input.from).message);
   std::string title = "Volume over time: " + o.pair.input.from;
   title += o.pair.input.to.empty() ? " (target " + o.pair.input.target + ")" : " -> " + o.pair.input.to;
   if (Status s = writeChart(volumeChart(curves, title, width, height), o.png, o.svg); !s) return fail(1, s.message);
@@ -579,12 +610,17 @@ void registerPlot(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<PlotCli>();
   CLI::App* cmd = app.add_subcommand(
       "plot",
-      "chart the capped volume over t of linear, paper, uniform and axis against lerp(V0, V1, t), "
-      "in % of the mean of V0 and V1 (the paper's Fig. 4), as PNG and optionally SVG");
+      "chart the capped volume over t of each method (default: linear, paper, uniform and axis) against "
+      "lerp(V0, V1, t), in % of the mean of V0 and V1 (the paper's Fig. 4), as PNG and optionally SVG");
   addPairOptions(cmd, &o->pair);
   cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
   cmd->add_option("--svg", o->svg, "also write the chart as SVG to this file");
   cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  cmd->add_option("--method", o->methods,
+                  "comma-separated curves, one each, in this order: linear, paper, uniform, axis, midpoint "
+                  "(arcs through the as-rigid-as-possible t = 0.5 shape), arap (as-rigid-as-possible "
+                  "interpolation, one sparse solve per frame)")
+      ->capture_default_str();
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
   cmd->callback([o, exit_code] { *exit_code = runPlot(*o); });
 }

@@ -16,6 +16,7 @@
 #include "morph/mesh.h"
 #include "morph/plan.h"
 #include "morph/status.h"
+#include "filmstrip.h"
 
 namespace morph::tools {
 
@@ -55,19 +56,29 @@ struct VolumeCurves {
   std::vector<double> t;
   double volume_initial = 0.0, volume_target = 0.0;
   struct Curve {
-    std::string name;             ///< "linear", "paper", "uniform", "axis"
+    std::string name;             ///< "linear", "paper", "uniform", "axis", "midpoint", "arap"
     std::vector<double> volume;   ///< one per t
     double max_deviation = 0.0;   ///< max |V(t) − lerp(V0, V1, t)| / mean |V|
   };
-  std::vector<Curve> curves;
-  std::string plane;              ///< the plane the paper's pipeline chose
+  std::vector<Curve> curves;      ///< in the order of the methods asked for
+  /// The plane the paper's pipeline chose when linear, paper or uniform is
+  /// among the methods; else the single trial of the first plan built ("per-vertex
+  /// axes", "ARAP midpoint arcs"), or "none" for arap alone.
+  std::string plane;
   size_t triangles = 0;
 };
 
-/// Builds the plans (options as given for linear, paper and uniform; the same
-/// with Centres::VertexAxis for axis, evaluated with Method::Uniform) and
-/// evaluates `frames` frames, t = k/(frames − 1), measuring capped volumes.
-Status volumeCurves(const MeshPair& pair, const PlanOptions& options, int frames, VolumeCurves* out);
+/// Evaluates `frames` frames, t = k/(frames − 1), of each of `methods`
+/// (tools/filmstrip.h parseMethods: at least one, no repeats) with that
+/// method's own evaluator, measuring capped volumes: one plan per kind of
+/// centres (options as given, centres set per method: paper, uniform and
+/// linear share the paper's plan; axis and midpoint evaluated with
+/// Method::Uniform), and for arap the ARAP interpolation (morph/arap.h), one
+/// solve per frame. V0 and V1 are the capped volumes of the pair. Fails with
+/// one line (preprocessing, frames < 2, no method); an ARAP failure is
+/// returned as morph/arap.h words it (see explainArapFailure in tools/run.h).
+Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std::vector<FilmstripMethod>& methods,
+                    int frames, VolumeCurves* out);
 
 /// The volume-over-time chart: y = 100·V(t)/mean(|V0|, |V1|) in %, one
 /// series per curve and the reference lerp(V0, V1, t) dashed on top.

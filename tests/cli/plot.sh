@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # `morph plot`: a good pair gives a PNG (signature, IHDR size) and an SVG (one
-# <polyline> per series, axis labels); bad input gives one line on stderr
-# naming the file, a non-zero exit and no picture.
+# <polyline> per series, axis labels), for the default methods and for any
+# --method list; bad input (files, options, an unknown method, an ARAP
+# failure) gives one line on stderr naming the file or option, a non-zero exit
+# and no picture.
 set -u
 morph=$1
 subcommand=plot
@@ -21,6 +23,18 @@ check "SVG: tick numbers" 'grep -q ">0.5</text>" v.svg && grep -q ">100</text>" 
 check "linear loses half the volume, the circular methods none" 'grep -q "linear 50.00 %, paper 0.00 %, uniform 0.00 %, axis 0.00 %" stdout'
 check "nothing else written" '[ "$(ls -A | sort | tr "\n" " ")" = "a.obj b.obj stderr stdout v.png v.svg " ]'
 
+# --method: one polyline per method asked for (plus lerp), in the legend, and
+# on stdout in that order. The cube turns rigidly, which midpoint and arap
+# follow exactly (morph/midpoint.h, morph/arap.h): no volume lost.
+check "--method all six" '"$morph" plot a.obj b.obj -o all.png --svg all.svg -n 11 --method linear,paper,uniform,axis,midpoint,arap >all.out 2>all.err && [ ! -s all.err ]'
+check "--method all six: 6 + 1 polylines" '[ "$(grep -c "<polyline" all.svg)" -eq 7 ]'
+check "--method all six: every method in the legend" '(for m in linear paper uniform axis midpoint arap; do grep -q ">$m<" all.svg || exit 1; done)'
+check "--method all six: midpoint and arap keep the volume" 'grep -q "linear 50.00 %, paper 0.00 %, uniform 0.00 %, axis 0.00 %, midpoint 0.00 %, arap 0.00 %" all.out'
+check "--method arap,midpoint: two curves in that order" '"$morph" plot a.obj b.obj -o two.png --svg two.svg -n 5 --method arap,midpoint >two.out && [ "$(grep -c "<polyline" two.svg)" -eq 3 ] && grep -q "deviation arap 0.00 %, midpoint 0.00 %$" two.out && ! grep -q ">linear<" two.svg'
+check "--method arap alone: no plane" '"$morph" plot a.obj b.obj -o one.png --svg one.svg -n 3 --method arap >one.out && [ "$(grep -c "<polyline" one.svg)" -eq 2 ] && grep -q "plane none" one.out'
+rm -f all.* two.* one.*
+check "help lists --method with its default" '"$morph" plot --help | grep -q -- "--method TEXT=linear,paper,uniform,axis"'
+
 check "--size" '"$morph" plot a.obj b.obj -o small.png --size 640x400 -n 5 >/dev/null && is_png small.png && [ "$(u32 small.png 16)" -eq 640 ] && [ "$(u32 small.png 20)" -eq 400 ] && [ ! -e small.svg ]'
 check "help lists options with defaults" '"$morph" plot --help | grep -q -- "--size TEXT=960x600" && "$morph" plot --help | grep -q -- "-n,--frames INT=61"'
 
@@ -35,6 +49,12 @@ bad "SVG directory missing" "nodir/out.svg" a.obj b.obj -o out.png --svg nodir/o
 bad "PNG directory missing" "nodir/out.png" a.obj b.obj -o nodir/out.png
 bad "bad size" "--size" a.obj b.obj -o out.png --size 12x3
 bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
+bad "unknown method" "'foo' is not linear, paper, uniform, axis, midpoint or arap" a.obj b.obj -o out.png --svg out.svg --method linear,foo
+bad "repeated method" "'arap' is listed twice" a.obj b.obj -o out.png --method arap,arap
+# ARAP cannot factorise the sliver of the bad-input corpus: one line naming it, no picture.
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # ctest gives $0 as an absolute path
+bad "ARAP failure names FROM" "obj_arap_sliver.obj: ARAP preprocessing" "$sliver" "$sliver" -o out.png --method linear,arap
+bad "ARAP failure: the hint" "try --method axis or uniform" "$sliver" "$sliver" -o out.png --method midpoint
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
