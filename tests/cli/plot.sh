@@ -7,6 +7,7 @@
 set -u
 morph=$1
 subcommand=plot
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # before the cd into the work folder
 source "$(dirname "$0")/picture_lib.sh"
 
 check "plot exits 0" '"$morph" plot a.obj b.obj -o v.png --svg v.svg -n 21 >stdout 2>stderr'
@@ -52,7 +53,6 @@ bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
 bad "unknown method" "'foo' is not linear, paper, uniform, axis, midpoint or arap" a.obj b.obj -o out.png --svg out.svg --method linear,foo
 bad "repeated method" "'arap' is listed twice" a.obj b.obj -o out.png --method arap,arap
 # ARAP cannot factorise the sliver of the bad-input corpus: one line naming it, no picture.
-sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # ctest gives $0 as an absolute path
 bad "ARAP failure names FROM" "obj_arap_sliver.obj: ARAP preprocessing" "$sliver" "$sliver" -o out.png --method linear,arap
 bad "ARAP failure: the hint" "try --method axis or uniform" "$sliver" "$sliver" -o out.png --method midpoint
 

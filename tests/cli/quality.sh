@@ -7,6 +7,7 @@
 # line and writes nothing.
 set -u
 morph=$1
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # before the cd into the work folder
 source "$(dirname "$0")/lib.sh"
 
 twisted_tube 8 6 1 0.5 5
@@ -37,7 +38,6 @@ rc=$?
 check "-n 1" '[ $rc -ne 0 ] && grep -q "at least 2\|between 2" err.txt'
 # The bad-input corpus's sliver, whose ARAP system is singular in floating
 # point: one line naming it and what is wrong, with the hint; nothing written.
-sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # ctest gives $0 as an absolute path
 rm -f q3.json
 for m in arap midpoint; do
   "$morph" quality "$sliver" "$sliver" --method linear,$m --json q3.json >out.txt 2>err.txt

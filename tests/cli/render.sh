@@ -8,6 +8,7 @@
 set -u
 morph=$1
 subcommand=render
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # before the cd into the work folder
 source "$(dirname "$0")/picture_lib.sh"
 
 if ! "$morph" render a.obj b.obj -o r.png --validation >stdout 2>stderr; then
@@ -37,7 +38,6 @@ bad "empty method" "--method" a.obj b.obj -o out.png --method ""
 bad "bad view" "--view" a.obj b.obj -o out.png --view back
 bad "bad size" "--size" a.obj b.obj -o out.png --size 12x3
 bad "size too small for the cells" "too small" a.obj b.obj -o out.png --size 170x8000 -n 16
-sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # ctest gives $0 as an absolute path
 bad "ARAP failure names FROM" "obj_arap_sliver.obj: ARAP preprocessing" "$sliver" "$sliver" -o out.png --method linear,arap
 bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
 bad "too many frames" "-n" a.obj b.obj -o out.png -n 17
