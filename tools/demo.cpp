@@ -115,7 +115,8 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",
                 out_dir.c_str());
   if (!quiet)
-    std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of every method (%d frames)\n",
+    std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of linear, paper, uniform and "
+                "axis (%d frames)\n",
                 out_dir.c_str(), kPlotFrames);
   if (!quiet && context)
     std::printf("          %s/<case>/render.png, the morph drawn on %s: one row per method, 5 frames and all "

@@ -42,17 +42,18 @@
 //    the component's sense. A component with no determined rotation (φ_g
 //    below 10⁻⁹ rad) leaves its triangles as the quaternion gives them.
 // So a rigid half turn — exactly 180° about any axis, through the centroid or
-// not — turns every triangle and the centroid one way: counter-clockwise
+// not — turns every triangle and the centroid one way: by +π (right-hand rule)
 // about the axis directed from the centroid's perpendicular plane towards the
 // first vertex off it, and the in-between shapes are the mesh turned by t·π
-// that way. That is a rule of the input (its positions and vertex order), not
-// of rounding: (a) and (b) give the same for the mesh moved, turned or
-// scaled ((c), for a flat sheet whose faces cancel, is tied to the
-// coordinates), and either sense is as short as the other. Its price: a turn within 10⁻³ rad
-// of 180° (179.943° … 180.057°) may go the longer way, by at most 0.115° more
-// than the shorter one; 179.9° and below always go the shorter way. (The
-// reverse morph, target to initial, applies the same rule to its own initial
-// mesh, so it is not necessarily this morph played backwards.)
+// that way (tests/arap_test.cpp ArapHalfTurn). Either sense is as short as the
+// other; this one is a rule of the input (its positions and vertex order),
+// not of rounding: (a) and (b) choose the same for both meshes moved, turned
+// or scaled together ((c), for a flat sheet whose faces cancel, is tied to
+// the coordinates). Its price: a turn within 10⁻³ rad of 180° (179.943° …
+// 180.057°) may go the longer way, by at most 0.115° more than the shorter
+// one; 179.9° and below always go the shorter way. (The reverse morph, target
+// to initial, applies the rule to its own initial mesh, so it is not
+// necessarily this morph played backwards.)
 //
 // The positions at t minimise Σ_f a_f·‖∇_f x − A_f(t)‖², a_f the initial
 // triangle's area and ∇_f x the gradient of the piecewise-linear map of the
@@ -70,8 +71,8 @@
 // motion from the initial to the target shape (Kabsch with the same weights:
 // rotation R_g by φ_g about w_g; the centroid turns by t·φ_g about the axis
 // parallel to w_g that carries it onto its target centroid, plus the linear
-// part along w_g; a half turn in the rule's sense above). So a rigid motion of a
-// component, a turn about any axis, through the centroid or not, is followed
+// part along w_g; a half turn in the rule's sense above). So a rigid motion
+// of a component, a turn about any axis, through the centroid or not, is followed
 // exactly at every t. Where no rotation is determined (a collinear
 // component) or φ_g < 1e-9 rad the centroid moves on the straight line, which
 // is Alexa et al.'s rule. (A straight centroid path everywhere would give a
