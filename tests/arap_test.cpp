@@ -125,6 +125,42 @@ TEST_P(ArapHalfTurn, FollowsTheTurnOneWay) {
 
 INSTANTIATE_TEST_SUITE_P(Turns, ArapHalfTurn, ::testing::ValuesIn(test::halfTurnCases()));
 
+// A flat sheet (a 4 × 4 grid in z = 0, counter-clockwise seen from +z)
+// turned by exactly 180° about z through its centre, (x, y) → (−x, −y), exact
+// in float: every vertex lies in the plane through the centroid perpendicular
+// to the axis, so the header's rule (b) decides: the axis on the side the
+// triangles face, +z for this winding, −z for the reversed one. The same
+// sheet with both windings (every triangle twice) faces nowhere: rule (c),
+// the axis whose largest coordinate is positive, +z.
+TEST(Arap, FlatHalfTurnTurnsTowardsTheFacingSide) {
+  Mesh sheet;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) sheet.positions.push_back({float(i) - 1.5f, float(j) - 1.5f, 0.0f});
+  for (uint32_t j = 0; j < 3; ++j)
+    for (uint32_t i = 0; i < 3; ++i) {
+      const uint32_t a = 4 * j + i;
+      sheet.triangles.push_back({a, a + 1, a + 5});
+      sheet.triangles.push_back({a, a + 5, a + 4});
+    }
+  Mesh reversed = sheet, both = sheet;
+  for (Triangle& t : reversed.triangles) std::swap(t[1], t[2]);
+  both.triangles.insert(both.triangles.end(), reversed.triangles.begin(), reversed.triangles.end());
+  const struct {
+    const Mesh* mesh;
+    double sense;  // of the turn about +z
+  } cases[] = {{&sheet, 1.0}, {&reversed, -1.0}, {&both, 1.0}};
+  for (const auto& c : cases) {
+    const MeshPair pair = pairOf(*c.mesh, rotated(*c.mesh, {0, 0, 1}, kPi));
+    const ArapInterpolation arap = interpolationOf(pair);
+    EXPECT_EQ(arap.stats().half_turn_components, 1u);
+    EXPECT_LE(worstOver(arap, pair, [&](size_t i, double t) {
+                return turnAbout(glm::dvec3(pair.from[i]), {0, 0, 1}, c.sense * t * kPi, glm::dvec3(0.0));
+              }),
+              1e-12)
+        << "sense " << c.sense << ", " << c.mesh->triangles.size() << " triangles";
+  }
+}
+
 // A rod twisted by 180° (both meshes then turned by 1.1 rad about an oblique
 // axis, so that nothing is aligned with the coordinates): its far cap turns
 // by exactly π, its middle by about π/2 — the component's best fit is no half
