@@ -16,6 +16,15 @@ target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF Th
 target_compile_options(morph_engine PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# evaluate.cpp's batch path must give the bits of the scalar reference (see
+# there): no FMA contraction (on targets that have FMA, the two paths could
+# fuse differently); sqrt without errno and no trapping-math, so that the
+# branch-free lane loops have no control flow and GCC vectorises them. None of
+# the three changes a computed value.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/evaluate.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+endif()
 
 if(MORPH_INSTALL)
 # Install: the static library (exported as morph::engine, see cmake/install.cmake

@@ -1,5 +1,7 @@
 #include "morph/evaluate.h"
 
+#include <cmath>
+
 namespace morph {
 
 glm::vec3 evaluateVertex(const Plan& plan, size_t i, float t, Method method) {
@@ -14,6 +16,118 @@ glm::vec3 evaluateVertex(const Plan& plan, size_t i, float t, Method method) {
   return (1.0f - t) * glm::vec3(r.origin_angle) + t * plan.targets[i];
 }
 
+namespace {
+
+// The batch path: kLanes vertices at a time, copied into structure-of-arrays
+// form, evaluated by one loop over the lanes without branches (each early
+// return of the shared function becomes a select), which GCC and Clang
+// vectorise at -O2/-O3 with baseline SSE2, and copied back.
+//
+// Why the result is bit for bit that of evaluateVertex: every lane performs
+// the shared function's float operations (+ − × ÷ sqrt, IEEE in SSE lanes as
+// in scalar code) in the same order — morphFrame and morphSinCos are called
+// as they are, and the arc formulas below are copies of morphArcUniform's and
+// morphArcPaper's lines — and engine/CMakeLists.txt compiles this file with
+// -ffp-contract=off, so nothing is fused into an FMA on one path and not on
+// the other. A select returns exactly one of the values the reference could
+// return, computed the same way; the other lane values (NaN or Inf for a line
+// whose e1 is 0, say) are dropped. The rare paper lanes whose chord point is
+// the centre (q = 0) are redone by the shared function itself. The test
+// Evaluate.BatchIsBitIdenticalToTheReference (tests/evaluate_test.cpp) checks
+// it; a change to the shared functions that is not copied here fails it.
+constexpr size_t kLanes = 8;
+
+// One batch of records, transposed.
+struct Lanes {
+  float px[kLanes], py[kLanes], pz[kLanes], theta[kLanes];
+  float ex[kLanes], ey[kLanes], ez[kLanes], h[kLanes];
+  uint32_t word[kLanes];
+  float ox[kLanes], oy[kLanes], oz[kLanes];
+  int32_t centre[kLanes];
+};
+
+void load(const gpu::MorphArcRecord* rec, const uint32_t* axes, Lanes* b) {
+  for (size_t l = 0; l < kLanes; ++l) {
+    b->px[l] = rec[l].origin_angle.x;
+    b->py[l] = rec[l].origin_angle.y;
+    b->pz[l] = rec[l].origin_angle.z;
+    b->theta[l] = rec[l].origin_angle.w;
+    b->ex[l] = rec[l].radius_axial.x;
+    b->ey[l] = rec[l].radius_axial.y;
+    b->ez[l] = rec[l].radius_axial.z;
+    b->h[l] = rec[l].radius_axial.w;
+    b->word[l] = axes[l];
+  }
+}
+
+void store(const Lanes& b, glm::vec3* out) {
+  for (size_t l = 0; l < kLanes; ++l) out[l] = glm::vec3(b.ox[l], b.oy[l], b.oz[l]);
+}
+
+// The shared arc function of kMethod (Paper or Uniform) on every lane, but for
+// morphArcPaper's q = 0 return (the arc's midpoint): such a lane gets its
+// `centre` flag set instead, and its output is left to the caller. Returns
+// whether any lane has the flag.
+template <Method kMethod>
+bool arcLanes(float t, Lanes* b) {
+  int32_t any_centre = 0;
+  for (size_t l = 0; l < kLanes; ++l) {
+    const glm::vec3 p(b->px[l], b->py[l], b->pz[l]);
+    const float theta = b->theta[l];
+    const glm::vec3 e1(b->ex[l], b->ey[l], b->ez[l]);
+    const glm::vec3 line = p + t * e1;  // the θ == 0 return of both
+    const gpu::MorphFrame f = gpu::morphFrame(e1, b->word[l]);
+    glm::vec3 arc;
+    int32_t at_centre = 0;
+    if constexpr (kMethod == Method::Uniform) {
+      // morphArcUniform, line for line.
+      const glm::vec2 sc = gpu::morphSinCos(0.5f * t * theta);
+      arc = p + (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1) + (t * b->h[l]) * f.w;
+    } else {
+      // morphArcPaper, line for line.
+      const glm::vec2 sc = gpu::morphSinCos(0.5f * theta);
+      const glm::vec3 chord = (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1);
+      const glm::vec3 q =
+          (sc.y * sc.y + (1.0f - 2.0f * t) * sc.x * sc.x) * e1 + (2.0f * t * sc.x * sc.y) * f.e2;
+      const float r = f.r;
+      const float ql = std::sqrt(glm::dot(q, q));
+      const glm::vec3 axial = (t * b->h[l]) * f.w;
+      const float k = glm::dot(chord, chord) * (t * (1.0f - t)) / (ql * (r + ql));
+      arc = p + t * chord + k * q + axial;
+      at_centre = theta != 0.0f && !(ql > 0.0f) ? 1 : 0;
+    }
+    const bool is_line = theta == 0.0f;
+    b->ox[l] = is_line ? line.x : arc.x;
+    b->oy[l] = is_line ? line.y : arc.y;
+    b->oz[l] = is_line ? line.z : arc.z;
+    // 32-bit flags, as wide as the floats, so that the loop vectorises.
+    b->centre[l] = at_centre;
+    any_centre |= at_centre;
+  }
+  return any_centre != 0;
+}
+
+template <Method kMethod>
+void evaluateArcs(const gpu::MorphArcRecord* rec, const uint32_t* axes, size_t n, float t,
+                  glm::vec3* out) {
+  Lanes b;
+  size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    load(rec + i, axes + i, &b);
+    const bool any_centre = arcLanes<kMethod>(t, &b);
+    store(b, out + i);
+    if (any_centre)
+      for (size_t l = 0; l < kLanes; ++l)
+        if (b.centre[l]) out[i + l] = gpu::morphArcPaper(rec[i + l], axes[i + l], t);
+  }
+  // The last n mod kLanes vertices: the shared functions themselves.
+  for (; i < n; ++i)
+    out[i] = kMethod == Method::Paper ? gpu::morphArcPaper(rec[i], axes[i], t)
+                                      : gpu::morphArcUniform(rec[i], axes[i], t);
+}
+
+}  // namespace
+
 void evaluate(const Plan& plan, float t, Method method, glm::vec3* out) {
   const size_t n = plan.vertexCount();
   const gpu::MorphArcRecord* rec = plan.records.data();
@@ -24,9 +138,9 @@ void evaluate(const Plan& plan, float t, Method method, glm::vec3* out) {
   } else if (!(t < 1.0f)) {
     for (size_t i = 0; i < n; ++i) out[i] = plan.targets[i];
   } else if (method == Method::Paper) {
-    for (size_t i = 0; i < n; ++i) out[i] = gpu::morphArcPaper(rec[i], axes[i], t);
+    evaluateArcs<Method::Paper>(rec, axes, n, t, out);
   } else if (method == Method::Uniform) {
-    for (size_t i = 0; i < n; ++i) out[i] = gpu::morphArcUniform(rec[i], axes[i], t);
+    evaluateArcs<Method::Uniform>(rec, axes, n, t, out);
   } else {
     const float s = 1.0f - t;
     for (size_t i = 0; i < n; ++i) out[i] = s * glm::vec3(rec[i].origin_angle) + t * plan.targets[i];

@@ -14,7 +14,12 @@
 
 namespace morph {
 
-/// Writes plan.vertexCount() positions to `out` (caller-owned, that many).
+/// Writes plan.vertexCount() positions to `out` (caller-owned, that many;
+/// 4-byte aligned as any glm::vec3). Bit for bit evaluateVertex for every
+/// vertex. Paper and Uniform run several vertices at a time without branches
+/// (SIMD where the compiler vectorises), so for the lanes whose result is
+/// discarded (a line's arc, say) they may raise floating-point exception flags
+/// that the reference would not: do not call it with FP traps enabled.
 void evaluate(const Plan& plan, float t, Method method, glm::vec3* out);
 
 /// Convenience form returning a new vector.
