@@ -117,7 +117,7 @@ void expectBitIdentical(const Plan& plan, float t, Method method, const glm::vec
 }
 
 TEST(Evaluate, BatchIsBitIdenticalToTheReference) {
-  const Plan plan = randomPlan(110000, 11);
+  const Plan plan = randomPlan(110003, 11);  // not a multiple of the batch width
   size_t lines = 0, centres = 0, nonfinite = 0;
   for (size_t i = 0; i < plan.vertexCount(); ++i) lines += plan.records[i].origin_angle.w == 0.0f;
   for (Method method : {Method::Paper, Method::Uniform, Method::Linear}) {
@@ -167,6 +167,8 @@ TEST(Evaluate, EveryCountAndOutputAlignment) {
       glm::vec3* out = reinterpret_cast<glm::vec3*>(buffer.data() + offset);
       for (Method method : {Method::Paper, Method::Uniform}) {
         for (float t : {0.37f, 0.5f}) {
+          // An exact-size output too, where AddressSanitizer sees any overrun.
+          expectBitIdentical(plan, t, method, evaluate(plan, t, method).data(), "exact size");
           std::fill(buffer.begin(), buffer.end(), kSentinel);
           evaluate(plan, t, method, out);
           expectBitIdentical(plan, t, method, out, "slice");
