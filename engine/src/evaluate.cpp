@@ -1,5 +1,6 @@
 #include "morph/evaluate.h"
 
+#include <cfloat>
 #include <cmath>
 
 namespace morph {
@@ -21,7 +22,7 @@ namespace {
 // The batch path: kLanes vertices at a time, copied into structure-of-arrays
 // form, evaluated by one loop over the lanes without branches (each early
 // return of the shared function becomes a select), which GCC and Clang
-// vectorise at -O2/-O3 with baseline SSE2, and copied back.
+// vectorise at -O2/-O3 with baseline SSE2 (NEON on AArch64), and copied back.
 //
 // Why the result is bit for bit that of evaluateVertex: every lane performs
 // the shared function's float operations (+ − × ÷ sqrt, IEEE in SSE lanes as
@@ -29,13 +30,25 @@ namespace {
 // as they are, and the arc formulas below are copies of morphArcUniform's and
 // morphArcPaper's lines — and engine/CMakeLists.txt compiles this file with
 // -ffp-contract=off, so nothing is fused into an FMA on one path and not on
-// the other. A select returns exactly one of the values the reference could
-// return, computed the same way; the other lane values (NaN or Inf for a line
-// whose e1 is 0, say) are dropped. The rare paper lanes whose chord point is
-// the centre (q = 0) are redone by the shared function itself. The test
+// the other (its -fno-math-errno and -fno-trapping-math only let GCC turn the
+// selects into blends: errno and FP traps are not values). A select returns
+// exactly the value the reference returns, computed the same way; the other
+// lane values (NaN or Inf for a line whose e1 is 0, say) are dropped. The
+// rare paper lanes whose chord point is the centre (q = 0) are redone by the
+// shared function itself, and so are the last n mod kLanes vertices. The test
 // Evaluate.BatchIsBitIdenticalToTheReference (tests/evaluate_test.cpp) checks
 // it; a change to the shared functions that is not copied here fails it.
 constexpr size_t kLanes = 8;
+
+// Where float arithmetic is carried out in a wider format (x87 without SSE:
+// FLT_EVAL_METHOD != 0), where a value is rounded to float depends on register
+// allocation, and the batch and the scalar code could round differently:
+// there the scalar loop does all the work.
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+constexpr bool kBatches = true;
+#else
+constexpr bool kBatches = false;
+#endif
 
 // One batch of records, transposed.
 struct Lanes {
@@ -112,7 +125,7 @@ void evaluateArcs(const gpu::MorphArcRecord* rec, const uint32_t* axes, size_t n
                   glm::vec3* out) {
   Lanes b;
   size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
+  for (; kBatches && i + kLanes <= n; i += kLanes) {
     load(rec + i, axes + i, &b);
     const bool any_centre = arcLanes<kMethod>(t, &b);
     store(b, out + i);
