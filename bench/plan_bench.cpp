@@ -95,6 +95,29 @@ BENCHMARK(BM_Preprocess)
     ->Args({1000000, 3})->Args({1000000, 12})
     ->Unit(benchmark::kMillisecond)->Iterations(2);
 
+// The same with region planes (PlanOptions::region_planes): the regions
+// (best-fit rotations of every 2-ring, growing, merging), each region's
+// volume in every trial and the packing per region.
+void BM_PreprocessRegions(benchmark::State& state) {
+  const MeshPair& pair = bentCapsule(int(state.range(0)));
+  PlanOptions options;
+  options.planes = candidatePlanes(int(state.range(1)));
+  options.region_planes = true;
+  size_t regions = 0;
+  for (auto _ : state) {
+    Plan plan;
+    buildPlan(pair, options, &plan);
+    regions = plan.region_planes.size();
+    benchmark::DoNotOptimize(plan.records.data());
+  }
+  state.counters["regions"] = double(regions);
+  state.counters["triangles"] = double(pair.triangles.size());
+}
+BENCHMARK(BM_PreprocessRegions)
+    ->ArgNames({"triangles", "planes"})
+    ->Args({9100, 12})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_Evaluate(benchmark::State& state) {
   const MeshPair& pair = bentCapsule(int(state.range(0)));
   static std::map<int, Plan> plans;

@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--per-part-planes", run.per_part_planes,
                     "beyond the paper: every connected part of the mesh chooses its own plane among the "
                     "candidates, by the paper's t = 0.5 volume criterion applied to that part (paper, uniform)");
+  run_cmd->add_flag("--region-planes", run.region_planes,
+                    "beyond the paper: every region (connected parts, split where the vertices' best-fit "
+                    "rotation axes differ) chooses its own plane by the same criterion applied to that region; "
+                    "report.json lists the regions (paper, uniform)");
   run_cmd->add_option("--normals", normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
   run_cmd->add_option("--target", run.target, "glTF morph target: name (extras.targetNames) or 0-based index");
   run_cmd->add_option("--device", run.device,

@@ -228,7 +228,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
       {"volume_reference_half", 0.5 * (v0 + v1)},
       {"planes", planes},
       {"chosen_plane", plan.chosenTrial().plane.name},
-      {"counts", countsJson(plan.part_planes.empty() ? plan.chosenTrial().counts : plan.part_counts,
+      {"counts", countsJson(plan.part_planes.empty() && plan.region_planes.empty() ? plan.chosenTrial().counts
+                                                                                : plan.part_counts,
                             pair.vertexCount())},
       {"volume_per_frame", volumes},
       {"max_volume_deviation", {{"method", r->max_deviation_method}, {"linear", r->max_deviation_linear}}},
@@ -246,6 +247,15 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method m
       parts.push_back({{"vertices", pp.vertices}, {"plane", plan.trials[pp.trial].plane.name},
                        {"deviation", pp.deviation}});
     r->report["per_part_planes"] = std::move(parts);
+  }
+  if (!plan.region_planes.empty()) {
+    // As per_part_planes, per region of morph/regions.h.
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const RegionPlane& rp : plan.region_planes)
+      list.push_back({{"vertices", rp.vertices}, {"part", rp.part}, {"plane", plan.trials[rp.trial].plane.name},
+                      {"deviation", rp.deviation}, {"axis", vec(rp.axis)},
+                      {"angle_degrees", rp.angle * 180.0 / 3.14159265358979323846}});
+    r->report["regions"] = {{"count", plan.region_planes.size()}, {"per_region", std::move(list)}};
   }
   if (plan.midpoint.used) {
     const double diagonal = boundingDiagonal(pair);
@@ -291,8 +301,17 @@ int runCommand(const RunOptions& o) {
   plan_options.normals = o.normals;
   plan_options.centres = o.centres;
   plan_options.per_part_planes = o.per_part_planes;
-  if (o.per_part_planes && (o.centres != Centres::Paper || o.frames_from != FrameSource::Plan)) {
-    std::fprintf(stderr, "morph run: --per-part-planes applies to --method paper, uniform or linear (the others use no planes)\n");
+  plan_options.region_planes = o.region_planes;
+  for (const auto& [flag, set] : {std::pair{"--per-part-planes", o.per_part_planes},
+                                  std::pair{"--region-planes", o.region_planes}}) {
+    if (set && (o.centres != Centres::Paper || o.frames_from != FrameSource::Plan)) {
+      std::fprintf(stderr, "morph run: %s applies to --method paper, uniform or linear (the others use no planes)\n",
+                   flag);
+      return 2;
+    }
+  }
+  if (o.per_part_planes && o.region_planes) {
+    std::fprintf(stderr, "morph run: --region-planes already keeps regions inside parts: drop --per-part-planes\n");
     return 2;
   }
   if (!o.plane.empty()) {

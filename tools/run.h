@@ -50,6 +50,9 @@ struct RunOptions {
   /// `--per-part-planes`: every connected part its own plane
   /// (PlanOptions::per_part_planes; paper, uniform and linear only).
   bool per_part_planes = false;
+  /// `--region-planes`: every region (morph/regions.h) its own plane
+  /// (PlanOptions::region_planes; paper, uniform and linear only).
+  bool region_planes = false;
 };
 
 /// The numbers of one morph, as written to report.json.

@@ -9,6 +9,7 @@
 #include "morph/evaluate.h"
 #include "morph/parts.h"
 #include "morph/midpoint.h"
+#include "morph/regions.h"
 #include "morph/topology.h"
 #include "morph/vertex_axis.h"
 #include "morph/volume.h"
@@ -121,8 +122,23 @@ struct Stage {
   double tiny = 0.0;
   double volume_initial = 0.0, volume_target = 0.0;
   glm::dvec3 apex{0.0};  // the initial shape's mean position, for trial volumes
-  MeshParts parts;       // PlanOptions::per_part_planes only
-  std::vector<double> part_reference;  // (V0 + V1)/2 of each part
+  // PlanOptions::per_part_planes: the parts; region_planes: the regions.
+  // Each is a group that chooses its own plane.
+  MeshParts parts;
+  MeshRegions regions;
+  std::vector<double> group_reference;  // (V0 + V1)/2 of each group
+  // region_planes with regions inside parts: the adjacency without the edges
+  // between regions, for θ stealing (empty: steal over `adjacency`).
+  Adjacency within;
+
+  const Adjacency& steal() const { return within.offsets.empty() ? adjacency : within; }
+  size_t groupCount() const { return regions.regions.empty() ? parts.parts.size() : regions.regions.size(); }
+  const MeshPart& group(size_t g) const {
+    return regions.regions.empty() ? parts.parts[g] : regions.regions[g].patch;
+  }
+  const std::vector<uint32_t>& groupOf() const {
+    return regions.regions.empty() ? parts.part_of : regions.region_of;
+  }
 };
 
 Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
@@ -172,11 +188,14 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
     normals_ready.wait();
     ownCircles();
   });
-  if (options.per_part_planes) {
-    s.parts = findParts(n, pair.triangles);
-    for (const MeshPart& part : s.parts.parts)
-      s.part_reference.push_back(0.5 * (partVolume(part, pair.from) + partVolume(part, pair.to)));
+  if (options.per_part_planes) s.parts = findParts(n, pair.triangles);
+  if (options.region_planes) {
+    s.regions = findRegions(pair, s.adjacency, options.regions);
+    if (s.regions.regions.size() > s.regions.parts.parts.size())
+      s.within = adjacencyWithin(s.adjacency, s.regions.region_of);
   }
+  for (size_t g = 0; g < s.groupCount(); ++g)
+    s.group_reference.push_back(0.5 * (partVolume(s.group(g), pair.from) + partVolume(s.group(g), pair.to)));
   return s;
 }
 
@@ -200,7 +219,7 @@ NearestSource donorsFor(const MeshPair& pair, const PlanOptions& options, const 
     const glm::dvec3& n1 = s.normals.initial[v];
     (*directory)[v] = glm::dot(n1, n1) > 0.0 && std::abs(glm::dot(n1, u)) <= sin_limit;
   }
-  return nearestSources(s.adjacency, *directory, &pair.from);
+  return nearestSources(s.steal(), *directory, &pair.from);
 }
 
 // One plane's donors: directory flags and each vertex's nearest source.
@@ -310,7 +329,7 @@ PlaneTrial tryPlane(const MeshPair& pair, const PlanOptions& options, const Stag
   }
   trial.volume_half = cappedVolume(half, pair.triangles, s.boundary, s.apex);
   trial.deviation = std::abs(0.5 * (s.volume_initial + s.volume_target) - trial.volume_half);
-  for (const MeshPart& part : s.parts.parts) trial.part_volume_half.push_back(partVolume(part, half));
+  for (size_t g = 0; g < s.groupCount(); ++g) trial.part_volume_half.push_back(partVolume(s.group(g), half));
   return trial;
 }
 
@@ -353,22 +372,22 @@ void packPlan(const MeshPair& pair, const PlanOptions& options, const Stage& s, 
   for (const KindCounts& c : packed) addCounts(c, counts);
 }
 
-// Packs each part's arcs from the trial of the plane it chose (parts_trial[p]),
-// one pass per distinct plane.
-void packPerPart(const MeshPair& pair, const PlanOptions& options, const Stage& s,
-                 const std::vector<size_t>& part_trial, Plan* plan, KindCounts* counts) {
+// Packs each group's arcs (part or region) from the trial of the plane it
+// chose (group_trial[g]), one pass per distinct plane.
+void packPerGroup(const MeshPair& pair, const PlanOptions& options, const Stage& s,
+                  const std::vector<size_t>& group_trial, Plan* plan, KindCounts* counts) {
   const size_t n = pair.vertexCount();
   plan->records.resize(n);
   plan->axes.resize(n);
   KindCounts packed;
-  std::vector<size_t> planes(part_trial);
+  std::vector<size_t> planes(group_trial);
   std::sort(planes.begin(), planes.end());
   planes.erase(std::unique(planes.begin(), planes.end()), planes.end());
   for (size_t k : planes) {
     const glm::dvec3 u = options.planes[k].normal;
     const Donors donors = findDonors(pair, options, s, u);
     for (size_t v = 0; v < n; ++v) {
-      if (part_trial[s.parts.part_of[v]] != k) continue;  // neither counted nor packed
+      if (group_trial[s.groupOf()[v]] != k) continue;  // neither counted nor packed
       uint32_t kind;
       const Arc arc = planeArc(pair, s, u, donors, v, &packed, &kind);
       packArc(arc, pair.from[v], pair.to[v], kind, &plan->records[v], &plan->axes[v]);
@@ -398,6 +417,8 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   if (options.centres == Centres::VertexAxis) return buildVertexAxisPlan(pair, out);
   if (options.centres == Centres::ArapMidpoint) return buildMidpointPlan(pair, out);
   if (options.planes.empty()) return Status::failure("no candidate planes");
+  if (options.per_part_planes && options.region_planes)
+    return Status::failure("per-part planes and region planes are exclusive (regions never span parts)");
   Stage s = makeStage(pair, options);
   const size_t k_count = options.planes.size();
   std::vector<PlaneTrial> trials(k_count);
@@ -419,20 +440,30 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   plan.chosen = 0;
   for (size_t k = 1; k < k_count; ++k)
     if (trials[k].deviation < trials[plan.chosen].deviation) plan.chosen = k;
-  if (options.per_part_planes) {
-    std::vector<size_t> part_trial(s.parts.parts.size(), 0);
-    for (size_t p = 0; p < part_trial.size(); ++p) {
-      PartPlane pp;
-      pp.vertices = s.parts.parts[p].vertices.size();
-      pp.deviation = std::abs(s.part_reference[p] - trials[0].part_volume_half[p]);
+  if (options.per_part_planes || options.region_planes) {
+    // Every group its own plane: the paper's criterion on the group alone.
+    std::vector<size_t> group_trial(s.groupCount(), 0);
+    for (size_t g = 0; g < group_trial.size(); ++g) {
+      double deviation = std::abs(s.group_reference[g] - trials[0].part_volume_half[g]);
       for (size_t k = 1; k < k_count; ++k) {
-        const double d = std::abs(s.part_reference[p] - trials[k].part_volume_half[p]);
-        if (d < pp.deviation) pp.deviation = d, pp.trial = k;
+        const double d = std::abs(s.group_reference[g] - trials[k].part_volume_half[g]);
+        if (d < deviation) deviation = d, group_trial[g] = k;
       }
-      part_trial[p] = pp.trial;
-      plan.part_planes.push_back(pp);
+      if (options.region_planes) {
+        const MeshRegion& region = s.regions.regions[g];
+        RegionPlane rp;
+        rp.vertices = region.vertices.size();
+        rp.part = region.part;
+        rp.trial = group_trial[g];
+        rp.deviation = deviation;
+        rp.axis = region.axis;
+        rp.angle = region.angle;
+        plan.region_planes.push_back(rp);
+      } else {
+        plan.part_planes.push_back(PartPlane{s.parts.parts[g].vertices.size(), group_trial[g], deviation});
+      }
     }
-    packPerPart(pair, options, s, part_trial, &plan, &plan.part_counts);
+    packPerGroup(pair, options, s, group_trial, &plan, &plan.part_counts);
   } else {
     packPlan(pair, options, s, options.planes[plan.chosen], &plan, &trials[plan.chosen].counts);
   }

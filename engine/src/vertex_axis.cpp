@@ -42,17 +42,9 @@ bool axisAngle(const Eigen::Matrix3d& r, glm::dvec3* axis, double* angle) {
 
 }  // namespace
 
-Status buildVertexAxisPlan(const MeshPair& pair, Plan* out) {
+std::vector<VertexRotation> vertexRotations(const MeshPair& pair, const Adjacency& adj) {
   const size_t n = pair.vertexCount();
-  const Adjacency adj = buildAdjacency(n, pair.triangles);
-  const double tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
-  Plan plan;
-  plan.records.resize(n);
-  plan.axes.resize(n);
-  plan.targets = pair.to;
-  PlaneTrial trial;
-  trial.plane = Plane{"per-vertex axes", glm::dvec3(0.0)};
-
+  std::vector<VertexRotation> out(n);
   std::vector<uint32_t> ring;   // the neighbourhood of one vertex
   std::vector<uint32_t> mark(n, UINT32_MAX);
   for (uint32_t v = 0; v < n; ++v) {
@@ -69,34 +61,50 @@ Status buildVertexAxisPlan(const MeshPair& pair, Plan* out) {
       add(a);
       for (uint32_t j = adj.offsets[a]; j < adj.offsets[a + 1]; ++j) add(adj.neighbours[j]);
     }
+    if (ring.size() < 3) continue;
+    glm::dvec3 ca(0.0), cb(0.0);
+    for (uint32_t x : ring) {
+      ca += glm::dvec3(pair.from[x]);
+      cb += glm::dvec3(pair.to[x]);
+    }
+    ca /= double(ring.size());
+    cb /= double(ring.size());
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    for (uint32_t x : ring) {
+      const glm::dvec3 a = glm::dvec3(pair.from[x]) - ca, b = glm::dvec3(pair.to[x]) - cb;
+      h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector3d sigma = svd.singularValues();
+    // A rotation is determined when the neighbourhood spans a plane.
+    if (!(sigma(1) > 1e-12 * std::max(sigma(0), 1e-300))) continue;
+    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+    d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+    const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+    VertexRotation& rot = out[v];
+    rot.turns = axisAngle(r, &rot.axis, &rot.angle);
+    if (!rot.turns) rot = VertexRotation{};
+  }
+  return out;
+}
+
+Status buildVertexAxisPlan(const MeshPair& pair, Plan* out) {
+  const size_t n = pair.vertexCount();
+  const Adjacency adj = buildAdjacency(n, pair.triangles);
+  const double tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
+  Plan plan;
+  plan.records.resize(n);
+  plan.axes.resize(n);
+  plan.targets = pair.to;
+  PlaneTrial trial;
+  trial.plane = Plane{"per-vertex axes", glm::dvec3(0.0)};
+  const std::vector<VertexRotation> rotations = vertexRotations(pair, adj);
+  for (uint32_t v = 0; v < n; ++v) {
     const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
     Arc arc;
     arc.linear = LinearReason::ZeroAngle;
-    if (ring.size() >= 3) {
-      glm::dvec3 ca(0.0), cb(0.0);
-      for (uint32_t x : ring) {
-        ca += glm::dvec3(pair.from[x]);
-        cb += glm::dvec3(pair.to[x]);
-      }
-      ca /= double(ring.size());
-      cb /= double(ring.size());
-      Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-      for (uint32_t x : ring) {
-        const glm::dvec3 a = glm::dvec3(pair.from[x]) - ca, b = glm::dvec3(pair.to[x]) - cb;
-        h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
-      }
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      const Eigen::Vector3d sigma = svd.singularValues();
-      // A rotation is determined when the neighbourhood spans a plane.
-      if (sigma(1) > 1e-12 * std::max(sigma(0), 1e-300)) {
-        Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-        d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
-        const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
-        glm::dvec3 axis;
-        double angle = 0.0;
-        if (axisAngle(r, &axis, &angle)) arc = planeCircle(p, q, axis, angle, nullptr, 1.0, tiny);
-      }
-    }
+    const VertexRotation& rot = rotations[v];
+    if (rot.turns) arc = planeCircle(p, q, rot.axis, rot.angle, nullptr, 1.0, tiny);
     packArc(arc, pair.from[v], pair.to[v], gpu::MORPH_KIND_OWN, &plan.records[v], &plan.axes[v]);
     if (gpu::morphKind(plan.axes[v]) == gpu::MORPH_KIND_OWN) ++trial.counts.own;
     else ++trial.counts.linear;

@@ -13,6 +13,8 @@ add_test(NAME cli.quality COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quality.sh $<
 set_tests_properties(cli.quality PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
 add_test(NAME cli.per_part COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/per_part.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.per_part PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
+add_test(NAME cli.regions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regions.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.regions PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
 add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.bad_input cli.run_and_demo cli.interrupt PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run.sh $<TARGET_FILE:morph>)

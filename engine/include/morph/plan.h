@@ -32,6 +32,7 @@
 #include "morph/normals.h"
 #include "morph/plan_layout.h"
 #include "morph/planes.h"
+#include "morph/regions.h"
 #include "morph/status.h"
 
 namespace morph {
@@ -93,6 +94,35 @@ struct PlanOptions {
   /// so each part's arcs are exactly those of its plane's trial. A mesh of
   /// one part gets the same plan as without this option.
   bool per_part_planes = false;
+  /// Beyond the paper (its "future work" in full), Centres::Paper only: every
+  /// region of the mesh (morph/regions.h: connected parts, split further where
+  /// the vertices' best-fit rotation axes differ) gets its own plane, chosen
+  /// among the candidates by the paper's criterion applied to that region
+  /// alone — the candidate whose t = 0.5 shape gives the region's triangles
+  /// (capped as morph/volume.h cappedVolume caps a mesh) the volume nearest
+  /// (V_region,initial + V_region,target)/2; ties go to the earlier candidate.
+  /// θ stealing stays inside regions: a vertex steals only from a directory
+  /// vertex of its own region, under its region's plane, and a region without
+  /// any directory vertex for its plane moves linearly (the unreached rule).
+  /// Every trial (Plan::trials) is then taken with stealing kept inside
+  /// regions, so `chosen` is the best single plane under that stealing; with
+  /// one region per part (a rigid turn, no turn) the trials and the plan are
+  /// those without this option, bit for bit. Regions never span parts, so
+  /// this refines per_part_planes: the two are exclusive (buildPlan fails when
+  /// both are set).
+  bool region_planes = false;
+  /// The region rule's thresholds (region_planes only).
+  RegionOptions regions;
+};
+
+/// With PlanOptions::region_planes: the plane one region chose.
+struct RegionPlane {
+  size_t vertices = 0;      ///< the region's own vertex count
+  size_t part = 0;          ///< its connected part (morph/parts.h order)
+  size_t trial = 0;         ///< index into Plan::trials
+  double deviation = 0.0;   ///< |(V0 + V1)/2 − V(0.5)| of the region with that plane
+  glm::dvec3 axis{0.0};     ///< the region's mean axis (morph/regions.h MeshRegion)
+  double angle = 0.0;       ///< its mean turn, radians
 };
 
 /// With PlanOptions::per_part_planes: the plane one part chose.
@@ -119,7 +149,8 @@ struct PlaneTrial {
   double deviation = 0.0;    ///< |V_ref − volume_half|
   KindCounts counts;
   /// With PlanOptions::per_part_planes: each part's capped volume at t = 0.5
-  /// with this plane (morph/parts.h order); empty otherwise.
+  /// with this plane (morph/parts.h order); with PlanOptions::region_planes
+  /// each region's (morph/regions.h order); empty otherwise.
   std::vector<double> part_volume_half;
 };
 
@@ -154,16 +185,20 @@ struct Plan {
   /// order of their smallest vertex index (empty otherwise). `chosen` is then
   /// still the best single plane for the whole mesh, for comparison.
   std::vector<PartPlane> part_planes;
-  /// With PlanOptions::per_part_planes: the kinds of vertex in the packed
-  /// records (over all parts, each with its plane).
+  /// With PlanOptions::region_planes: one entry per region, in the order of
+  /// their smallest vertex index (empty otherwise); `chosen` as above.
+  std::vector<RegionPlane> region_planes;
+  /// With PlanOptions::per_part_planes or region_planes: the kinds of vertex
+  /// in the packed records (over all parts or regions, each with its plane).
   KindCounts part_counts;
 
   size_t vertexCount() const { return records.size(); }
   const PlaneTrial& chosenTrial() const { return trials[chosen]; }
 };
 
-/// Runs the whole preprocessing. Fails on an empty plane list (Centres::Paper)
-/// and, for Centres::ArapMidpoint, when the ARAP factorisation fails.
+/// Runs the whole preprocessing. Fails on an empty plane list (Centres::Paper),
+/// on per_part_planes and region_planes together, and, for
+/// Centres::ArapMidpoint, when the ARAP factorisation fails.
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 
 /// Packs one vertex's arc into its record and axis word. `p` is the vertex's

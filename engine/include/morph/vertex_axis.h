@@ -25,11 +25,33 @@
 // straight line. Cost: O(Σ |2-ring|) ≈ O(V) on meshes of bounded degree.
 #pragma once
 
+#include <vector>
+
+#include <glm/vec3.hpp>
+
 #include "morph/mesh.h"
 #include "morph/plan.h"
 #include "morph/status.h"
 
 namespace morph {
+
+struct Adjacency;  // morph/topology.h
+
+/// One vertex's best-fit rotation (step 1–2 above).
+struct VertexRotation {
+  /// False when the neighbourhood does not determine a rotation (fewer than
+  /// three points, or fewer than two non-parallel edge directions) or the
+  /// turn is below 1e-9 rad: the vertex moves on a straight line.
+  bool turns = false;
+  glm::dvec3 axis{0.0};  ///< unit axis, counter-clockwise by `angle` (turns only)
+  double angle = 0.0;    ///< in (0, π] (turns only)
+};
+
+/// Every vertex's best-fit rotation of its 1- and 2-ring from pair.from to
+/// pair.to (steps 1–2 above), `adjacency` built from pair.triangles. What
+/// buildVertexAxisPlan turns into screws and morph/regions.h clusters.
+/// O(Σ |2-ring|); each vertex is independent of the others.
+std::vector<VertexRotation> vertexRotations(const MeshPair& pair, const Adjacency& adjacency);
 
 /// Builds the per-vertex-axis plan. Its single trial is named
 /// "per-vertex axes" (normal (0, 0, 0)); arcs count as own circles.
