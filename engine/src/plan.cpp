@@ -190,7 +190,7 @@ Stage makeStage(const MeshPair& pair, const PlanOptions& options) {
   });
   if (options.per_part_planes) s.parts = findParts(n, pair.triangles);
   if (options.region_planes) {
-    s.regions = findRegions(pair, s.adjacency, options.regions);
+    s.regions = findRegions(pair, s.adjacency, options.regions, options.threads);
     if (s.regions.regions.size() > s.regions.parts.parts.size())
       s.within = adjacencyWithin(s.adjacency, s.regions.region_of);
   }

@@ -119,11 +119,12 @@ std::vector<uint32_t> mergeSmall(const Adjacency& adj, const MeshParts& parts, c
 
 }  // namespace
 
-MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const RegionOptions& options) {
+MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const RegionOptions& options,
+                        unsigned threads) {
   const size_t n = pair.vertexCount();
   MeshRegions out;
   out.parts = findParts(n, pair.triangles);
-  const std::vector<VertexRotation> rot = vertexRotations(pair, adjacency);
+  const std::vector<VertexRotation> rot = vertexRotations(pair, adjacency, threads);
   std::vector<uint32_t> label;
   std::vector<uint32_t> seeds = growRegions(pair, adjacency, out.parts, rot, options, &label);
   const size_t grown = seeds.size();
@@ -200,6 +201,11 @@ MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const 
   std::vector<uint32_t> local(n, kNone);
   for (size_t r = 0; r < out.regions.size(); ++r) {
     MeshPart& patch = out.regions[r].patch;
+    const MeshPart& part = out.parts.parts[out.regions[r].part];
+    if (out.regions[r].vertices.size() == part.vertices.size()) {
+      patch = part;  // the whole part: the same vertices, triangles (in order) and boundary
+      continue;
+    }
     for (const Triangle& t : owned[r])
       for (uint32_t k : t) patch.vertices.push_back(k);
     std::sort(patch.vertices.begin(), patch.vertices.end());

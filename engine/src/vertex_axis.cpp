@@ -9,6 +9,7 @@
 #include "morph/circle.h"
 #include "morph/topology.h"
 #include "morph/volume.h"
+#include "parallel.h"
 
 namespace morph {
 namespace {
@@ -40,51 +41,64 @@ bool axisAngle(const Eigen::Matrix3d& r, glm::dvec3* axis, double* angle) {
   return true;
 }
 
+// Vertex v's rotation; `ring` and `mark` are scratch (mark: n entries, never
+// equal to v before the call).
+VertexRotation bestFitRotation(const MeshPair& pair, const Adjacency& adj, uint32_t v, std::vector<uint32_t>* ring,
+                               std::vector<uint32_t>* mark) {
+  ring->clear();
+  auto add = [&](uint32_t x) {
+    if ((*mark)[x] != v) {
+      (*mark)[x] = v;
+      ring->push_back(x);
+    }
+  };
+  add(v);
+  for (uint32_t i = adj.offsets[v]; i < adj.offsets[v + 1]; ++i) {
+    const uint32_t a = adj.neighbours[i];
+    add(a);
+    for (uint32_t j = adj.offsets[a]; j < adj.offsets[a + 1]; ++j) add(adj.neighbours[j]);
+  }
+  VertexRotation rot;
+  if (ring->size() < 3) return rot;
+  glm::dvec3 ca(0.0), cb(0.0);
+  for (uint32_t x : *ring) {
+    ca += glm::dvec3(pair.from[x]);
+    cb += glm::dvec3(pair.to[x]);
+  }
+  ca /= double(ring->size());
+  cb /= double(ring->size());
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (uint32_t x : *ring) {
+    const glm::dvec3 a = glm::dvec3(pair.from[x]) - ca, b = glm::dvec3(pair.to[x]) - cb;
+    h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d sigma = svd.singularValues();
+  // A rotation is determined when the neighbourhood spans a plane.
+  if (!(sigma(1) > 1e-12 * std::max(sigma(0), 1e-300))) return rot;
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+  rot.turns = axisAngle(r, &rot.axis, &rot.angle);
+  if (!rot.turns) rot = VertexRotation{};
+  return rot;
+}
+
 }  // namespace
 
-std::vector<VertexRotation> vertexRotations(const MeshPair& pair, const Adjacency& adj) {
+std::vector<VertexRotation> vertexRotations(const MeshPair& pair, const Adjacency& adj, unsigned threads) {
   const size_t n = pair.vertexCount();
   std::vector<VertexRotation> out(n);
-  std::vector<uint32_t> ring;   // the neighbourhood of one vertex
-  std::vector<uint32_t> mark(n, UINT32_MAX);
-  for (uint32_t v = 0; v < n; ++v) {
-    ring.clear();
-    auto add = [&](uint32_t x) {
-      if (mark[x] != v) {
-        mark[x] = v;
-        ring.push_back(x);
-      }
-    };
-    add(v);
-    for (uint32_t i = adj.offsets[v]; i < adj.offsets[v + 1]; ++i) {
-      const uint32_t a = adj.neighbours[i];
-      add(a);
-      for (uint32_t j = adj.offsets[a]; j < adj.offsets[a + 1]; ++j) add(adj.neighbours[j]);
+  constexpr size_t kChunk = 512;
+  detail::ChunkQueue chunks(n, kChunk);
+  detail::runWorkers(detail::workersFor(threads, n, kChunk, 1), [&](unsigned) {
+    std::vector<uint32_t> ring;   // the neighbourhood of one vertex
+    std::vector<uint32_t> mark(n, UINT32_MAX);
+    size_t begin, end;
+    while (chunks.take(&begin, &end)) {
+      for (uint32_t v = uint32_t(begin); v < end; ++v) out[v] = bestFitRotation(pair, adj, v, &ring, &mark);
     }
-    if (ring.size() < 3) continue;
-    glm::dvec3 ca(0.0), cb(0.0);
-    for (uint32_t x : ring) {
-      ca += glm::dvec3(pair.from[x]);
-      cb += glm::dvec3(pair.to[x]);
-    }
-    ca /= double(ring.size());
-    cb /= double(ring.size());
-    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-    for (uint32_t x : ring) {
-      const glm::dvec3 a = glm::dvec3(pair.from[x]) - ca, b = glm::dvec3(pair.to[x]) - cb;
-      h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
-    }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::Vector3d sigma = svd.singularValues();
-    // A rotation is determined when the neighbourhood spans a plane.
-    if (!(sigma(1) > 1e-12 * std::max(sigma(0), 1e-300))) continue;
-    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-    d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
-    const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
-    VertexRotation& rot = out[v];
-    rot.turns = axisAngle(r, &rot.axis, &rot.angle);
-    if (!rot.turns) rot = VertexRotation{};
-  }
+  });
   return out;
 }
 

@@ -90,8 +90,10 @@ struct MeshRegions {
 };
 
 /// The regions of a mesh pair, `adjacency` built from pair.triangles.
+/// `threads` share the rotations of step 1 (as PlanOptions::threads); the
+/// result is the same for every value.
 MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency,
-                        const RegionOptions& options = RegionOptions{});
+                        const RegionOptions& options = RegionOptions{}, unsigned threads = 1);
 
 /// `adjacency` without the edges that join vertices of different regions
 /// (region_of: one entry per vertex): for searches that must stay inside

@@ -50,8 +50,11 @@ struct VertexRotation {
 /// Every vertex's best-fit rotation of its 1- and 2-ring from pair.from to
 /// pair.to (steps 1–2 above), `adjacency` built from pair.triangles. What
 /// buildVertexAxisPlan turns into screws and morph/regions.h clusters.
-/// O(Σ |2-ring|); each vertex is independent of the others.
-std::vector<VertexRotation> vertexRotations(const MeshPair& pair, const Adjacency& adjacency);
+/// O(Σ |2-ring|). Each vertex is independent of the others: `threads` (as
+/// PlanOptions::threads; 0: one per core) take chunks of 512 vertices, and the
+/// result is the same for every value.
+std::vector<VertexRotation> vertexRotations(const MeshPair& pair, const Adjacency& adjacency,
+                                            unsigned threads = 1);
 
 /// Builds the per-vertex-axis plan. Its single trial is named
 /// "per-vertex axes" (normal (0, 0, 0)); arcs count as own circles.
