@@ -16,6 +16,7 @@
 #include "morph/regions.h"
 #include "morph/shapes.h"
 #include "morph/topology.h"
+#include "morph/volume.h"
 
 namespace morph {
 namespace {
@@ -109,6 +110,17 @@ TEST(Regions, TwoTurnedHalvesOfOneTubeChooseTheirOwnPlanes) {
   EXPECT_GT(std::abs(regions.regions[0].axis.y), std::cos(5.0 * kPi / 180.0));
   EXPECT_GT(std::abs(regions.regions[1].axis.z), std::cos(5.0 * kPi / 180.0));
   EXPECT_NEAR(regions.regions[0].angle, angle, 0.05 * angle);
+  // Every triangle is in one region, and the caps over the border (the same
+  // loop, both ways round, from the same centroid) cancel: the regions'
+  // capped volumes add up to the closed tube's.
+  EXPECT_EQ(regions.regions[0].patch.triangles.size() + regions.regions[1].patch.triangles.size(),
+            pair.triangles.size());
+  EXPECT_FALSE(regions.regions[0].patch.boundary.closed());
+  for (const std::vector<glm::vec3>* shape : {&pair.from, &pair.to}) {
+    const double whole = signedVolume(*shape, pair.triangles);
+    EXPECT_NEAR(partVolume(regions.regions[0].patch, *shape) + partVolume(regions.regions[1].patch, *shape), whole,
+                1e-9 * whole);
+  }
 
   // Among the 3 basic planes each region picks the plane of its own turn.
   const ThreeWays w = threeWays(pair, candidatePlanes(3));
@@ -183,6 +195,41 @@ TEST(Regions, RigidTurnIsOneRegionAndThePlainPlan) {
     EXPECT_TRUE(sameRecords(w.one, w.by_region));
     for (size_t k = 0; k < w.one.trials.size(); ++k)
       EXPECT_EQ(w.one.trials[k].volume_half, w.by_region.trials[k].volume_half) << k;
+  }
+}
+
+TEST(Regions, ABendIsOneRegion) {
+  // A capsule bent by 90° in XOZ beyond z = 1: every turning vertex turns
+  // about y; the straight part below z = 1 hardly turns (neutral) and joins.
+  const Mesh capsule = capsuleMesh(16, 40, 6, 0.25, 4.0);
+  const MeshPair pair = pairOf(capsule, bent(capsule, kPi / 2, 1.0, 4.0));
+  const MeshRegions regions = findRegions(pair, buildAdjacency(pair.vertexCount(), pair.triangles));
+  ASSERT_EQ(regions.regions.size(), 1u);
+  EXPECT_GT(std::abs(regions.regions[0].axis.y), std::cos(1.0 * kPi / 180.0));
+}
+
+TEST(Regions, TheThresholdsDoWhatTheySay) {
+  const Mesh tube = tubeAlongX();
+  const MeshPair pair = pairOf(tube, twoTurns(tube, 30.0 * kPi / 180.0));
+  const Adjacency adj = buildAdjacency(pair.vertexCount(), pair.triangles);
+  // Every axis line is within 90° of every other: one region.
+  RegionOptions wide;
+  wide.axis_angle = kPi / 2;
+  EXPECT_EQ(findRegions(pair, adj, wide).regions.size(), 1u);
+  // Without merging the joint keeps the regions the seeds grew: the axis goes
+  // from y to z (90°) through the joint, so with 30° at least three.
+  RegionOptions keep;
+  keep.min_fraction = 0.0;
+  const MeshRegions unmerged = findRegions(pair, adj, keep);
+  ASSERT_GE(unmerged.regions.size(), 3u);
+  // Merged (10 %), each small region went wholly into one of its neighbours,
+  // and what is left is two regions of at least 10 % each.
+  const MeshRegions merged = findRegions(pair, adj);
+  ASSERT_EQ(merged.regions.size(), 2u);
+  for (const MeshRegion& r : merged.regions) EXPECT_GE(double(r.vertices.size()), 0.1 * double(pair.vertexCount()));
+  for (const MeshRegion& r : unmerged.regions) {
+    const uint32_t into = merged.region_of[r.vertices.front()];
+    for (uint32_t v : r.vertices) EXPECT_EQ(merged.region_of[v], into) << v;
   }
 }
 

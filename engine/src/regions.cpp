@@ -188,31 +188,46 @@ MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const 
   }
 
   // Triangles: the region of the majority of their corners, else of the
-  // smallest-index corner; each region's patch over the corners it uses.
-  std::vector<std::vector<Triangle>> owned(out.regions.size());
-  for (const Triangle& t : pair.triangles) {
+  // smallest-index corner; each region's patch over the corners it uses, in
+  // ascending order without sorting (the regions owning triangles at each
+  // vertex, vertex by vertex).
+  const size_t regions = out.regions.size();
+  std::vector<uint32_t> owner(pair.triangles.size());
+  std::vector<uint32_t> at_offsets(n + 1, 0), at(3 * pair.triangles.size());
+  std::vector<std::vector<Triangle>> owned(regions);
+  for (size_t i = 0; i < pair.triangles.size(); ++i) {
+    const Triangle& t = pair.triangles[i];
     const uint32_t a = out.region_of[t[0]], b = out.region_of[t[1]], c = out.region_of[t[2]];
-    uint32_t r;
-    if (a == b || a == c) r = a;
-    else if (b == c) r = b;
-    else r = out.region_of[std::min({t[0], t[1], t[2]})];
-    owned[r].push_back(t);
+    owner[i] = a == b || a == c ? a : b == c ? b : out.region_of[std::min({t[0], t[1], t[2]})];
+    owned[owner[i]].push_back(t);
+    for (uint32_t k : t) ++at_offsets[k + 1];
+  }
+  for (size_t v = 0; v < n; ++v) at_offsets[v + 1] += at_offsets[v];
+  {
+    std::vector<uint32_t> fill(at_offsets.begin(), at_offsets.end() - 1);
+    for (size_t i = 0; i < pair.triangles.size(); ++i)
+      for (uint32_t k : pair.triangles[i]) at[fill[k]++] = owner[i];
+  }
+  std::vector<uint32_t> stamp(regions, kNone);
+  for (uint32_t v = 0; v < n; ++v) {
+    for (uint32_t i = at_offsets[v]; i < at_offsets[v + 1]; ++i) {
+      MeshRegion& region = out.regions[at[i]];
+      if (stamp[at[i]] == v || region.vertices.size() == out.parts.parts[region.part].vertices.size()) continue;
+      stamp[at[i]] = v;
+      region.patch.vertices.push_back(v);
+    }
   }
   std::vector<uint32_t> local(n, kNone);
-  for (size_t r = 0; r < out.regions.size(); ++r) {
+  for (size_t r = 0; r < regions; ++r) {
     MeshPart& patch = out.regions[r].patch;
     const MeshPart& part = out.parts.parts[out.regions[r].part];
     if (out.regions[r].vertices.size() == part.vertices.size()) {
       patch = part;  // the whole part: the same vertices, triangles (in order) and boundary
       continue;
     }
-    for (const Triangle& t : owned[r])
-      for (uint32_t k : t) patch.vertices.push_back(k);
-    std::sort(patch.vertices.begin(), patch.vertices.end());
-    patch.vertices.erase(std::unique(patch.vertices.begin(), patch.vertices.end()), patch.vertices.end());
     for (uint32_t i = 0; i < patch.vertices.size(); ++i) local[patch.vertices[i]] = i;
     for (const Triangle& t : owned[r]) patch.triangles.push_back({local[t[0]], local[t[1]], local[t[2]]});
-    patch.boundary = findBoundary(patch.vertices.size(), patch.triangles);
+    patch.boundary = findBoundary(buildAdjacency(patch.vertices.size(), patch.triangles), patch.triangles);
   }
   return out;
 }

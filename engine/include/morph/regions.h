@@ -37,13 +37,17 @@
 //
 // What follows: a rigid turn of a part (every 2-ring has the same rotation) is
 // one region; a part that does not turn (a translation, a scaling, no motion)
-// is one region, all of it neutral; a mesh of rigid pieces turning about
-// axes more than 2·axis_angle apart, each at least min_fraction of its part,
-// gets one region per piece (with the joints' vertices split between them).
-// The result depends only on the pair and the vertex numbering (seeds in
-// index order), not on threads. Cost: O(Σ |2-ring|) for the rotations plus
-// O(V + T) for the rest, ≈ O(V) on meshes of bounded degree (merging scans
-// each merged region's neighbour list once per merge into it).
+// is one region, all of it neutral; rigid pieces turning about axes more
+// than 2·axis_angle apart never share a region (no seed is within
+// axis_angle of both), and with joints smaller than min_fraction of the part
+// each piece is one region, the joints' vertices split between them (the
+// tube of tests/regions_test.cpp). The result depends only on the pair and
+// the vertex numbering (seeds in index order), not on threads. Cost:
+// O(Σ |2-ring|) for the rotations (a 3 × 3 SVD each), O(V + E) for growing,
+// joining and merging (merging scans a region's neighbour lists at its own
+// turn) and the regions' triangles and boundaries: ≈ O(V) on meshes of
+// bounded degree, dominated by the rotations. (Finding the parts first,
+// morph/parts.h, sorts their boundary edges: O(T log T).)
 #pragma once
 
 #include <cstdint>
