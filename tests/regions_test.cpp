@@ -346,6 +346,19 @@ TEST(Regions, DegenerateInput) {
     EXPECT_TRUE(sameRecords(plain, by_region));
     EXPECT_EQ(by_region.part_counts.linear, pair.vertexCount());
   }
+  // Moved, with noise of 1e-6 in every coordinate (a file's rounding): the
+  // 2-rings turn by far less than min_angle, so each part is still one region.
+  {
+    Mesh noisy = two;
+    for (size_t i = 0; i < noisy.positions.size(); ++i)
+      noisy.positions[i] += glm::vec3(1, 2, 3) + 1e-6f * glm::vec3(float(i % 3) - 1, float(i % 5) - 2, float(i % 7) - 3);
+    const MeshPair pair = pairOf(two, noisy);
+    const Adjacency adj = buildAdjacency(pair.vertexCount(), pair.triangles);
+    EXPECT_EQ(findRegions(pair, adj).regions.size(), 2u);
+    RegionOptions no_floor;
+    no_floor.min_angle = 0.0;
+    EXPECT_GT(findRegions(pair, adj, no_floor).regions.size(), 2u) << "without the floor the noise makes regions";
+  }
   // A single triangle, moved and turned: three vertices, one region; and an
   // isolated fourth vertex is a region of its own.
   Mesh tri;

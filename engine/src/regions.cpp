@@ -25,7 +25,8 @@ std::vector<uint32_t> growRegions(const MeshPair& pair, const Adjacency& adj, co
     if (rot[v].turns) largest[parts.part_of[v]] = std::max(largest[parts.part_of[v]], rot[v].angle);
   std::vector<uint8_t> turning(n, 0);
   for (size_t v = 0; v < n; ++v)
-    turning[v] = rot[v].turns && rot[v].angle >= options.neutral_fraction * largest[parts.part_of[v]];
+    turning[v] = rot[v].turns && rot[v].angle >= options.neutral_fraction * largest[parts.part_of[v]] &&
+                 rot[v].angle >= options.min_angle;
   const double cos_limit = std::cos(options.axis_angle);
   label->assign(n, kNone);
   std::vector<uint32_t> seeds, queue;

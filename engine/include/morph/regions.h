@@ -8,9 +8,11 @@
 //     to the target shape (morph/vertex_axis.h vertexRotations: Kabsch), as
 //     an axis line w and an angle θ ∈ [0, π];
 //  2. a vertex is *turning* when it has a rotation and θ ≥ neutral_fraction ×
-//     the largest θ in its connected part (morph/parts.h); every other vertex
-//     is *neutral* (it hardly turns, or its neighbourhood does not determine a
-//     rotation);
+//     the largest θ in its connected part (morph/parts.h) and θ ≥ min_angle;
+//     every other vertex is *neutral* (it hardly turns — a part that only
+//     moves, with the rounding noise of a file's coordinates, turns its
+//     2-rings by far less than min_angle — or its neighbourhood does not
+//     determine a rotation);
 //  3. growing: seeds are the turning vertices not yet in a region, taken in
 //     ascending index; from each seed s a breadth-first search over edges
 //     (neighbours in ascending index) adds every turning vertex not yet in a
@@ -69,6 +71,8 @@ struct RegionOptions {
   /// A vertex turning by less than this fraction of its part's largest turn
   /// is neutral.
   double neutral_fraction = 0.1;
+  /// …and so is one turning by less than this, in radians (1e-3: 0.057°).
+  double min_angle = 1e-3;
   /// Regions below this fraction of their part's vertices are merged.
   double min_fraction = 0.1;
 };
