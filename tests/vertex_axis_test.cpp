@@ -40,6 +40,31 @@ INSTANTIATE_TEST_SUITE_P(Axes, VertexAxisRigid,
                          ::testing::Values(Turn{{0, 0, 1}, 90}, Turn{{1, 1, 0}, 90}, Turn{{1, 2, 3}, 30},
                                            Turn{{1, 2, 3}, 120}, Turn{{-2, 1, 0.5}, 175}, Turn{{0, 1, 0}, 170}));
 
+// Rigid turns of 180° (and 179.9°) about oblique and coordinate axes through
+// off-centre points: every vertex turns the same way, in the sense of the
+// half-turn rule (test::halfTurnSense, computed from the rule's words), so
+// the plan follows the turn at every t; 179.9° goes the short way.
+class VertexAxisHalfTurn : public ::testing::TestWithParam<test::RigidTurn> {};
+
+TEST_P(VertexAxisHalfTurn, FollowsTheTurnOneWay) {
+  const test::RigidTurn turn = GetParam();
+  const glm::dvec3 axis = glm::normalize(turn.axis);
+  const double angle = turn.degrees * kPi / 180.0;
+  for (const Mesh& mesh : {cubeMesh(3), capsuleMesh(12, 10, 4, 0.4, 2.0)}) {
+    const MeshPair pair = pairOf(mesh, rotated(mesh, axis, angle, turn.origin));
+    Plan plan;
+    ASSERT_TRUE(buildVertexAxisPlan(pair, &plan).ok());
+    const double sense = turn.degrees == 180.0 ? test::halfTurnSense(mesh, axis) : 1.0;
+    EXPECT_LE(test::planPathError(mesh, sense * axis, angle, turn.origin, plan, pair), 1e-4) << "sense " << sense;
+    const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
+    const double v0 = cappedVolume(pair.from, pair.triangles, boundary);
+    const double v_half = cappedVolume(evaluate(plan, 0.5f, Method::Uniform), pair.triangles, boundary);
+    EXPECT_LE(std::abs(v_half - v0) / std::abs(v0), 1e-5);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Turns, VertexAxisHalfTurn, ::testing::ValuesIn(test::halfTurnCases()));
+
 TEST(VertexAxis, ObliqueTurnDefeatsThePaperButNotTheAxes) {
   // A cube turned 90° about (1, 2, 3): no candidate plane is perpendicular
   // to that axis (the 12 include (1, 1, 0)/√2, which the paper's method then

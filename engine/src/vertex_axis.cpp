@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "morph/circle.h"
+#include "morph/parts.h"
 #include "morph/topology.h"
 #include "morph/volume.h"
 #include "parallel.h"
@@ -18,7 +19,14 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Axis and angle of a rotation matrix; near π the antisymmetric part vanishes
 // and the axis comes from the symmetric part R + Rᵀ = 2cosθ·I + 2(1 − cosθ)·wwᵀ.
-bool axisAngle(const Eigen::Matrix3d& r, glm::dvec3* axis, double* angle) {
+// *half_turn: the turn is π to the precision of float input (2 sinθ below
+// kHalfTurnSine: within 5e-5 rad of π, where the fit's sinθ·w is rounding of
+// the positions, about 1e-7 relative), so the sense of the axis is arbitrary
+// (orientHalfTurns sets it). Taking the other sense there moves a vertex at
+// most 5e-5 of its radius off the exact path.
+constexpr double kHalfTurnSine = 1e-4;
+
+bool axisAngle(const Eigen::Matrix3d& r, glm::dvec3* axis, double* angle, bool* half_turn) {
   const glm::dvec3 v(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));  // 2 sinθ·w
   const double s2 = glm::length(v), c2 = r.trace() - 1.0;                       // 2 sinθ, 2 cosθ
   *angle = std::atan2(s2, c2);
@@ -38,7 +46,61 @@ bool axisAngle(const Eigen::Matrix3d& r, glm::dvec3* axis, double* angle) {
   w /= len;
   if (glm::dot(w, v) < 0.0) w = -w;  // the sense sinθ·w still carries
   *axis = w;
+  *half_turn = s2 < kHalfTurnSine;
   return true;
+}
+
+// Gives every half turn of a connected part one sense (morph/vertex_axis.h):
+// the part's first half-turn vertex's axis w, pointed (rule (a) of
+// morph/arap.h) from the plane through the part's area-weighted surface
+// centroid perpendicular to w towards the part's first vertex at least 1e-4
+// of its radius off that plane, else (a flat part in that plane) so that its
+// largest coordinate is positive; each half-turn vertex's axis is then the
+// one of ±axis within 90° of w.
+void orientHalfTurns(const MeshPair& pair, std::vector<VertexRotation>* rotations) {
+  if (std::none_of(rotations->begin(), rotations->end(), [](const VertexRotation& r) { return r.half_turn; })) return;
+  const MeshParts parts = findParts(pair.vertexCount(), pair.triangles);
+  for (const MeshPart& part : parts.parts) {
+    glm::dvec3 w(0.0);
+    for (uint32_t v : part.vertices)
+      if ((*rotations)[v].half_turn) {
+        w = (*rotations)[v].axis;
+        break;
+      }
+    if (glm::dot(w, w) == 0.0) continue;
+    glm::dvec3 centroid(0.0);
+    double area = 0.0;
+    for (const Triangle& t : part.triangles) {
+      const glm::dvec3 a(pair.from[part.vertices[t[0]]]), b(pair.from[part.vertices[t[1]]]),
+          c(pair.from[part.vertices[t[2]]]);
+      const double weight = 0.5 * glm::length(glm::cross(b - a, c - a));
+      centroid += weight * (a + b + c) / 3.0;
+      area += weight;
+    }
+    if (area > 0.0) centroid /= area;
+    else centroid = glm::dvec3(pair.from[part.vertices[0]]);
+    double radius = 0.0;
+    for (uint32_t v : part.vertices) radius = std::max(radius, glm::length(glm::dvec3(pair.from[v]) - centroid));
+    bool decided = false;
+    for (uint32_t v : part.vertices) {
+      const double off = glm::dot(w, glm::dvec3(pair.from[v]) - centroid);
+      if (std::abs(off) >= 1e-4 * radius && off != 0.0) {
+        if (off < 0.0) w = -w;
+        decided = true;
+        break;
+      }
+    }
+    if (!decided) {
+      int k = 0;
+      for (int i = 1; i < 3; ++i)
+        if (std::abs(w[i]) > std::abs(w[k])) k = i;
+      if (w[k] < 0.0) w = -w;
+    }
+    for (uint32_t v : part.vertices) {
+      VertexRotation& r = (*rotations)[v];
+      if (r.half_turn && glm::dot(r.axis, w) < 0.0) r.axis = -r.axis;
+    }
+  }
 }
 
 // Vertex v's rotation; `ring` and `mark` are scratch (mark: n entries, never
@@ -79,7 +141,7 @@ VertexRotation bestFitRotation(const MeshPair& pair, const Adjacency& adj, uint3
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
   const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
-  rot.turns = axisAngle(r, &rot.axis, &rot.angle);
+  rot.turns = axisAngle(r, &rot.axis, &rot.angle, &rot.half_turn);
   if (!rot.turns) rot = VertexRotation{};
   return rot;
 }
@@ -112,7 +174,8 @@ Status buildVertexAxisPlan(const MeshPair& pair, Plan* out) {
   plan.targets = pair.to;
   PlaneTrial trial;
   trial.plane = Plane{"per-vertex axes", glm::dvec3(0.0)};
-  const std::vector<VertexRotation> rotations = vertexRotations(pair, adj);
+  std::vector<VertexRotation> rotations = vertexRotations(pair, adj);
+  orientHalfTurns(pair, &rotations);
   for (uint32_t v = 0; v < n; ++v) {
     const glm::dvec3 p(pair.from[v]), q(pair.to[v]);
     Arc arc;

@@ -20,6 +20,17 @@
 // motion of the whole mesh — a screw about any axis — is followed exactly at
 // every t. It is invariant under moving, turning and scaling the input: it
 // uses only differences of positions and a rotation fit.
+// Half turns: where a vertex's rotation is π to rounding (VertexRotation::
+// half_turn), its axis's sign comes from rounding, so neighbours of a rigid
+// 180° turn would go opposite ways round and the shapes between would tear.
+// Within each connected part (morph/parts.h) all such vertices take one
+// sense, by morph/arap.h's rule (a): the axis points from the plane through
+// the part's area-weighted surface centroid perpendicular to it towards the
+// part's first vertex (in index order) at least 1e-4 of the part's radius off
+// that plane; a part flat in that plane takes the axis whose largest
+// coordinate is positive (ARAP's rule (c); its rule (b), the side the
+// triangles face, is not used). So a rigid half turn goes by +π about the
+// axis ARAP and the midpoint arcs take, every vertex the same way.
 // Vertices whose neighbourhood does not determine a rotation (fewer than two
 // non-parallel edge directions), or whose turn is below 1e-9 rad, move on a
 // straight line. Cost: O(Σ |2-ring|) ≈ O(V) on meshes of bounded degree.
@@ -45,6 +56,10 @@ struct VertexRotation {
   bool turns = false;
   glm::dvec3 axis{0.0};  ///< unit axis, counter-clockwise by `angle` (turns only)
   double angle = 0.0;    ///< in (0, π] (turns only)
+  /// The turn is π to the precision of float input (2 sin θ < 1e-4, within
+  /// 5·10⁻⁵ rad of π): the two senses are the same rotation to that precision
+  /// and `axis`'s sign is arbitrary (buildVertexAxisPlan orients it).
+  bool half_turn = false;
 };
 
 /// Every vertex's best-fit rotation of its 1- and 2-ring from pair.from to
