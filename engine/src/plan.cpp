@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -424,16 +423,11 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   std::vector<PlaneTrial> trials(k_count);
   // Candidates are independent: try them on all cores. Each thread takes
   // every stride-th plane; the result does not depend on the thread count.
-  const size_t threads = std::min<size_t>(
-      k_count, std::max(1u, options.threads ? options.threads : std::thread::hardware_concurrency()));
-  auto work = [&](size_t first) {
+  const unsigned threads = unsigned(std::min<size_t>(k_count, detail::threadCount(options.threads)));
+  detail::runWorkers(threads, [&](unsigned first) {
     for (size_t k = first; k < k_count; k += threads)
       trials[k] = tryPlane(pair, options, s, options.planes[k]);
-  };
-  std::vector<std::thread> pool;
-  for (size_t i = 1; i < threads; ++i) pool.emplace_back(work, i);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  });
 
   releaseTrialData(&s);
   Plan plan;
