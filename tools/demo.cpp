@@ -69,24 +69,17 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     }
     double deviation[6] = {0, 0, 0, 0, 0, 0};
     std::string plane;
-    const Method methods[6] = {Method::Linear, Method::Paper, Method::Uniform, Method::Uniform, Method::Uniform,
-                               Method::Uniform};
-    const char* names[6] = {"linear", "paper", "uniform", "axis", "midpoint", "arap"};
-    for (int m = 0; m < 6; ++m) {
-      PlanOptions plan_options;
-      if (m == 3) plan_options.centres = Centres::VertexAxis;
-      if (m >= 4) plan_options.centres = Centres::ArapMidpoint;
-      const std::string dir = (std::filesystem::path(out_dir) / c.name / names[m]).string();
+    for (const MethodSpec& method : allMethods()) {
+      const size_t m = size_t(method.id);
+      const std::string dir = (std::filesystem::path(out_dir) / c.name / method.name()).string();
       MorphResult result;
       nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
-      if (Status s = morphPair(pair, plan_options, methods[m], 30, dir, inputs, &result, "cpu", {}, {},
-                               m == 5 ? FrameSource::Arap : FrameSource::Plan);
-          !s) {
+      if (Status s = morphPair(pair, PlanOptions{}, method, 30, dir, inputs, &result); !s) {
         std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
         return exitCodeAfterFailure(1);
       }
-      deviation[m] = result.max_deviation_method;
-      if (m < 3) plane = result.plan.chosenTrial().plane.name;
+      deviation[m] = result.frames.max_deviation_method;
+      if (method.usesPlanes()) plane = result.morph.plan().chosenTrial().plane.name;
     }
     std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what,
                 pair.triangles.size(), plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2],

@@ -2,14 +2,12 @@
 // cell: evaluation on the CPU, surfaces on the GPU, outlines and text here.
 #include "filmstrip.h"
 
-#include "morph/arap.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "canvas.h"
-#include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/smooth_normals.h"
 #include "raster.h"
 
@@ -20,24 +18,6 @@ constexpr int kMinCell = 24;
 constexpr float kAmbient = 0.35f;
 constexpr float kOverlayOpacity = 0.35f;  // of each frame in the superimposed cell
 
-bool lookupMethod(const std::string& name, FilmstripMethod* out) {
-  FilmstripMethod m;
-  m.name = name;
-  if (name == "axis") {
-    m.method = Method::Uniform;
-    m.centres = Centres::VertexAxis;
-  } else if (name == "midpoint") {
-    m.method = Method::Uniform;
-    m.centres = Centres::ArapMidpoint;
-  } else if (name == "arap") {
-    m.arap = true;
-  } else if (!parseMethod(name, &m.method)) {
-    return false;
-  }
-  *out = m;
-  return true;
-}
-
 std::string tLabel(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "t = %.3g", t);
@@ -46,33 +26,14 @@ std::string tLabel(double t) {
 
 }  // namespace
 
-std::vector<FilmstripMethod> defaultMethods() {
-  std::vector<FilmstripMethod> out;
+std::vector<MethodSpec> defaultMethods() {
+  std::vector<MethodSpec> out;
   for (const char* name : {"linear", "paper", "uniform", "axis"}) {
-    FilmstripMethod m;
-    lookupMethod(name, &m);
+    MethodSpec m;
+    parseMethod(name, &m);
     out.push_back(m);
   }
   return out;
-}
-
-Status parseMethods(const std::string& list, std::vector<FilmstripMethod>* out) {
-  std::vector<FilmstripMethod> methods;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = list.find(',', start);
-    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    FilmstripMethod m;
-    if (!lookupMethod(name, &m))
-      return Status::failure("--method: '" + name + "' is not linear, paper, uniform, axis, midpoint or arap (in '" + list + "')");
-    for (const FilmstripMethod& seen : methods)
-      if (seen.name == name) return Status::failure("--method: '" + name + "' is listed twice (in '" + list + "')");
-    methods.push_back(m);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  *out = std::move(methods);
-  return Status::success();
 }
 
 Status filmstripLayout(int width, int height, int rows, int frames, FilmstripLayout* out) {
@@ -123,37 +84,20 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   FilmstripLayout layout;
   if (Status s = filmstripLayout(o.width, o.height, rows, o.frames, &layout); !s) return s;
 
-  // Frames of every row, on the CPU; one plan per kind of centres, and the
-  // ARAP interpolation for its row.
-  Plan plans[3];
-  bool built[3] = {false, false, false};
-  std::unique_ptr<ArapInterpolation> arap;
+  // Frames of every row, on the CPU, each from its method's Morph.
   std::vector<RasterMesh> meshes;  // meshes[r * frames + k]
   const VertexFaces vertex_faces = buildVertexFaces(pair.vertexCount(), pair.triangles);
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
-  std::string plane;
-  for (const FilmstripMethod& m : o.methods) {
-    const int which = m.centres == Centres::VertexAxis ? 1 : m.centres == Centres::ArapMidpoint ? 2 : 0;
-    if (m.arap && !arap) {
-      arap = std::make_unique<ArapInterpolation>();
-      if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
-    }
-    if (!m.arap && !built[which]) {
-      PlanOptions po = plan_options;
-      po.centres = m.centres;
-      if (Status s = buildPlan(pair, po, &plans[which]); !s) return s;
-      built[which] = true;
-    }
-    if (which == 0) plane = plans[0].chosenTrial().plane.name;
+  std::string plane, axis_plane;
+  for (const MethodSpec& m : o.methods) {
+    Morph morph;
+    if (Status s = Morph::create(pair, m, plan_options, &morph); !s) return s;
+    if (m.usesPlanes()) plane = morph.plan().chosenTrial().plane.name;
+    if (m.centres() == Centres::VertexAxis) axis_plane = morph.plan().chosenTrial().plane.name;
     for (int k = 0; k < o.frames; ++k) {
       const float t = float(k) / float(o.frames - 1);
       RasterMesh mesh;
-      if (m.arap) {
-        mesh.positions.resize(pair.vertexCount());
-        arap->shape(double(t), mesh.positions.data());
-      } else {
-        mesh.positions = evaluate(plans[which], t, m.method);
-      }
+      mesh.positions = morph.frame(t);
       mesh.normals.resize(mesh.positions.size());
       smoothNormals(mesh.positions.data(), pair.triangles, vertex_faces, mesh.normals.data());
       for (const glm::vec3& p : mesh.positions) {
@@ -163,7 +107,7 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
       meshes.push_back(std::move(mesh));
     }
   }
-  if (plane.empty() && built[1]) plane = plans[1].chosenTrial().plane.name;
+  if (plane.empty()) plane = axis_plane;
   if (!(lo.x <= hi.x)) lo = hi = glm::dvec3(0.0);  // no vertices
   std::vector<uint32_t> indices;
   indices.reserve(pair.triangles.size() * 3);
@@ -248,7 +192,7 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   }
   for (int r = 0; r < rows; ++r) {
     const FilmstripLayout::Rect& c = layout.cells[r][0];
-    canvas.text(o.methods[r].name, layout.label_x, c.y + c.height / 2.0, label_scale, Align::Right, false, text, true);
+    canvas.text(o.methods[r].name(), layout.label_x, c.y + c.height / 2.0, label_scale, Align::Right, false, text, true);
   }
 
   Filmstrip result;

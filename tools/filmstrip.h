@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "morph/mesh.h"
-#include "morph/plan.h"
+#include "morph/morph.h"
 #include "morph/status.h"
 #include "camera.h"
 
@@ -32,24 +32,11 @@ namespace morph::tools {
 /// box fills 1 − kFilmstripMargin of the cell's half-width from the centre.
 constexpr double kFilmstripMargin = 0.04;
 
-/// One row: a method as `morph run --method` names it.
-struct FilmstripMethod {
-  std::string name;                  ///< "linear", "paper", "uniform", "axis", "midpoint", "arap"
-  Method method = Method::Uniform;
-  Centres centres = Centres::Paper;  ///< axis: VertexAxis, midpoint: ArapMidpoint (both Uniform)
-  bool arap = false;                 ///< arap: frames from morph/arap.h, not from a plan
-};
-
-/// Parses a comma-separated list such as "linear,paper,uniform,axis" (also
-/// "midpoint" and "arap"; no spaces, no repeats, at least one). Errors name
-/// the bad entry.
-Status parseMethods(const std::string& list, std::vector<FilmstripMethod>* out);
-
 /// The default rows: linear, paper, uniform, axis (the columns of `morph demo`).
-std::vector<FilmstripMethod> defaultMethods();
+std::vector<MethodSpec> defaultMethods();
 
 struct FilmstripOptions {
-  std::vector<FilmstripMethod> methods = defaultMethods();  ///< one row each, in order
+  std::vector<MethodSpec> methods = defaultMethods();  ///< one row each, in order
   int frames = 5;          ///< frame cells per row, t_k = k/(frames − 1); 2 … 16
   View view = View::Iso;
   int width = 1280, height = 860;  ///< the picture, pixels

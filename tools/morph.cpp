@@ -80,11 +80,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (run_cmd->parsed()) {
-    if (method == "axis" || method == "midpoint" || method == "arap") {
-      run.centres = method == "axis" ? Centres::VertexAxis : Centres::ArapMidpoint;
-      run.frames_from = method == "arap" ? FrameSource::Arap : FrameSource::Plan;
-      run.method = Method::Uniform;
-    } else if (!parseMethod(method, &run.method)) {
+    if (!parseMethod(method, &run.method)) {
       std::fprintf(stderr, "morph run: --method must be paper, uniform, linear, axis, midpoint or arap (got '%s')\n",
                    method.c_str());
       return 2;

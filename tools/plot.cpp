@@ -11,8 +11,7 @@
 #include "canvas.h"
 #include "commands.h"
 #include "options.h"
-#include "morph/arap.h"
-#include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/io.h"
 #include "morph/volume.h"
 #include "run.h"
@@ -431,50 +430,27 @@ Status writeChart(const PlotChart& chart, const std::string& png_path, const std
   return Status::success();
 }
 
-Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std::vector<FilmstripMethod>& methods,
+Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std::vector<MethodSpec>& methods,
                     int frames, VolumeCurves* out) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
   if (methods.empty()) return Status::failure("--method: no method given");
-  // One plan per kind of centres (paper, axis, midpoint), built once and in
-  // that order; the ARAP interpolation for arap.
-  const Centres kinds[3] = {Centres::Paper, Centres::VertexAxis, Centres::ArapMidpoint};
-  Plan plans[3];
-  bool built[3] = {false, false, false};
-  std::unique_ptr<ArapInterpolation> arap;
-  for (const FilmstripMethod& m : methods) {
-    if (m.arap) {
-      if (!arap) {
-        arap = std::make_unique<ArapInterpolation>();
-        if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
-      }
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      if (m.centres != kinds[k] || built[k]) continue;
-      PlanOptions po = options;
-      po.centres = kinds[k];
-      if (Status s = buildPlan(pair, po, &plans[k]); !s) return s;
-      built[k] = true;
-    }
-  }
+  std::vector<Morph> morphs(methods.size());
+  for (size_t m = 0; m < methods.size(); ++m)
+    if (Status s = Morph::create(pair, methods[m], options, &morphs[m]); !s) return s;
 
   VolumeCurves& r = *out;
   r = VolumeCurves{};
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
   r.volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
   r.volume_target = cappedVolume(pair.to, pair.triangles, boundary);
+  // The plane of the paper's pipeline when a method uses it, else axis's,
+  // else midpoint's.
   r.plane = "none";
-  for (int k = 2; k >= 0; --k)
-    if (built[k]) r.plane = plans[k].chosenTrial().plane.name;
+  for (const Centres c : {Centres::ArapMidpoint, Centres::VertexAxis, Centres::Paper})
+    for (size_t m = 0; m < methods.size(); ++m)
+      if (methods[m].centres() == c && methods[m].hasGpuPlan()) r.plane = morphs[m].plan().chosenTrial().plane.name;
   r.triangles = pair.triangles.size();
-  std::vector<const Plan*> plan_of;
-  for (const FilmstripMethod& m : methods) {
-    r.curves.push_back({m.name, {}, 0.0});
-    const Plan* p = nullptr;
-    for (int k = 0; k < 3 && !m.arap; ++k)
-      if (m.centres == kinds[k]) p = &plans[k];
-    plan_of.push_back(p);
-  }
+  for (const MethodSpec& m : methods) r.curves.push_back({m.name(), {}, 0.0});
 
   const double v0 = r.volume_initial, v1 = r.volume_target;
   const double scale = std::max(0.5 * (std::abs(v0) + std::abs(v1)), 1e-300);
@@ -484,8 +460,7 @@ Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std:
     r.t.push_back(t);
     const double ref = (1.0 - t) * v0 + t * v1;
     for (size_t m = 0; m < methods.size(); ++m) {
-      if (methods[m].arap) arap->shape(double(t), shape.data());
-      else evaluate(*plan_of[m], t, methods[m].method, shape.data());
+      morphs[m].frame(t, shape.data());
       const double v = cappedVolume(shape, pair.triangles, boundary);
       r.curves[m].volume.push_back(v);
       r.curves[m].max_deviation = std::max(r.curves[m].max_deviation, std::abs(v - ref) / scale);
@@ -584,8 +559,8 @@ int runPlot(const PlotCli& o) {
   if (Status s = parseSize(o.size, 480, 300, 8192, 8192, &width, &height); !s) return fail(2, s.message);
   PlanOptions plan_options;
   if (Status s = planOptionsFrom(o.pair, &plan_options); !s) return fail(2, s.message);
-  std::vector<FilmstripMethod> methods;
-  if (Status s = parseMethods(o.methods, &methods); !s) return fail(2, s.message);
+  std::vector<MethodSpec> methods;
+  if (Status s = parseMethodList(o.methods, &methods); !s) return fail(2, "--method: " + s.message);
 
   MeshPair pair;
   if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);

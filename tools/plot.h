@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "morph/mesh.h"
-#include "morph/plan.h"
+#include "morph/morph.h"
 #include "morph/status.h"
 #include "filmstrip.h"
 
@@ -69,15 +69,12 @@ struct VolumeCurves {
 };
 
 /// Evaluates `frames` frames, t = k/(frames − 1), of each of `methods`
-/// (tools/filmstrip.h parseMethods: at least one, no repeats) with that
-/// method's own evaluator, measuring capped volumes: one plan per kind of
-/// centres (options as given, centres set per method: paper, uniform and
-/// linear share the paper's plan; axis and midpoint evaluated with
-/// Method::Uniform), and for arap the ARAP interpolation (morph/arap.h), one
-/// solve per frame. V0 and V1 are the capped volumes of the pair. Fails with
+/// (morph/morph.h parseMethodList: at least one, no repeats), each from its
+/// own Morph (options as given; the method sets the centres), measuring
+/// capped volumes. V0 and V1 are the capped volumes of the pair. Fails with
 /// one line (preprocessing, frames < 2, no method); an ARAP failure is
 /// returned as morph/arap.h words it (see explainArapFailure in tools/run.h).
-Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std::vector<FilmstripMethod>& methods,
+Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std::vector<MethodSpec>& methods,
                     int frames, VolumeCurves* out);
 
 /// The volume-over-time chart: y = 100·V(t)/mean(|V0|, |V1|) in %, one

@@ -12,8 +12,7 @@
 #include "commands.h"
 #include "filmstrip.h"
 #include "interrupt.h"
-#include "morph/arap.h"
-#include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/io.h"
 #include "morph/quality.h"
 #include "options.h"
@@ -94,8 +93,8 @@ int runQuality(const QualityCli& o) {
   };
   if (o.frames < 2 || o.frames > 100000)
     return fail(2, "-n must be between 2 and 100000 (got " + std::to_string(o.frames) + ")");
-  std::vector<FilmstripMethod> methods;
-  if (Status s = parseMethods(o.methods, &methods); !s) return fail(2, s.message);
+  std::vector<MethodSpec> methods;
+  if (Status s = parseMethodList(o.methods, &methods); !s) return fail(2, "--method: " + s.message);
   int width = 0, height = 0;
   if (Status s = parseSize(o.size, 480, 300, 8192, 8192, &width, &height); !s) return fail(2, s.message);
   PlanOptions plan_options;
@@ -119,30 +118,26 @@ int runQuality(const QualityCli& o) {
 
   std::vector<MethodResult> results;
   std::vector<glm::vec3> frame(pair.vertexCount());
-  for (const FilmstripMethod& m : methods) {
+  for (const MethodSpec& m : methods) {
     MethodResult r;
-    r.name = m.name;
-    PlanOptions options = plan_options;
-    options.centres = m.centres;
-    Plan plan;
-    ArapInterpolation arap;  // m.arap: frames from a solve each
+    r.name = m.name();
+    Morph morph;
     const auto start = Clock::now();
     {
-      Progress progress("morph quality: preprocessing for " + m.name, 0);
-      Status s = m.arap ? ArapInterpolation::create(pair, &arap) : buildPlan(pair, options, &plan);
-      if (!s) return fail(1, explainArapFailure(s, o.pair.input.from).message);
+      Progress progress("morph quality: preprocessing for " + r.name, 0);
+      if (Status s = Morph::create(pair, m, plan_options, &morph); !s)
+        return fail(1, explainArapFailure(s, o.pair.input.from).message);
     }
     r.preprocess_ms = msSince(start);
     QualityMeter meter(pair, o.reference.empty() ? nullptr : &reference.positions);
-    Progress progress("morph quality: " + m.name + " frames", size_t(o.frames));
+    Progress progress("morph quality: " + r.name + " frames", size_t(o.frames));
     double total = 0.0;
     for (int k = 0; k < o.frames; ++k) {
       progress.update(size_t(k));
       if (Status s = checkInterrupted(); !s) return fail(1, s.message);
       const float t = float(k) / float(o.frames - 1);
       const auto t0 = Clock::now();
-      if (m.arap) arap.shape(double(t), frame.data());
-      else evaluate(plan, t, m.method, frame.data());
+      morph.frame(t, frame.data());
       total += msSince(t0);
       meter.add(t, frame);
     }

@@ -31,7 +31,7 @@ int runRender(const RenderCli& o) {
     return exitCodeAfterFailure(code);
   };
   FilmstripOptions options;
-  if (Status s = parseMethods(o.methods, &options.methods); !s) return fail(2, s.message);
+  if (Status s = parseMethodList(o.methods, &options.methods); !s) return fail(2, "--method: " + s.message);
   if (o.frames < 2 || o.frames > 16) return fail(2, "-n must be between 2 and 16 (got " + std::to_string(o.frames) + ")");
   options.frames = o.frames;
   if (!parseView(o.view, &options.view))

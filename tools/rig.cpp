@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "morph/io.h"
+#include "morph/morph.h"
 #include "morph/rig.h"
 #include "morph/rig_io.h"
 #include "morph/vk/context.h"
@@ -92,13 +93,15 @@ int runRig(const RigOptions& o) {
   InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
   enableProgress(!o.quiet);
   PlanOptions plan_options;
-  Method method = Method::Uniform;
-  if (o.method == "axis") {
-    plan_options.centres = Centres::VertexAxis;
-  } else if (!parseMethod(o.method, &method)) {
+  // A rig's targets are plans evaluated on the GPU: not midpoint or arap,
+  // whose ARAP solve per target is not wired into rigs.
+  MethodSpec spec;
+  if (!parseMethod(o.method, &spec) || spec.solvesArap()) {
     std::fprintf(stderr, "morph rig: --method must be paper, uniform, linear or axis (got '%s')\n", o.method.c_str());
     return 2;
   }
+  plan_options.centres = spec.centres();
+  const Method method = spec.kernel();
   plan_options.planes = candidatePlanes(o.plane_count);
   if (plan_options.planes.empty()) {
     std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);

@@ -8,17 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "morph/plan.h"
+#include "morph/morph.h"
 #include "morph/status.h"
 
 namespace morph::tools {
-
-/// What makes the frames of morphPair.
-enum class FrameSource {
-  Plan,  ///< the plan's evaluators: the CPU reference or the GPU kernel
-  Arap,  ///< one ARAP solve per frame (morph/arap.h), CPU only; the plan built
-         ///< beside it is the midpoint plan (morph/midpoint.h) from the same factorisation
-};
 
 /// Options of `morph run` (defaults are the command line's defaults).
 struct RunOptions {
@@ -26,9 +19,7 @@ struct RunOptions {
   std::string target;       ///< glTF morph target name or index
   std::string out_dir;
   int frames = 30;
-  Method method = Method::Uniform;
-  Centres centres = Centres::Paper;  ///< `--method axis`: VertexAxis with Uniform
-  FrameSource frames_from = FrameSource::Plan;  ///< `--method arap`: Arap
+  MethodSpec method = defaultMethod();
   int plane_count = 12;     ///< used when `plane` is empty
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
   NormalWeighting normals = NormalWeighting::Paper;
@@ -55,19 +46,33 @@ struct RunOptions {
   bool region_planes = false;
 };
 
-/// The numbers of one morph, as written to report.json.
-struct MorphResult {
-  Plan plan;
-  double preprocess_ms = 0.0;
+/// The numbers of one morph's frames, as written to report.json.
+struct FrameMeasures {
   std::vector<double> t, volume_method, volume_linear;
   double evaluate_ms_mean = 0.0, evaluate_ms_max = 0.0, linear_ms_mean = 0.0;
+  /// --method arap: the CPU evaluation of its midpoint plan, per frame.
+  double arcs_ms_mean = 0.0;
   double max_deviation_method = 0.0;  ///< max |V(t) − lerp(V0, V1, t)| / mean |V|
   double max_deviation_linear = 0.0;
+};
+
+/// One morph as morphPair ran it.
+struct MorphResult {
+  Morph morph;
+  double preprocess_ms = 0.0;
+  FrameMeasures frames;
+  std::string device;  ///< report.json's "device": "cpu", "gpu: NAME (DRIVER)", "cpu (--device auto: WHY)"
   nlohmann::ordered_json report;
 };
 
-/// Builds the plan and evaluates `frames` frames with `method` and linear,
-/// measuring volumes and times; writes frame_NNNN.obj files of `method` and
+/// report.json of one run: the inputs, the plan's report (planes, counts,
+/// volumes, regions, midpoint fit) and the frames' measures — the one
+/// function that writes it.
+nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& result, int frames,
+                                 const nlohmann::ordered_json& inputs);
+
+/// Builds the Morph and evaluates `frames` frames with its method and linear,
+/// measuring volumes and times; writes frame_NNNN.obj files of the method and
 /// report.json under `out_dir` when it is not empty (atomically: all or none).
 /// `device` is "cpu", "gpu" or "auto" (see RunOptions::device; `vk_device`
 /// picks the Vulkan device). Fails with "interrupted by SIGINT …" when a
@@ -75,14 +80,14 @@ struct MorphResult {
 /// `before_commit`, when given, runs after the frames and the report are built
 /// and before report.json is written and the frames are moved into place; it
 /// may add to the report, and its failure fails the whole run (nothing of
-/// `out_dir` is committed then). `source` Arap (CPU only: fails on "gpu" before
-/// any work) takes the frames from the ARAP solve and also times the arc
-/// evaluation of the midpoint plan per frame, for comparison.
+/// `out_dir` is committed then). --method arap (CPU only: fails on "gpu"
+/// before any work) takes the frames from the ARAP solve and also times the
+/// arc evaluation of its midpoint plan per frame, for comparison.
 using BeforeCommit = std::function<Status(const Plan& plan, nlohmann::ordered_json* report)>;
-Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, Method method, int frames,
+Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method, int frames,
                  const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result,
                  const std::string& device = "cpu", const std::string& vk_device = {},
-                 const BeforeCommit& before_commit = {}, FrameSource source = FrameSource::Plan);
+                 const BeforeCommit& before_commit = {});
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them).

@@ -16,14 +16,6 @@
 
 namespace morph {
 
-bool parseMethod(const std::string& name, Method* out) {
-  if (name == "paper") *out = Method::Paper;
-  else if (name == "uniform") *out = Method::Uniform;
-  else if (name == "linear") *out = Method::Linear;
-  else return false;
-  return true;
-}
-
 const char* toString(Method method) {
   switch (method) {
     case Method::Paper: return "paper";

@@ -96,7 +96,7 @@ bool samePixels(const Filmstrip& f, const Rect& a, const Rect& b) {
 TEST_F(RenderPicture, CubeTurnedAboutZSeenFromTheFront) {
   const MeshPair pair = turnedCube();
   FilmstripOptions options;
-  ASSERT_TRUE(parseMethods("linear,paper,uniform,axis", &options.methods).ok());
+  ASSERT_TRUE(parseMethodList("linear,paper,uniform,axis", &options.methods).ok());
   options.frames = 5;  // t = 0, 0.25, 0.5, 0.75, 1
   options.view = View::Front;
   options.width = 1100;

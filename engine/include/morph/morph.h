@@ -94,6 +94,8 @@ class Morph {
   static Status create(const MeshPair& pair, const MethodSpec& method, const PlanOptions& options, Morph* out);
 
   const MethodSpec& method() const;
+  /// The options it was created with, `centres` as the method set it.
+  const PlanOptions& options() const;
   size_t vertexCount() const;
 
   /// The shape at t on the CPU: writes vertexCount() positions to `out`

@@ -51,8 +51,6 @@ enum class Method : uint32_t {
   Linear = gpu::MORPH_METHOD_LINEAR,
 };
 
-/// Parses "paper", "uniform" or "linear"; false for anything else.
-bool parseMethod(const std::string& name, Method* out);
 const char* toString(Method method);
 
 /// Where the circles' centres come from.

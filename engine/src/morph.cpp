@@ -1,0 +1,134 @@
+// The one entry point (morph/morph.h): method names, and the Morph that runs a
+// method's preprocessing and gives its frames.
+#include "morph/morph.h"
+
+#include <array>
+#include <utility>
+
+#include "morph/arap.h"
+#include "morph/evaluate.h"
+#include "morph/midpoint.h"
+
+namespace morph {
+namespace {
+
+struct MethodInfo {
+  MethodId id;
+  const char* name;
+  Method kernel;
+  Centres centres;
+};
+
+// The one table of the methods: their names and what each means.
+constexpr std::array<MethodInfo, 6> kMethods = {{
+    {MethodId::Linear, "linear", Method::Linear, Centres::Paper},
+    {MethodId::Paper, "paper", Method::Paper, Centres::Paper},
+    {MethodId::Uniform, "uniform", Method::Uniform, Centres::Paper},
+    {MethodId::Axis, "axis", Method::Uniform, Centres::VertexAxis},
+    {MethodId::Midpoint, "midpoint", Method::Uniform, Centres::ArapMidpoint},
+    {MethodId::Arap, "arap", Method::Uniform, Centres::ArapMidpoint},
+}};
+
+const MethodInfo& info(MethodId id) { return kMethods[size_t(id)]; }
+
+}  // namespace
+
+const char* MethodSpec::name() const { return info(id).name; }
+Method MethodSpec::kernel() const { return info(id).kernel; }
+Centres MethodSpec::centres() const { return info(id).centres; }
+bool MethodSpec::usesPlanes() const { return centres() == Centres::Paper; }
+bool MethodSpec::hasGpuPlan() const { return id != MethodId::Arap; }
+bool MethodSpec::solvesArap() const { return id == MethodId::Midpoint || id == MethodId::Arap; }
+
+const std::vector<MethodSpec>& allMethods() {
+  static const std::vector<MethodSpec> all = [] {
+    std::vector<MethodSpec> v;
+    for (const MethodInfo& m : kMethods) v.push_back(MethodSpec{m.id});
+    return v;
+  }();
+  return all;
+}
+
+std::string methodNames() {
+  std::string out;
+  for (size_t i = 0; i < kMethods.size(); ++i) {
+    if (i > 0) out += i + 1 == kMethods.size() ? " or " : ", ";
+    out += kMethods[i].name;
+  }
+  return out;
+}
+
+MethodSpec defaultMethod() { return MethodSpec{MethodId::Uniform}; }
+
+Status parseMethod(const std::string& name, MethodSpec* out) {
+  for (const MethodInfo& m : kMethods) {
+    if (name == m.name) {
+      *out = MethodSpec{m.id};
+      return Status::success();
+    }
+  }
+  return Status::failure("'" + name + "' is not " + methodNames());
+}
+
+Status parseMethodList(const std::string& list, std::vector<MethodSpec>* out) {
+  std::vector<MethodSpec> methods;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = list.find(',', start);
+    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    MethodSpec m;
+    if (Status s = parseMethod(name, &m); !s) return Status::failure(s.message + " (in '" + list + "')");
+    for (const MethodSpec& seen : methods)
+      if (seen == m) return Status::failure("'" + name + "' is listed twice (in '" + list + "')");
+    methods.push_back(m);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  *out = std::move(methods);
+  return Status::success();
+}
+
+struct Morph::Impl {
+  MethodSpec method;
+  PlanOptions options;
+  Plan plan;
+  ArapInterpolation arap;  // MethodId::Arap only: the frames come from here
+};
+
+Morph::Morph() = default;
+Morph::~Morph() = default;
+Morph::Morph(Morph&&) noexcept = default;
+Morph& Morph::operator=(Morph&&) noexcept = default;
+
+Status Morph::create(const MeshPair& pair, const MethodSpec& method, const PlanOptions& options, Morph* out) {
+  auto impl = std::make_unique<Impl>();
+  impl->method = method;
+  impl->options = options;
+  impl->options.centres = method.centres();
+  if (method.id == MethodId::Arap) {
+    if (Status s = ArapInterpolation::create(pair, &impl->arap); !s) return s;
+    if (Status s = buildMidpointPlan(pair, impl->arap, &impl->plan); !s) return s;
+  } else {
+    if (Status s = buildPlan(pair, impl->options, &impl->plan); !s) return s;
+  }
+  out->impl_ = std::move(impl);
+  return Status::success();
+}
+
+const MethodSpec& Morph::method() const { return impl_->method; }
+const PlanOptions& Morph::options() const { return impl_->options; }
+size_t Morph::vertexCount() const { return impl_->plan.vertexCount(); }
+const Plan& Morph::plan() const { return impl_->plan; }
+
+void Morph::frame(float t, glm::vec3* out) const {
+  if (impl_->method.id == MethodId::Arap) impl_->arap.shape(double(t), out);
+  else evaluate(impl_->plan, t, impl_->method.kernel(), out);
+}
+
+std::vector<glm::vec3> Morph::frame(float t) const {
+  std::vector<glm::vec3> out(vertexCount());
+  frame(t, out.data());
+  return out;
+}
+
+}  // namespace morph
