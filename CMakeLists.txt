@@ -28,7 +28,11 @@ option(MORPH_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (Clang only)" O
 find_package(glm REQUIRED)
 
 add_subdirectory(engine)
-add_subdirectory(host)
+add_subdirectory(io)
+add_subdirectory(vk)
+if(MORPH_BUILD_TOOLS OR MORPH_BUILD_TESTS OR MORPH_BUILD_BENCH)
+  add_subdirectory(tools/shapes)
+endif()
 if(MORPH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

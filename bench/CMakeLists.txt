@@ -1,9 +1,9 @@
 find_package(benchmark REQUIRED)
 add_executable(morph_bench plan_bench.cpp)
-target_link_libraries(morph_bench PRIVATE morph_engine benchmark::benchmark)
+target_link_libraries(morph_bench PRIVATE morph_engine_internal morph_shapes morph_io benchmark::benchmark)
 # Peak memory per vertex at 1M vertices (README "Memory").
 add_executable(morph_memory_bench memory_bench.cpp)
-target_link_libraries(morph_memory_bench PRIVATE morph_engine morph_vk_context benchmark::benchmark)
+target_link_libraries(morph_memory_bench PRIVATE morph_engine_internal morph_shapes morph_io morph_vk_util benchmark::benchmark)
 # One-off builds in a fresh process (README "Measured", cold and warm heap).
 add_executable(morph_first_builds first_builds.cpp)
-target_link_libraries(morph_first_builds PRIVATE morph_engine)
+target_link_libraries(morph_first_builds PRIVATE morph_engine_internal morph_shapes)

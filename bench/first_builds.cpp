@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
 

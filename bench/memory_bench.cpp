@@ -24,6 +24,7 @@
 #include <string>
 
 #include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
 #include "morph/vk/context.h"

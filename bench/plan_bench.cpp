@@ -4,8 +4,8 @@
 //
 // Meshes: closed capsules bent by 90° (the paper's "elephant raising its
 // trunk" case) of 9,100 triangles (the elephant's count in the paper's
-// Table 1) and of 1,000,000 triangles; for ARAP (morph/arap.h) and the arcs
-// through its midpoint (morph/midpoint.h), bent capsules of 10,002 and
+// Table 1) and of 1,000,000 triangles; for ARAP (arap/arap.h) and the arcs
+// through its midpoint (arap/midpoint.h), bent capsules of 10,002 and
 // 100,002 vertices.
 #include <benchmark/benchmark.h>
 
@@ -15,9 +15,10 @@
 #include <cmath>
 #include <map>
 
-#include "morph/arap.h"
+#include "arap/arap.h"
 #include "morph/evaluate.h"
-#include "morph/midpoint.h"
+#include "arap/midpoint.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
 
@@ -102,12 +103,12 @@ void BM_PreprocessRegions(benchmark::State& state) {
   const MeshPair& pair = bentCapsule(int(state.range(0)));
   PlanOptions options;
   options.planes = candidatePlanes(int(state.range(1)));
-  options.region_planes = true;
+  options.scope = PlaneScope::Regions;
   size_t regions = 0;
   for (auto _ : state) {
     Plan plan;
     buildPlan(pair, options, &plan);
-    regions = plan.region_planes.size();
+    regions = plan.report.region_planes.size();
     benchmark::DoNotOptimize(plan.records.data());
   }
   state.counters["regions"] = double(regions);

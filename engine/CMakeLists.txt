@@ -1,18 +1,26 @@
-# The CPU engine: mesh pair → plan → CPU reference evaluation. No Vulkan.
-find_package(TinyGLTF REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# The CPU engine: mesh pair → Morph (method, plan) → CPU reference evaluation.
+# No Vulkan, no file formats (io/). Public headers in include/morph/ (the core:
+# morph.h, mesh.h, plan.h, plan_layout.h, evaluate.h, quality.h, rig.h,
+# rig_layout.h, smooth_normals.h, status.h); the internal stages and the
+# methods' builders under src/, one folder per idea (stages/, paper/, axis/,
+# arap/, regions/), never installed.
 find_package(Eigen3 REQUIRED NO_MODULE)
 
-file(GLOB MORPH_ENGINE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB_RECURSE MORPH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(morph_engine STATIC ${MORPH_ENGINE_SOURCES})
 add_library(morph::engine ALIAS morph_engine)
-target_include_directories(morph_engine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+target_include_directories(morph_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
-target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF Threads::Threads
+target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE Threads::Threads
   $<BUILD_INTERFACE:Eigen3::Eigen>)  # header-only: nothing for consumers to link
+
+# The internal stages, for this project's own tests, benchmarks, fuzzers and
+# conformance suite: the engine plus its src/ include path. Not installed.
+add_library(morph_engine_internal INTERFACE)
+target_include_directories(morph_engine_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(morph_engine_internal INTERFACE morph_engine Eigen3::Eigen)
 target_compile_options(morph_engine PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

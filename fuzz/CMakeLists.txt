@@ -9,10 +9,12 @@ find_package(Threads REQUIRED)
 
 set(morph_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-file(GLOB morph_fuzz_engine_sources CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/engine/src/*.cpp ${PROJECT_SOURCE_DIR}/engine/src/io/*.cpp)
+file(GLOB_RECURSE morph_fuzz_engine_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/engine/src/*.cpp ${PROJECT_SOURCE_DIR}/io/src/*.cpp
+     ${PROJECT_SOURCE_DIR}/tools/shapes/*.cpp)
 add_library(morph_engine_fuzz STATIC ${morph_fuzz_engine_sources})
-target_include_directories(morph_engine_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
+target_include_directories(morph_engine_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/engine/include
+  ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/io/include ${PROJECT_SOURCE_DIR}/tools/shapes/include)
 target_link_libraries(morph_engine_fuzz PUBLIC glm::glm
   PRIVATE TinyGLTF::TinyGLTF Threads::Threads Eigen3::Eigen)
 target_compile_options(morph_engine_fuzz PRIVATE -fsanitize=fuzzer-no-link ${morph_fuzz_sanitizers})

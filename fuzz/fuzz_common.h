@@ -25,6 +25,7 @@
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/mesh.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
 
 #define MORPH_FUZZ_CHECK(condition)                                                            \
@@ -130,17 +131,17 @@ inline bool allFinite(const std::vector<glm::vec3>& positions) {
 
 inline bool samePlan(const Plan& a, const Plan& b) {
   if (a.records.size() != b.records.size() || a.axes.size() != b.axes.size() ||
-      a.targets.size() != b.targets.size() || a.trials.size() != b.trials.size() || a.chosen != b.chosen ||
-      a.missing_normals != b.missing_normals)
+      a.targets.size() != b.targets.size() || a.report.trials.size() != b.report.trials.size() || a.report.chosen != b.report.chosen ||
+      a.report.missing_normals != b.report.missing_normals)
     return false;
   if (!sameBits(a.records.data(), b.records.data(), a.records.size() * sizeof(gpu::MorphArcRecord)) ||
       !sameBits(a.axes.data(), b.axes.data(), a.axes.size() * sizeof(uint32_t)) ||
       !sameBits(a.targets.data(), b.targets.data(), a.targets.size() * sizeof(glm::vec3)) ||
-      !sameBits(&a.volume_initial, &b.volume_initial, sizeof(double)) ||
-      !sameBits(&a.volume_target, &b.volume_target, sizeof(double)))
+      !sameBits(&a.report.volume_initial, &b.report.volume_initial, sizeof(double)) ||
+      !sameBits(&a.report.volume_target, &b.report.volume_target, sizeof(double)))
     return false;
-  for (size_t i = 0; i < a.trials.size(); ++i)
-    if (!sameBits(&a.trials[i].volume_half, &b.trials[i].volume_half, sizeof(double))) return false;
+  for (size_t i = 0; i < a.report.trials.size(); ++i)
+    if (!sameBits(&a.report.trials[i].volume_half, &b.report.trials[i].volume_half, sizeof(double))) return false;
   return true;
 }
 
@@ -150,7 +151,7 @@ inline void checkPlan(const MeshPair& pair, const PlanOptions& options) {
   Plan plan, again;
   const Status built = buildPlan(pair, options, &plan);
   if (options.centres == Centres::ArapMidpoint && !built) {
-    // The one documented failure (morph/arap.h): a stiffness matrix that is
+    // The one documented failure (arap/arap.h): a stiffness matrix that is
     // not positive definite in floating point (near-degenerate triangles).
     // It must be one line, say so, and be reproducible.
     MORPH_FUZZ_CHECK(built.message.find('\n') == std::string::npos);
@@ -163,7 +164,7 @@ inline void checkPlan(const MeshPair& pair, const PlanOptions& options) {
   MORPH_FUZZ_CHECK(samePlan(plan, again));
   const size_t n = pair.vertexCount();
   MORPH_FUZZ_CHECK(plan.vertexCount() == n && plan.axes.size() == n && plan.targets.size() == n);
-  MORPH_FUZZ_CHECK(plan.chosen < plan.trials.size());
+  MORPH_FUZZ_CHECK(plan.report.chosen < plan.report.trials.size());
   const size_t bytes = n * sizeof(glm::vec3);
   const bool finiteExpected = moderate(pair.from) && moderate(pair.to);
   for (Method method : {Method::Paper, Method::Uniform, Method::Linear}) {

@@ -135,7 +135,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     PlanOptions options = fuzz::optionsWithPlanes(planes);
     options.normals = weighting;
     // The single-trial builders, which use no planes: per-vertex axes, or
-    // arcs through the ARAP midpoint (morph/midpoint.h) for odd triangle counts.
+    // arcs through the ARAP midpoint (arap/midpoint.h) for odd triangle counts.
     if (vertexAxis) options.centres = m % 2 ? Centres::ArapMidpoint : Centres::VertexAxis;
     fuzz::checkPlan(pair, options);
     if (vertexAxis) break;  // planes are not used

@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB MORPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(morph_tests ${MORPH_TEST_SOURCES})
 target_include_directories(morph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(morph_tests PRIVATE morph_engine GTest::gtest_main)
+target_link_libraries(morph_tests PRIVATE morph_engine_internal morph_shapes morph_io GTest::gtest_main)
 target_compile_definitions(morph_tests PRIVATE
   MORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MORPH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -1,4 +1,4 @@
-// ARAP shape interpolation (morph/arap.h): expected shapes derived from the
+// ARAP shape interpolation (arap/arap.h): expected shapes derived from the
 // motions that made the targets, never from the solver's own output.
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "morph/arap.h"
-#include "morph/midpoint.h"
+#include "arap/arap.h"
+#include "arap/midpoint.h"
 #include "morph/shapes.h"
-#include "morph/volume.h"
+#include "stages/volume.h"
 #include "rigid_turn.h"
 
 namespace morph {

@@ -1,4 +1,4 @@
-// Contract tests for morph/circle.h: ownCircle (eq. 7–13), planeCircle (end of
+// Contract tests for stages/circle.h: ownCircle (eq. 7–13), planeCircle (end of
 // 3.3) and arcPointUniform. Every expected centre, angle and axis is derived by
 // hand in the comments.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "morph/circle.h"
+#include "stages/circle.h"
 
 namespace morph {
 namespace {

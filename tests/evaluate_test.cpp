@@ -10,7 +10,9 @@
 #include <glm/geometric.hpp>
 
 #include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
+#include "stages/pack.h"
 #include "morph/shapes.h"
 
 namespace morph {

@@ -24,7 +24,9 @@
 
 #include "morph/evaluate.h"
 #include "morph/io.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
+#include "stages/pack.h"
 #include "morph/shapes.h"
 
 namespace morph {
@@ -377,10 +379,10 @@ TEST_F(GltfExportTest, PlanAttributesRoundTripExactly) {
               0);
     EXPECT_EQ(back.axes, plan.axes);
     EXPECT_EQ(back.targets, plan.targets);
-    EXPECT_EQ(back.chosenTrial().plane.name, plan.chosenTrial().plane.name);
-    EXPECT_EQ(back.chosenTrial().plane.normal, plan.chosenTrial().plane.normal);
-    EXPECT_EQ(back.volume_initial, plan.volume_initial);
-    EXPECT_EQ(back.volume_target, plan.volume_target);
+    EXPECT_EQ(back.report.chosenTrial().plane.name, plan.report.chosenTrial().plane.name);
+    EXPECT_EQ(back.report.chosenTrial().plane.normal, plan.report.chosenTrial().plane.normal);
+    EXPECT_EQ(back.report.volume_initial, plan.report.volume_initial);
+    EXPECT_EQ(back.report.volume_target, plan.report.volume_target);
     for (float t : {0.0f, 0.1f, 0.5f, 0.77f, 1.0f})
       for (Method m : {Method::Paper, Method::Uniform, Method::Linear})
         EXPECT_EQ(evaluate(back, t, m), evaluate(plan, t, m)) << name << " t " << t;

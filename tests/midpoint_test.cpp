@@ -1,4 +1,4 @@
-// Arcs through the ARAP midpoint (morph/midpoint.h).
+// Arcs through the ARAP midpoint (arap/midpoint.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,9 +7,10 @@
 #include <glm/geometric.hpp>
 
 #include "morph/evaluate.h"
-#include "morph/midpoint.h"
+#include "morph/morph.h"
+#include "arap/midpoint.h"
 #include "morph/shapes.h"
-#include "morph/volume.h"
+#include "stages/volume.h"
 #include "rigid_turn.h"
 
 namespace morph {
@@ -109,9 +110,9 @@ TEST_P(MidpointRigid, FollowsTheTurn) {
     Plan plan;
     ASSERT_TRUE(buildMidpointPlan(pair, &plan).ok());
     const double diagonal = boundingDiagonal(pair);
-    EXPECT_TRUE(plan.midpoint.used);
-    EXPECT_LE(plan.midpoint.residual_max, 1e-5 * diagonal);
-    EXPECT_EQ(plan.midpoint.clamped, 0u);
+    EXPECT_TRUE(plan.report.midpoint.used);
+    EXPECT_LE(plan.report.midpoint.residual_max, 1e-5 * diagonal);
+    EXPECT_EQ(plan.report.midpoint.clamped, 0u);
     EXPECT_LE(test::planPathError(mesh, turn.axis, angle, c, plan, pair), 1e-4);
   }
 }
@@ -121,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Axes, MidpointRigid,
                                            Turn{{-2, 1, 0.5}, 175}, Turn{{0, 1, 0}, 175}));
 
 // Rigid turns of 180° (and 179.9°) about any axis through any point: ARAP's
-// midpoint is the mesh turned by 90° in the sense of morph/arap.h's half-turn
+// midpoint is the mesh turned by 90° in the sense of arap/arap.h's half-turn
 // rule (halfTurnSense), so every arc is its vertex's half circle of the turn,
 // in that one sense, and the uniform evaluation follows the turn at every t
 // (float records: ≤ 1e-4 of the diagonal) with the volume of the mesh. At
@@ -139,8 +140,8 @@ TEST_P(MidpointHalfTurn, FollowsTheTurnOneWay) {
     Plan plan;
     ASSERT_TRUE(buildMidpointPlan(pair, &plan).ok());
     const double diagonal = boundingDiagonal(pair);
-    EXPECT_LE(plan.midpoint.residual_max, 1e-5 * diagonal);
-    EXPECT_EQ(plan.midpoint.clamped, 0u);
+    EXPECT_LE(plan.report.midpoint.residual_max, 1e-5 * diagonal);
+    EXPECT_EQ(plan.report.midpoint.clamped, 0u);
     const double sense = turn.degrees == 180.0 ? test::halfTurnSense(mesh, axis) : 1.0;
     const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
     const double v0 = cappedVolume(pair.from, pair.triangles, boundary);
@@ -193,13 +194,13 @@ TEST(MidpointPlan, BentRodBeatsLinearAndMeetsTheMidpoint) {
   double worst_excess = 0.0, sum = 0.0;
   for (size_t i = 0; i < m.size(); ++i) {
     const double d = glm::length(glm::dvec3(half[i]) - m[i]);
-    worst_excess = std::max(worst_excess, d - plan.midpoint.residual_max);
+    worst_excess = std::max(worst_excess, d - plan.report.midpoint.residual_max);
     sum += d;
   }
   EXPECT_LE(worst_excess, 1e-5 * diagonal);
-  EXPECT_GT(plan.midpoint.residual_max, 0.0);  // a bend is not a turn per vertex
-  EXPECT_LE(plan.midpoint.residual_mean, plan.midpoint.residual_max);
-  EXPECT_NEAR(sum / double(m.size()), plan.midpoint.residual_mean, 1e-5 * diagonal);
+  EXPECT_GT(plan.report.midpoint.residual_max, 0.0);  // a bend is not a turn per vertex
+  EXPECT_LE(plan.report.midpoint.residual_mean, plan.report.midpoint.residual_max);
+  EXPECT_NEAR(sum / double(m.size()), plan.report.midpoint.residual_mean, 1e-5 * diagonal);
 }
 
 // The translation fit on a rigid turn's exact half turn moved by a known
@@ -284,8 +285,8 @@ TEST(MidpointPlan, BuildPlanDispatchesAndEndpointsAreExact) {
   ASSERT_EQ(a.records.size(), b.records.size());
   EXPECT_EQ(0, std::memcmp(a.records.data(), b.records.data(), a.records.size() * sizeof(a.records[0])));
   EXPECT_EQ(a.axes, b.axes);
-  EXPECT_EQ(a.chosenTrial().plane.name, "ARAP midpoint arcs");
-  EXPECT_EQ(a.chosenTrial().counts.own + a.chosenTrial().counts.linear, pair.vertexCount());
+  EXPECT_EQ(a.report.chosenTrial().plane.name, "ARAP midpoint arcs");
+  EXPECT_EQ(a.report.chosenTrial().counts.own + a.report.chosenTrial().counts.linear, pair.vertexCount());
   const std::vector<glm::vec3> start = evaluate(a, 0.0f, Method::Uniform), end = evaluate(a, 1.0f, Method::Uniform);
   EXPECT_EQ(0, std::memcmp(start.data(), pair.from.data(), start.size() * sizeof(glm::vec3)));
   EXPECT_EQ(0, std::memcmp(end.data(), pair.to.data(), end.size() * sizeof(glm::vec3)));

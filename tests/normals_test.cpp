@@ -1,4 +1,4 @@
-// Contract tests for morph/normals.h: faceFrames, vertexNormals (paper, Gouraud,
+// Contract tests for stages/normals.h: faceFrames, vertexNormals (paper, Gouraud,
 // angle, area weighting), parseNormalWeighting.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "morph/normals.h"
+#include "stages/normals.h"
 #include "morph/shapes.h"
 
 namespace morph {

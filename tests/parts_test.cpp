@@ -1,11 +1,12 @@
-// Connected parts and per-part planes (morph/parts.h, PlanOptions::per_part_planes).
+// Connected parts and per-part planes (regions/parts.h, PlanOptions::per_part_planes).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
 #include "morph/evaluate.h"
-#include "morph/parts.h"
+#include "regions/parts.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
 
@@ -62,19 +63,19 @@ TEST(Parts, EachRodGetsItsOwnBendPlane) {
   ASSERT_TRUE(validatePair(joined(a0, b0), joined(a1, b1), &pair).ok());
   PlanOptions options;
   options.planes = candidatePlanes(3);
-  options.per_part_planes = true;
+  options.scope = PlaneScope::Parts;
   Plan plan;
   ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
-  ASSERT_EQ(plan.part_planes.size(), 2u);
-  EXPECT_EQ(plan.trials[plan.part_planes[0].trial].plane.name, "XOZ");
-  EXPECT_EQ(plan.trials[plan.part_planes[1].trial].plane.name, "YOZ");
-  EXPECT_EQ(plan.part_planes[0].vertices + plan.part_planes[1].vertices, pair.vertexCount());
+  ASSERT_EQ(plan.report.part_planes.size(), 2u);
+  EXPECT_EQ(plan.report.trials[plan.report.part_planes[0].trial].plane.name, "XOZ");
+  EXPECT_EQ(plan.report.trials[plan.report.part_planes[1].trial].plane.name, "YOZ");
+  EXPECT_EQ(plan.report.part_planes[0].vertices + plan.report.part_planes[1].vertices, pair.vertexCount());
 
   // Each rod's arcs are those of the whole-mesh plan for its plane.
   for (size_t p = 0; p < 2; ++p) {
     PlanOptions one = options;
-    one.per_part_planes = false;
-    one.planes = {plan.trials[plan.part_planes[p].trial].plane};
+    one.scope = PlaneScope::Mesh;
+    one.planes = {plan.report.trials[plan.report.part_planes[p].trial].plane};
     Plan single;
     ASSERT_TRUE(buildPlan(pair, one, &single).ok());
     const size_t first = p == 0 ? 0 : a0.positions.size(), count = p == 0 ? a0.positions.size() : b0.positions.size();
@@ -82,7 +83,7 @@ TEST(Parts, EachRodGetsItsOwnBendPlane) {
   }
   // And the whole keeps its volume better than with the best single plane.
   PlanOptions global = options;
-  global.per_part_planes = false;
+  global.scope = PlaneScope::Mesh;
   Plan best;
   ASSERT_TRUE(buildPlan(pair, global, &best).ok());
   const MeshParts parts = findParts(pair.vertexCount(), pair.triangles);
@@ -102,14 +103,14 @@ TEST(Parts, OnePartGivesTheSamePlanAsWithoutTheOption) {
   PlanOptions options;
   Plan a, b;
   ASSERT_TRUE(buildPlan(pair, options, &a).ok());
-  options.per_part_planes = true;
+  options.scope = PlaneScope::Parts;
   ASSERT_TRUE(buildPlan(pair, options, &b).ok());
-  ASSERT_EQ(b.part_planes.size(), 1u);
-  EXPECT_EQ(b.part_planes[0].trial, a.chosen);
+  ASSERT_EQ(b.report.part_planes.size(), 1u);
+  EXPECT_EQ(b.report.part_planes[0].trial, a.report.chosen);
   EXPECT_EQ(std::memcmp(a.records.data(), b.records.data(), a.records.size() * sizeof(a.records[0])), 0);
   EXPECT_EQ(a.axes, b.axes);
-  EXPECT_EQ(b.part_counts.directory, a.chosenTrial().counts.directory);
-  EXPECT_EQ(b.part_counts.own + b.part_counts.plane + b.part_counts.fallback + b.part_counts.linear,
+  EXPECT_EQ(b.report.part_counts.directory, a.report.chosenTrial().counts.directory);
+  EXPECT_EQ(b.report.part_counts.own + b.report.part_counts.plane + b.report.part_counts.fallback + b.report.part_counts.linear,
             pair.vertexCount());
 }
 

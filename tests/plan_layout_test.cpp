@@ -6,8 +6,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "morph/circle.h"
+#include "stages/circle.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
+#include "stages/pack.h"
 #include "morph/plan_layout.h"
 
 namespace morph {

@@ -8,9 +8,10 @@
 #include <glm/geometric.hpp>
 
 #include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
-#include "morph/volume.h"
+#include "stages/volume.h"
 
 namespace morph {
 namespace {
@@ -51,7 +52,7 @@ TEST_P(CubeTurn, UniformFollowsTheExactRotation) {
   const Mesh cube = cubeMesh(4);
   const MeshPair pair = pairOf(cube, rotated(cube, {0, 0, 1}, angle));
   const Plan plan = planOf(pair);
-  EXPECT_EQ(plan.chosenTrial().plane.name, "XOY");
+  EXPECT_EQ(plan.report.chosenTrial().plane.name, "XOY");
   const double diag = boundingDiagonal(pair);
   const double v0 = cappedVolume(pair.from, pair.triangles, findBoundary(pair.vertexCount(), pair.triangles));
   EXPECT_NEAR(v0, 8.0, 1e-9);
@@ -141,17 +142,17 @@ TEST(Plan, BitIdenticalForEveryThreadCount) {
     EXPECT_EQ(std::memcmp(plan.records.data(), reference.records.data(),
                           plan.records.size() * sizeof(plan.records[0])), 0) << threads << " threads";
     EXPECT_EQ(plan.axes, reference.axes) << threads << " threads";
-    EXPECT_EQ(plan.chosen, reference.chosen) << threads << " threads";
-    const KindCounts& a = plan.trials[plan.chosen].counts;
-    const KindCounts& b = reference.trials[reference.chosen].counts;
+    EXPECT_EQ(plan.report.chosen, reference.report.chosen) << threads << " threads";
+    const KindCounts& a = plan.report.trials[plan.report.chosen].counts;
+    const KindCounts& b = reference.report.trials[reference.report.chosen].counts;
     EXPECT_EQ(a.own, b.own);
     EXPECT_EQ(a.plane, b.plane);
     EXPECT_EQ(a.fallback, b.fallback);
     EXPECT_EQ(a.linear, b.linear);
     EXPECT_EQ(a.directory, b.directory);
     EXPECT_EQ(a.unreached, b.unreached);
-    for (size_t k = 0; k < plan.trials.size(); ++k)
-      EXPECT_EQ(plan.trials[k].volume_half, reference.trials[k].volume_half) << threads << " threads, plane " << k;
+    for (size_t k = 0; k < plan.report.trials.size(); ++k)
+      EXPECT_EQ(plan.report.trials[k].volume_half, reference.report.trials[k].volume_half) << threads << " threads, plane " << k;
   }
 }
 
@@ -159,13 +160,13 @@ TEST(Plan, ABendInTheXozPlanePicksXoz) {
   const Mesh rod = capsuleMesh(16, 24, 6, 0.25, 4.0);
   for (double degrees : {30.0, 45.0, 60.0, 90.0}) {
     const MeshPair pair = pairOf(rod, bent(rod, degrees * kPi / 180.0, 1.5, 4.0));
-    EXPECT_EQ(planOf(pair, 3).chosenTrial().plane.name, "XOZ") << degrees << "°";
+    EXPECT_EQ(planOf(pair, 3).report.chosenTrial().plane.name, "XOZ") << degrees << "°";
   }
   // With more candidates the t = 0.5 volume criterion (eq. 21) can prefer a
   // tilted plane on a strong bend (it measures one number); on a gentle bend
   // the bend's own plane still wins among all 12.
   const MeshPair gentle = pairOf(rod, bent(rod, 30.0 * kPi / 180.0, 1.5, 4.0));
-  EXPECT_EQ(planOf(gentle, 12).chosenTrial().plane.name, "XOZ");
+  EXPECT_EQ(planOf(gentle, 12).report.chosenTrial().plane.name, "XOZ");
 }
 
 TEST(Plan, ArcsBeatLinearOnABend) {
@@ -174,7 +175,7 @@ TEST(Plan, ArcsBeatLinearOnABend) {
   const Plan plan = planOf(pair, 3);
   const Boundary none = findBoundary(pair.vertexCount(), pair.triangles);
   ASSERT_TRUE(none.closed());
-  const double v0 = plan.volume_initial, v1 = plan.volume_target;
+  const double v0 = plan.report.volume_initial, v1 = plan.report.volume_target;
   double dev_linear = 0.0, dev_uniform = 0.0;
   for (int k = 1; k < 20; ++k) {
     const float t = float(k) / 20.0f;
@@ -190,15 +191,15 @@ TEST(Plan, TheChosenTrialHasTheSmallestDeviation) {
   const Mesh rod = rodMesh(6, 10, 0.3, 3.0);
   const MeshPair pair = pairOf(rod, twisted(rod, kPi / 2, 3.0));
   const Plan plan = planOf(pair, 12);
-  ASSERT_EQ(plan.trials.size(), 12u);
-  for (const PlaneTrial& trial : plan.trials)
-    EXPECT_LE(plan.chosenTrial().deviation, trial.deviation);
+  ASSERT_EQ(plan.report.trials.size(), 12u);
+  for (const PlaneTrial& trial : plan.report.trials)
+    EXPECT_LE(plan.report.chosenTrial().deviation, trial.deviation);
   // The recorded t = 0.5 volume (computed in double before packing) is the
   // volume of the packed plan's own t = 0.5 shape, to float precision.
   const Boundary b = findBoundary(pair.vertexCount(), pair.triangles);
   for (Method m : {Method::Paper, Method::Uniform})
-    EXPECT_NEAR(cappedVolume(evaluate(plan, 0.5f, m), pair.triangles, b), plan.chosenTrial().volume_half,
-                1e-6 * plan.volume_initial);
+    EXPECT_NEAR(cappedVolume(evaluate(plan, 0.5f, m), pair.triangles, b), plan.report.chosenTrial().volume_half,
+                1e-6 * plan.report.volume_initial);
 }
 
 TEST(Plan, ScaledAndMovedInputGivesTheSameShapeScaledAndMoved) {
@@ -210,7 +211,7 @@ TEST(Plan, ScaledAndMovedInputGivesTheSameShapeScaledAndMoved) {
   };
   const MeshPair a = pairOf(rod, target), b = pairOf(transform(rod), transform(target));
   const Plan pa = planOf(a, 12), pb = planOf(b, 12);
-  EXPECT_EQ(pa.chosen, pb.chosen);
+  EXPECT_EQ(pa.report.chosen, pb.report.chosen);
   for (float t : {0.2f, 0.5f, 0.8f}) {
     const std::vector<glm::vec3> x = evaluate(pa, t, Method::Uniform), y = evaluate(pb, t, Method::Uniform);
     double worst = 0.0;
@@ -226,18 +227,18 @@ TEST(Plan, CountsAddUp) {
   const Mesh cube = cubeMesh(4);
   const MeshPair pair = pairOf(cube, rotated(cube, {0, 0, 1}, kPi / 2));
   const Plan plan = planOf(pair, 3);
-  for (const PlaneTrial& t : plan.trials) {
+  for (const PlaneTrial& t : plan.report.trials) {
     EXPECT_EQ(t.counts.own + t.counts.plane + t.counts.fallback + t.counts.linear, pair.vertexCount());
   }
   // XOY: the side faces' vertices are directory vertices; the interiors of the
   // top and bottom faces have no paper normal (their faces only turn in their
   // own plane) and take the fallback side rule — except the two face centres,
   // which lie on the axis and do not move.
-  const KindCounts& c = plan.chosenTrial().counts;
+  const KindCounts& c = plan.report.chosenTrial().counts;
   EXPECT_EQ(c.fallback, 2u * 3u * 3u - 2u);
   EXPECT_EQ(c.linear, 2u);
   EXPECT_EQ(c.own, pair.vertexCount() - 2u * 3u * 3u);
-  EXPECT_EQ(plan.missing_normals, 2u * 3u * 3u);
+  EXPECT_EQ(plan.report.missing_normals, 2u * 3u * 3u);
 }
 
 TEST(Plan, EmptyPlaneListFails) {
@@ -257,7 +258,7 @@ TEST(Plan, IdenticalShapesStayPut) {
     const std::vector<glm::vec3> mid = evaluate(plan, 0.5f, m);
     for (size_t i = 0; i < mid.size(); ++i) EXPECT_EQ(mid[i], pair.from[i]);
   }
-  EXPECT_EQ(plan.chosenTrial().counts.linear, pair.vertexCount());
+  EXPECT_EQ(plan.report.chosenTrial().counts.linear, pair.vertexCount());
 }
 
 }  // namespace

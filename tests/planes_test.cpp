@@ -1,4 +1,4 @@
-// Contract tests for morph/planes.h: candidatePlanes and parsePlane.
+// Contract tests for paper/planes.h: candidatePlanes and parsePlane.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "morph/planes.h"
+#include "paper/planes.h"
 
 namespace morph {
 namespace {

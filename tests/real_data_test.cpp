@@ -7,13 +7,14 @@
 #include <filesystem>
 #include <string>
 
-#include "morph/arap.h"
+#include "arap/arap.h"
 #include "morph/evaluate.h"
 #include "morph/io.h"
-#include "morph/midpoint.h"
+#include "arap/midpoint.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/rig_io.h"
-#include "morph/volume.h"
+#include "stages/volume.h"
 
 namespace morph {
 namespace {
@@ -54,7 +55,7 @@ void expectExactEndpointsAndFiniteFrames(const MeshPair& pair, const Plan& plan)
 // Max over t of |V(t) − lerp(V0, V1, t)| / mean |V|.
 double volumeDeviation(const MeshPair& pair, const Plan& plan, Method m) {
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
-  const double v0 = plan.volume_initial, v1 = plan.volume_target;
+  const double v0 = plan.report.volume_initial, v1 = plan.report.volume_target;
   double worst = 0.0;
   for (int k = 1; k < 20; ++k) {
     const float t = float(k) / 20.0f;
@@ -74,7 +75,7 @@ TEST(RealData, FaceRigJawOpen) {
   expectExactEndpointsAndFiniteFrames(pair, plan);
   // An open head of many parts: the capped volume is defined and positive.
   EXPECT_FALSE(findBoundary(pair.vertexCount(), pair.triangles).closed());
-  EXPECT_GT(plan.volume_initial, 0.0);
+  EXPECT_GT(plan.report.volume_initial, 0.0);
 }
 
 TEST(RealData, BendingRodKeepsVolumeBetterThanLinear) {
@@ -179,10 +180,10 @@ TEST(RealData, BendingRodArapAndMidpoint) {
   for (int k = 1; k < 20; ++k) {
     const double t = k / 20.0;
     arap.shape(t, x.data());
-    const double ref = (1 - t) * plan.volume_initial + t * plan.volume_target;
+    const double ref = (1 - t) * plan.report.volume_initial + t * plan.report.volume_target;
     worst = std::max(worst, std::abs(cappedVolume(x, pair.triangles, boundary) - ref));
   }
-  EXPECT_LT(worst / (0.5 * (std::abs(plan.volume_initial) + std::abs(plan.volume_target))), 0.5 * linear);
+  EXPECT_LT(worst / (0.5 * (std::abs(plan.report.volume_initial) + std::abs(plan.report.volume_target))), 0.5 * linear);
 }
 
 // The open face of many parts: ARAP and the midpoint plan are defined, finite

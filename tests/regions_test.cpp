@@ -1,4 +1,4 @@
-// Regions within connected parts and per-region planes (morph/regions.h,
+// Regions within connected parts and per-region planes (regions/regions.h,
 // PlanOptions::region_planes).
 #include <gtest/gtest.h>
 
@@ -12,11 +12,12 @@
 
 #include "morph/evaluate.h"
 #include "morph/quality.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
-#include "morph/regions.h"
+#include "regions/regions.h"
 #include "morph/shapes.h"
-#include "morph/topology.h"
-#include "morph/volume.h"
+#include "stages/topology.h"
+#include "stages/volume.h"
 
 namespace morph {
 namespace {
@@ -81,10 +82,10 @@ ThreeWays threeWays(const MeshPair& pair, const std::vector<Plane>& planes) {
   PlanOptions options;
   options.planes = planes;
   EXPECT_TRUE(buildPlan(pair, options, &w.one).ok());
-  options.per_part_planes = true;
+  options.scope = PlaneScope::Parts;
   EXPECT_TRUE(buildPlan(pair, options, &w.per_part).ok());
-  options.per_part_planes = false;
-  options.region_planes = true;
+  options.scope = PlaneScope::Mesh;
+  options.scope = PlaneScope::Regions;
   EXPECT_TRUE(buildPlan(pair, options, &w.by_region).ok());
   w.q_one = measure(pair, w.one);
   w.q_part = measure(pair, w.per_part);
@@ -125,10 +126,10 @@ TEST(Regions, TwoTurnedHalvesOfOneTubeChooseTheirOwnPlanes) {
   // Among the 3 basic planes each region picks the plane of its own turn.
   const ThreeWays w = threeWays(pair, candidatePlanes(3));
   const Plan& plan = w.by_region;
-  ASSERT_EQ(plan.region_planes.size(), 2u);
-  EXPECT_EQ(plan.trials[plan.region_planes[0].trial].plane.name, "XOZ");
-  EXPECT_EQ(plan.trials[plan.region_planes[1].trial].plane.name, "XOY");
-  EXPECT_EQ(plan.region_planes[0].vertices + plan.region_planes[1].vertices, pair.vertexCount());
+  ASSERT_EQ(plan.report.region_planes.size(), 2u);
+  EXPECT_EQ(plan.report.trials[plan.report.region_planes[0].trial].plane.name, "XOZ");
+  EXPECT_EQ(plan.report.trials[plan.report.region_planes[1].trial].plane.name, "XOY");
+  EXPECT_EQ(plan.report.region_planes[0].vertices + plan.report.region_planes[1].vertices, pair.vertexCount());
   EXPECT_TRUE(sameRecords(w.one, w.per_part)) << "one part: per-part planes are the one plane";
   EXPECT_LT(w.q_region.max_volume_deviation, w.q_one.max_volume_deviation);
   EXPECT_LT(w.q_region.max_edge_distortion, w.q_one.max_edge_distortion);
@@ -168,13 +169,13 @@ TEST(Regions, TwoTurnedHalvesTable) {
     for (int count : {3, 12}) {
       const ThreeWays w = threeWays(pair, candidatePlanes(count));
       EXPECT_TRUE(sameRecords(w.one, w.per_part));
-      EXPECT_EQ(w.by_region.region_planes.size(), 2u);
+      EXPECT_EQ(w.by_region.report.region_planes.size(), 2u);
       std::string chosen;
-      for (const RegionPlane& rp : w.by_region.region_planes)
-        chosen += (chosen.empty() ? "" : ", ") + w.by_region.trials[rp.trial].plane.name;
+      for (const RegionPlane& rp : w.by_region.report.region_planes)
+        chosen += (chosen.empty() ? "" : ", ") + w.by_region.report.trials[rp.trial].plane.name;
       std::printf("| %.0f° | %d | %.2f %% / %.1f %% (%s) | %.2f %% / %.1f %% | %.2f %% / %.1f %% (%s) |\n", degrees,
                   count, 100 * w.q_one.max_volume_deviation, 100 * w.q_one.max_edge_distortion,
-                  w.one.chosenTrial().plane.name.c_str(), 100 * w.q_part.max_volume_deviation,
+                  w.one.report.chosenTrial().plane.name.c_str(), 100 * w.q_part.max_volume_deviation,
                   100 * w.q_part.max_edge_distortion, 100 * w.q_region.max_volume_deviation,
                   100 * w.q_region.max_edge_distortion, chosen.c_str());
     }
@@ -190,11 +191,11 @@ TEST(Regions, RigidTurnIsOneRegionAndThePlainPlan) {
     EXPECT_NEAR(std::abs(glm::dot(regions.regions[0].axis, glm::normalize(axis))), 1.0, 1e-6);
     EXPECT_NEAR(regions.regions[0].angle, 1.0, 1e-6);
     const ThreeWays w = threeWays(pair, candidatePlanes(12));
-    ASSERT_EQ(w.by_region.region_planes.size(), 1u);
-    EXPECT_EQ(w.by_region.region_planes[0].trial, w.one.chosen);
+    ASSERT_EQ(w.by_region.report.region_planes.size(), 1u);
+    EXPECT_EQ(w.by_region.report.region_planes[0].trial, w.one.report.chosen);
     EXPECT_TRUE(sameRecords(w.one, w.by_region));
-    for (size_t k = 0; k < w.one.trials.size(); ++k)
-      EXPECT_EQ(w.one.trials[k].volume_half, w.by_region.trials[k].volume_half) << k;
+    for (size_t k = 0; k < w.one.report.trials.size(); ++k)
+      EXPECT_EQ(w.one.report.trials[k].volume_half, w.by_region.report.trials[k].volume_half) << k;
   }
 }
 
@@ -257,13 +258,11 @@ TEST(Regions, NeverSpanParts) {
   for (const Triangle& t : pair.triangles)
     EXPECT_EQ(regions.parts.part_of[t[0]], regions.parts.part_of[t[1]]);
   PlanOptions options;
-  options.region_planes = true;
+  options.scope = PlaneScope::Regions;
   Plan plan;
   ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
-  ASSERT_EQ(plan.region_planes.size(), regions.regions.size());
-  for (size_t r = 0; r < regions.regions.size(); ++r) EXPECT_EQ(plan.region_planes[r].part, regions.regions[r].part);
-  options.per_part_planes = true;
-  EXPECT_FALSE(buildPlan(pair, options, &plan).ok()) << "the two options are exclusive";
+  ASSERT_EQ(plan.report.region_planes.size(), regions.regions.size());
+  for (size_t r = 0; r < regions.regions.size(); ++r) EXPECT_EQ(plan.report.region_planes[r].part, regions.regions[r].part);
 }
 
 TEST(Regions, StealingStaysInsideRegions) {
@@ -285,7 +284,7 @@ TEST(Regions, StealingStaysInsideRegions) {
   // Every stolen θ (plane circles) is the own θ of a directory vertex of the
   // same region under that region's plane (the own circles it packed).
   PlanOptions options;
-  options.region_planes = true;
+  options.scope = PlaneScope::Regions;
   Plan plan;
   ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
   std::vector<std::vector<float>> own(regions.regions.size());
@@ -307,7 +306,7 @@ TEST(Regions, SameRecordsForEveryThreadCount) {
   const Mesh tube = tubeAlongX();
   const MeshPair pair = pairOf(tube, twoTurns(tube, 60.0 * kPi / 180.0));
   PlanOptions options;
-  options.region_planes = true;
+  options.scope = PlaneScope::Regions;
   Plan first;
   options.threads = 1;
   ASSERT_TRUE(buildPlan(pair, options, &first).ok());
@@ -316,10 +315,10 @@ TEST(Regions, SameRecordsForEveryThreadCount) {
     Plan plan;
     ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
     EXPECT_TRUE(sameRecords(first, plan)) << threads;
-    ASSERT_EQ(plan.region_planes.size(), first.region_planes.size());
-    for (size_t r = 0; r < plan.region_planes.size(); ++r) {
-      EXPECT_EQ(plan.region_planes[r].trial, first.region_planes[r].trial);
-      EXPECT_EQ(plan.region_planes[r].deviation, first.region_planes[r].deviation);
+    ASSERT_EQ(plan.report.region_planes.size(), first.report.region_planes.size());
+    for (size_t r = 0; r < plan.report.region_planes.size(); ++r) {
+      EXPECT_EQ(plan.report.region_planes[r].trial, first.report.region_planes[r].trial);
+      EXPECT_EQ(plan.report.region_planes[r].deviation, first.report.region_planes[r].deviation);
     }
   }
 }
@@ -341,10 +340,10 @@ TEST(Regions, DegenerateInput) {
     PlanOptions options;
     Plan plain, by_region;
     ASSERT_TRUE(buildPlan(pair, options, &plain).ok());
-    options.region_planes = true;
+    options.scope = PlaneScope::Regions;
     ASSERT_TRUE(buildPlan(pair, options, &by_region).ok());
     EXPECT_TRUE(sameRecords(plain, by_region));
-    EXPECT_EQ(by_region.part_counts.linear, pair.vertexCount());
+    EXPECT_EQ(by_region.report.part_counts.linear, pair.vertexCount());
   }
   // Moved, with noise of 1e-6 in every coordinate (a file's rounding): the
   // 2-rings turn by far less than min_angle, so each part is still one region.
@@ -376,10 +375,10 @@ TEST(Regions, DegenerateInput) {
     EXPECT_EQ(regions.regions[0].vertices.size(), 3u);
     EXPECT_EQ(regions.regions[0].patch.triangles.size(), 1u);
     PlanOptions options;
-    options.region_planes = true;
+    options.scope = PlaneScope::Regions;
     Plan plan;
     ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
-    EXPECT_EQ(plan.region_planes.size(), regions.regions.size());
+    EXPECT_EQ(plan.report.region_planes.size(), regions.regions.size());
     EXPECT_EQ(evaluate(plan, 1.0f, Method::Uniform), pair.to);
   }
 }

@@ -43,7 +43,7 @@ inline glm::dvec3 surfaceCentroid(const Mesh& mesh) {
 }
 
 /// The sense (+1 or −1) in which ARAP turns a one-component closed mesh by
-/// an exact half turn about `axis` (morph/arap.h, half turns, rule (a)):
+/// an exact half turn about `axis` (arap/arap.h, half turns, rule (a)):
 /// +1 when the mesh's first vertex at least 1e-4 of its radius off the plane
 /// through its surface centroid perpendicular to `axis` lies on the side
 /// `axis` points to. Computed here from the rule's words, not by the engine.

@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "morph/shapes.h"
-#include "morph/volume.h"
+#include "stages/volume.h"
 
 namespace morph {
 namespace {

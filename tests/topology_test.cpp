@@ -1,4 +1,4 @@
-// Contract tests for morph/topology.h: buildAdjacency and nearestSources.
+// Contract tests for stages/topology.h: buildAdjacency and nearestSources.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "morph/topology.h"
+#include "stages/topology.h"
 
 namespace morph {
 namespace {

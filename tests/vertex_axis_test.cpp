@@ -6,9 +6,10 @@
 #include <glm/geometric.hpp>
 
 #include "morph/evaluate.h"
+#include "morph/morph.h"
 #include "morph/shapes.h"
-#include "morph/vertex_axis.h"
-#include "morph/volume.h"
+#include "axis/vertex_axis.h"
+#include "stages/volume.h"
 #include "rigid_turn.h"
 
 namespace morph {
@@ -32,7 +33,7 @@ TEST_P(VertexAxisRigid, FollowsTheExactTurn) {
     Plan plan;
     ASSERT_TRUE(buildVertexAxisPlan(pair, &plan).ok());
     EXPECT_LE(test::planPathError(mesh, turn.axis, turn.degrees * kPi / 180.0, origin, plan, pair), 1e-4);
-    EXPECT_EQ(plan.chosenTrial().counts.own, pair.vertexCount());
+    EXPECT_EQ(plan.report.chosenTrial().counts.own, pair.vertexCount());
   }
 }
 
@@ -121,7 +122,7 @@ TEST(VertexAxis, EndpointsAreExactAndAStillMeshStaysStill) {
   EXPECT_EQ(evaluate(plan, 1.0f, Method::Uniform), moved.to);
   const MeshPair still = pairOf(rod, rod);
   ASSERT_TRUE(buildVertexAxisPlan(still, &plan).ok());
-  EXPECT_EQ(plan.chosenTrial().counts.linear, still.vertexCount());
+  EXPECT_EQ(plan.report.chosenTrial().counts.linear, still.vertexCount());
   EXPECT_EQ(evaluate(plan, 0.5f, Method::Uniform), still.from);
 }
 

@@ -1,4 +1,4 @@
-// Contract tests for morph/volume.h: signedVolume, findBoundary, cappedVolume.
+// Contract tests for stages/volume.h: signedVolume, findBoundary, cappedVolume.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "morph/shapes.h"
-#include "morph/volume.h"
-#include "morph/topology.h"
+#include "stages/volume.h"
+#include "stages/topology.h"
 #include "morph/shapes.h"
 
 namespace morph {

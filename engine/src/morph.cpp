@@ -5,9 +5,11 @@
 #include <array>
 #include <utility>
 
-#include "morph/arap.h"
+#include "arap/arap.h"
+#include "arap/midpoint.h"
+#include "axis/vertex_axis.h"
 #include "morph/evaluate.h"
-#include "morph/midpoint.h"
+#include "paper/paper_plan.h"
 
 namespace morph {
 namespace {
@@ -32,6 +34,32 @@ constexpr std::array<MethodInfo, 6> kMethods = {{
 const MethodInfo& info(MethodId id) { return kMethods[size_t(id)]; }
 
 }  // namespace
+
+const char* toString(Method method) {
+  switch (method) {
+    case Method::Paper: return "paper";
+    case Method::Uniform: return "uniform";
+    case Method::Linear: return "linear";
+  }
+  return "?";
+}
+
+// The dispatcher: each builder lives in its own folder and calls only down
+// (into stages/), never back up here.
+Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
+  switch (options.centres) {
+    case Centres::VertexAxis: return buildVertexAxisPlan(pair, out);
+    case Centres::ArapMidpoint: return buildMidpointPlan(pair, out);
+    case Centres::Paper: break;
+  }
+  return paper::buildPaperPlan(pair, options, out);
+}
+
+Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const Plane& plane, Plan* out) {
+  PlanOptions one = options;
+  one.planes = {plane};
+  return buildPlan(pair, one, out);
+}
 
 const char* MethodSpec::name() const { return info(id).name; }
 Method MethodSpec::kernel() const { return info(id).kernel; }

@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "stages/volume.h"
+
 namespace morph {
 
 double surfaceArea(const std::vector<glm::vec3>& p, const std::vector<Triangle>& triangles) {
@@ -37,9 +39,26 @@ double edgeLength(const std::vector<glm::vec3>& p, const std::array<uint32_t, 2>
 }
 }  // namespace
 
+VolumeMeter::VolumeMeter(const MeshPair& pair)
+    : pair_(&pair), boundary_(std::make_shared<const Boundary>(findBoundary(pair.vertexCount(), pair.triangles))) {
+  v0_ = cappedVolume(pair.from, pair.triangles, *boundary_);
+  v1_ = cappedVolume(pair.to, pair.triangles, *boundary_);
+}
+
+double VolumeMeter::volume(const std::vector<glm::vec3>& positions) const {
+  return cappedVolume(positions, pair_->triangles, *boundary_);
+}
+
+double VolumeMeter::deviation(double t, double volume) const {
+  const double scale = std::max(0.5 * (std::abs(v0_) + std::abs(v1_)), 1e-300);
+  return std::abs(volume - ((1.0 - t) * v0_ + t * v1_)) / scale;
+}
+
+bool VolumeMeter::closed() const { return boundary_->closed(); }
+size_t VolumeMeter::boundaryComponents() const { return boundary_->componentCount(); }
+
 QualityMeter::QualityMeter(const MeshPair& pair, const std::vector<glm::vec3>* reference)
-    : pair_(pair), reference_(reference) {
-  boundary_ = findBoundary(pair.vertexCount(), pair.triangles);
+    : pair_(pair), reference_(reference), volume_(pair) {
   edges_ = uniqueEdges(pair.triangles);
   length0_.reserve(edges_.size());
   length1_.reserve(edges_.size());
@@ -47,15 +66,13 @@ QualityMeter::QualityMeter(const MeshPair& pair, const std::vector<glm::vec3>* r
     length0_.push_back(edgeLength(pair.from, e));
     length1_.push_back(edgeLength(pair.to, e));
   }
-  v0_ = cappedVolume(pair.from, pair.triangles, boundary_);
-  v1_ = cappedVolume(pair.to, pair.triangles, boundary_);
   a0_ = surfaceArea(pair.from, pair.triangles);
   a1_ = surfaceArea(pair.to, pair.triangles);
   diagonal_ = std::max(boundingDiagonal(pair), 1e-300);
 }
 
 void QualityMeter::add(double t, const std::vector<glm::vec3>& x) {
-  const double volume = cappedVolume(x, pair_.triangles, boundary_);
+  const double volume = volume_.volume(x);
   const double area = surfaceArea(x, pair_.triangles);
   double sum = 0.0;
   size_t counted = 0;
@@ -70,10 +87,8 @@ void QualityMeter::add(double t, const std::vector<glm::vec3>& x) {
   m_.volume.push_back(volume);
   m_.area.push_back(area);
   m_.edge_distortion.push_back(distortion);
-  const double v_scale = std::max(0.5 * (std::abs(v0_) + std::abs(v1_)), 1e-300);
   const double a_scale = std::max(0.5 * (a0_ + a1_), 1e-300);
-  m_.max_volume_deviation =
-      std::max(m_.max_volume_deviation, std::abs(volume - ((1.0 - t) * v0_ + t * v1_)) / v_scale);
+  m_.max_volume_deviation = std::max(m_.max_volume_deviation, volume_.deviation(t, volume));
   m_.max_area_deviation = std::max(m_.max_area_deviation, std::abs(area - ((1.0 - t) * a0_ + t * a1_)) / a_scale);
   m_.max_edge_distortion = std::max(m_.max_edge_distortion, distortion);
   if (reference_ && (std::isnan(m_.reference_t) || std::abs(t - 0.5) < std::abs(m_.reference_t - 0.5))) {

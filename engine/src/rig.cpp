@@ -14,7 +14,7 @@ size_t Rig::entryCount() const {
 RigTarget sparseTarget(const std::string& name, const Plan& plan, const std::vector<glm::vec3>& neutral) {
   RigTarget t;
   t.name = name;
-  if (!plan.trials.empty()) t.plane = plan.chosenTrial().plane.name;
+  if (!plan.report.trials.empty()) t.plane = plan.report.chosenTrial().plane.name;
   for (size_t i = 0; i < plan.vertexCount(); ++i) {
     // Exact inequality (see rig.h): an unmoved vertex has no entry at all.
     if (plan.targets[i] == neutral[i]) continue;

@@ -14,6 +14,8 @@
 // define VK_NO_PROTOTYPES first).
 #include <vulkan/vulkan.h>
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -26,8 +28,9 @@
 
 #include "morph/evaluate.h"
 #include "morph/mesh.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
-#include "morph/shapes.h"
+#include "morph/morph.h"
 #include "morph/vk/embed.h"
 
 #ifndef MORPH_CONSUMER_HOW
@@ -204,13 +207,52 @@ struct Case {
   float t;
 };
 
+// A cube of n × n quads per face (two triangles each; the faces share no
+// vertices), side 2, centred at the origin: the consumer's own mesh, as a
+// host would bring it.
+morph::Mesh cubeOf(int n) {
+  morph::Mesh m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float side : {-1.0f, 1.0f}) {
+      const uint32_t base = uint32_t(m.positions.size());
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+          glm::vec3 p;
+          p[axis] = side;
+          p[(axis + 1) % 3] = -1.0f + 2.0f * float(i) / float(n);
+          p[(axis + 2) % 3] = -1.0f + 2.0f * float(j) / float(n);
+          m.positions.push_back(p);
+        }
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const uint32_t a = base + uint32_t(j * (n + 1) + i), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+          if (side > 0) m.triangles.push_back({a, b, d}), m.triangles.push_back({a, d, c});
+          else m.triangles.push_back({a, d, b}), m.triangles.push_back({a, c, d});
+        }
+    }
+  }
+  return m;
+}
+
+// `mesh` turned by `angle` radians about the unit `axis` through the origin.
+morph::Mesh turned(const morph::Mesh& mesh, glm::dvec3 axis, double angle) {
+  axis = glm::normalize(axis);
+  morph::Mesh out = mesh;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (glm::vec3& p : out.positions) {
+    const glm::dvec3 v(p);  // Rodrigues
+    p = glm::vec3(v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c));
+  }
+  return out;
+}
+
 }  // namespace
 
 int main() {
   // The CPU side: a cube (8 × 8 quads per face) and the same cube turned by
   // 1.2 rad about a tilted axis; the plan; the reference positions.
-  const morph::Mesh from = morph::cubeMesh(8);
-  const morph::Mesh to = morph::rotated(from, glm::dvec3(0.3, 0.4, 1.0), 1.2);
+  const morph::Mesh from = cubeOf(8);
+  const morph::Mesh to = turned(from, glm::dvec3(0.3, 0.4, 1.0), 1.2);
   morph::MeshPair pair;
   morph::Status s = morph::validatePair(from, to, &pair);
   if (!s) return fail("validatePair: " + s.message);

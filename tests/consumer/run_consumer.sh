@@ -9,7 +9,7 @@
 #
 # mode=install: `cmake --install` of the morph build tree BUILD into WORK/prefix,
 #   checks what was installed (morphConfig.cmake; no SPIR-V, no volk, no
-#   morph_vk_context; no global vk* symbol in libmorph_vk.a), then configures
+#   morph_vk_util; no global vk* symbol in libmorph_vk.a), then configures
 #   the consumer with CMAKE_PREFIX_PATH=WORK/prefix (find_package(morph)).
 # mode=subdir: configures the consumer with -DMORPH_SOURCE_DIR=SOURCE
 #   (add_subdirectory; the engine is compiled again, inside the consumer).
@@ -69,7 +69,7 @@ case $mode in
     # What must and must not be there.
     [ -n "$(find "$prefix" -name morphConfig.cmake)" ] || die "no morphConfig.cmake under $prefix"
     [ -n "$(find "$prefix" -path '*/morph/vk/embed.h')" ] || die "no morph/vk/embed.h under $prefix"
-    bad=$(find "$prefix" \( -name '*.spv' -o -iname '*volk*' -o -name '*morph_vk_context*' \))
+    bad=$(find "$prefix" \( -name '*.spv' -o -iname '*volk*' -o -name '*morph_vk_util*' \))
     [ -z "$bad" ] || die "installed but should not be: $bad"
     libs=$(find "$prefix" -name 'libmorph_vk.a')
     [ "$(echo "$libs" | grep -c .)" = 1 ] || die "expected one libmorph_vk.a under $prefix, found: '$libs'"

@@ -1,7 +1,7 @@
 # GPU tests (label gpu): lavapipe by default, validation layers on.
 add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp device_fault_test.cpp rig_gpu_test.cpp)
 target_include_directories(morph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(morph_gpu_tests PRIVATE morph_vk_context GTest::gtest_main)
+target_link_libraries(morph_gpu_tests PRIVATE morph_vk_util morph_engine_internal morph_shapes morph_io GTest::gtest_main)
 target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases"
   MORPH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(morph_gpu_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
@@ -22,6 +22,6 @@ set_tests_properties(morph_vk.no_global_vk_symbols PROPERTIES LABELS "gpu")
 # `morph render`'s picture and rasteriser (tools/filmstrip.h, tools/raster.h).
 if(TARGET morph_pictures)
   add_executable(morph_render_tests render_test.cpp)
-  target_link_libraries(morph_render_tests PRIVATE morph_pictures GTest::gtest_main)
+  target_link_libraries(morph_render_tests PRIVATE morph_pictures morph_shapes morph_io GTest::gtest_main)
   gtest_discover_tests(morph_render_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
 endif()

@@ -13,8 +13,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "morph/circle.h"
+#include "stages/circle.h"
+#include "morph/morph.h"
 #include "morph/plan.h"
+#include "stages/pack.h"
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
 #include "validated_context.h"

@@ -11,7 +11,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "morph/circle.h"
+#include "stages/circle.h"
 #include "morph/evaluate.h"
 #include "morph/shapes.h"
 #include "morph/smooth_normals.h"

@@ -182,11 +182,11 @@ TEST_F(RenderPicture, CubeTurnedAboutZSeenFromTheFront) {
     const double t = t_of[k];
     EXPECT_NEAR(area(f, cells[0][k]) / a0, (1 - t) * (1 - t) + t * t, 0.04) << "linear, t = " << t;
     for (size_t r = 1; r < 4; ++r)
-      EXPECT_NEAR(area(f, cells[r][k]) / a0, 1.0, 0.04) << options.methods[r].name << ", t = " << t;
+      EXPECT_NEAR(area(f, cells[r][k]) / a0, 1.0, 0.04) << options.methods[r].name() << ", t = " << t;
   }
   std::printf("silhouette area / t = 0 area, t = 0 .. 1 (expected linear 1, 0.625, 0.5, 0.625, 1; circular 1):\n");
   for (size_t r = 0; r < 4; ++r) {
-    std::printf("  %-8s", options.methods[r].name.c_str());
+    std::printf("  %-8s", options.methods[r].name());
     for (int k = 0; k <= 5; ++k) std::printf(" %6.3f", area(f, cells[r][k]) / a0);
     std::printf("   (last: superimposed)\n");
   }
@@ -199,8 +199,8 @@ TEST_F(RenderPicture, CubeTurnedAboutZSeenFromTheFront) {
   EXPECT_NEAR(area(f, cells[0][5]) / a0, 1.0, 0.04);
   for (size_t r = 1; r < 4; ++r) {
     const double ratio = area(f, cells[r][5]) / a0;
-    EXPECT_GT(ratio, 1.17 - 0.04) << options.methods[r].name;
-    EXPECT_LT(ratio, kPi / 2 + 0.04) << options.methods[r].name;
+    EXPECT_GT(ratio, 1.17 - 0.04) << options.methods[r].name();
+    EXPECT_LT(ratio, kPi / 2 + 0.04) << options.methods[r].name();
   }
   // And it shows every frame: its coverage holds each frame's.
   for (size_t r = 0; r < 4; ++r)

@@ -25,6 +25,118 @@
 
 namespace morph {
 
+/// Where the circles' centres come from.
+enum class Centres {
+  /// The paper's pipeline (this header): own circles, directory vertices,
+  /// θ stealing, plane-specific centres, the plane chosen by volume.
+  Paper,
+  /// Beyond the paper: every vertex's own best-fit rotation axis and a screw
+  /// motion about it (axis/vertex_axis.h); normals and planes are not used.
+  VertexAxis,
+  /// Beyond the paper: every vertex on the circle through its ARAP t = 0.5
+  /// position, evaluated with Method::Uniform (arap/midpoint.h); normals and
+  /// planes are not used.
+  ArapMidpoint,
+};
+
+/// How face normals are weighted into a vertex normal.
+enum class NormalWeighting {
+  /// The paper's eq. 5/6: face i weighs (A_i / A_max) · arccos(n_i·n'_i) / π,
+  /// where A_max is the largest area among the vertex's faces on the same mesh
+  /// and n_i, n'_i are the face's normals on the initial and the target mesh:
+  /// 0 for a face that does not turn, 1 for one that turns by π.
+  Paper,
+  Gouraud,  ///< eq. 3: plain average of the incident face normals.
+  Angle,    ///< eq. 4: weighted by the face's corner angle at the vertex.
+  Area,     ///< eq. 4: weighted by the face's area.
+};
+
+/// Parses "paper", "gouraud", "angle" or "area"; false for anything else.
+bool parseNormalWeighting(const std::string& name, NormalWeighting* out);
+const char* toString(NormalWeighting weighting);
+
+/// The nested candidate sets of the paper's pipeline (3 ⊂ 9 ⊂ 12, described
+/// in engine/src/paper/planes.h); count must be 3, 9 or 12 (else empty).
+std::vector<Plane> candidatePlanes(int count);
+
+/// A plane from a user-given normal "X,Y,Z" (normalised). Fails on a zero,
+/// non-finite or malformed vector.
+bool parsePlane(const std::string& text, Plane* out, std::string* error);
+
+/// The thresholds of the region rule (PlaneScope::Regions; the rule is
+/// described in engine/src/regions/regions.h).
+struct RegionOptions {
+  /// Axis lines within this angle of the seed's join its region (30°).
+  double axis_angle = 30.0 * 3.14159265358979323846 / 180.0;
+  /// A vertex turning by less than this fraction of its part's largest turn
+  /// is neutral.
+  double neutral_fraction = 0.1;
+  /// …and so is one turning by less than this, in radians (1e-3: 0.057°).
+  double min_angle = 1e-3;
+  /// Regions below this fraction of their part's vertices are merged.
+  double min_fraction = 0.1;
+};
+
+/// Which parts of the mesh choose a transformation plane of their own
+/// (Centres::Paper only). Each chooses among the candidates by the paper's
+/// criterion applied to it alone: the candidate whose t = 0.5 shape gives its
+/// triangles (capped as the whole mesh's volume is capped) the volume nearest
+/// (V_initial + V_target)/2 of its own; ties go to the earlier candidate.
+enum class PlaneScope {
+  /// The paper: one plane for the whole mesh.
+  Mesh,
+  /// Beyond the paper (its "future work": planes per region): every connected
+  /// part. θ stealing never crosses parts (no edge joins them), so each part's
+  /// arcs are exactly those of its plane's trial. A mesh of one part gets the
+  /// same plan as with Mesh.
+  Parts,
+  /// Beyond the paper (its "future work" in full): every region — connected
+  /// parts, split further where the vertices' best-fit rotation axes differ
+  /// (RegionOptions). θ stealing stays inside regions: a vertex steals only
+  /// from a directory vertex of its own region, under its region's plane, and
+  /// a region without any directory vertex for its plane moves linearly (the
+  /// unreached rule). Every trial (PlanReport::trials) is then taken with
+  /// stealing kept inside regions, so `chosen` is the best single plane under
+  /// that stealing; with one region per part (a rigid turn, no turn) the
+  /// trials and the plan are those of Mesh, bit for bit. Regions never span
+  /// parts, so this refines Parts.
+  Regions,
+};
+
+/// What buildPlan uses.
+struct PlanOptions {
+  Centres centres = Centres::Paper;
+  NormalWeighting normals = NormalWeighting::Paper;
+  /// Candidate planes; buildPlan fails on an empty list.
+  std::vector<Plane> planes = candidatePlanes(12);
+  /// A vertex is a directory vertex when its normal is within this angle of
+  /// the plane (the paper: π/180).
+  double directory_angle = 3.14159265358979323846 / 180.0;
+  /// Threads for preprocessing; 0: one per core. The candidate planes are
+  /// tried in parallel (each thread takes every threads-th plane, at most one
+  /// thread per plane), and so are the per-vertex stages (own circles,
+  /// packing: chunks of 512 vertices). The plan is bit-identical for every
+  /// value: every vertex and every trial is computed independently and the
+  /// results are combined in a fixed order.
+  unsigned threads = 0;
+  /// Beyond the paper: which parts of the mesh choose a plane of their own
+  /// (Centres::Paper only; see PlaneScope).
+  PlaneScope scope = PlaneScope::Mesh;
+  /// The region rule's thresholds (PlaneScope::Regions only).
+  RegionOptions regions;
+};
+
+/// The plan of `options.centres` for `pair`: the paper's pipeline (Paper), the
+/// per-vertex axes (VertexAxis) or the ARAP midpoint arcs (ArapMidpoint).
+/// Fails with one line: an empty plane list (Paper), an ARAP factorisation
+/// that fails ("arap: …", ArapMidpoint).
+Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
+
+/// The paper's pipeline for one given plane only, with its single trial
+/// filled in (buildPlan runs the same steps per candidate). For tests and
+/// tools that study one plane.
+Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const Plane& plane, Plan* out);
+
 /// The methods, in the order `morph` lists them.
 enum class MethodId : uint32_t {
   Linear,    ///< straight lines (1 − t)·P + t·P' (the paper's eq. 14–16): the baseline

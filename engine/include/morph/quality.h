@@ -2,7 +2,7 @@
 //
 // For frames x(t_k) of a mesh pair (any method: the plan's evaluators, ARAP,
 // …), the measures compare each frame with what a faithful in-between keeps:
-//  - volume: the capped volume V(t) (morph/volume.h) against the straight
+//  - volume: the capped volume V(t) (VolumeMeter) against the straight
 //    line lerp(V0, V1, t); deviation |V(t) − lerp| / mean(|V0|, |V1|);
 //  - area: the surface area A(t) against lerp(A0, A1, t); deviation
 //    |A(t) − lerp| / mean(A0, A1);
@@ -22,12 +22,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "morph/mesh.h"
-#include "morph/volume.h"
 
 namespace morph {
 
@@ -41,6 +41,32 @@ struct QualityMeasures {
   double reference_rms = std::numeric_limits<double>::quiet_NaN();
   double reference_max = std::numeric_limits<double>::quiet_NaN();
   double reference_t = std::numeric_limits<double>::quiet_NaN();  ///< the frame's t
+};
+
+struct Boundary;  // the boundary components a capped volume caps (engine-internal)
+
+/// The capped volume of a pair's frames: every boundary component capped by a
+/// fan to its centroid, so that open meshes (a face, open at the neck) have a
+/// volume independent of the origin; for a closed mesh the signed volume. The
+/// boundary is found once, from the pair's triangles. Copyable (the boundary
+/// is shared); const calls may run concurrently.
+class VolumeMeter {
+ public:
+  explicit VolumeMeter(const MeshPair& pair);
+  /// The capped volume at `positions` (the pair's vertex count).
+  double volume(const std::vector<glm::vec3>& positions) const;
+  double initial() const { return v0_; }  ///< of pair.from
+  double target() const { return v1_; }   ///< of pair.to
+  /// |V − lerp(V0, V1, t)| / max(mean(|V0|, |V1|), 1e-300): how far a frame's
+  /// volume is from the straight line between the end volumes.
+  double deviation(double t, double volume) const;
+  bool closed() const;                ///< no boundary edge
+  size_t boundaryComponents() const;  ///< 0 for a closed mesh
+
+ private:
+  const MeshPair* pair_;
+  std::shared_ptr<const Boundary> boundary_;
+  double v0_ = 0.0, v1_ = 0.0;
 };
 
 /// Surface area Σ |(b − a) × (c − a)| / 2 of the triangles.
@@ -62,10 +88,10 @@ class QualityMeter {
  private:
   const MeshPair& pair_;
   const std::vector<glm::vec3>* reference_;
-  Boundary boundary_;
+  VolumeMeter volume_;
   std::vector<std::array<uint32_t, 2>> edges_;
   std::vector<double> length0_, length1_;
-  double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0, diagonal_ = 0.0;
+  double a0_ = 0.0, a1_ = 0.0, diagonal_ = 0.0;
   QualityMeasures m_;
 };
 

@@ -31,7 +31,7 @@
 #include <glm/vec3.hpp>
 
 #include "morph/mesh.h"
-#include "morph/plan.h"
+#include "morph/morph.h"
 #include "morph/rig_layout.h"
 #include "morph/status.h"
 

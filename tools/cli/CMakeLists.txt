@@ -1,0 +1,9 @@
+# The morph command: each subcommand parses its options, makes a Morph
+# (morph/morph.h), loops over frames and writes.
+add_executable(morph morph.cpp run.cpp morph_pair.cpp run_report.cpp demo.cpp output.cpp interrupt.cpp
+  progress.cpp gpu_frames.cpp bench.cpp conformance.cpp plot.cpp render.cpp quality.cpp rig.cpp options.cpp)
+target_link_libraries(morph PRIVATE morph_pictures morph_shapes morph_io morph_engine morph_vk_util
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(morph PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-missing-field-initializers>)
+target_compile_definitions(morph PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases")
+set_target_properties(morph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)  # build/tools/morph, as the docs say

@@ -1,0 +1,121 @@
+// `morph demo`: the paper's kinds of example, generated in code.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "filmstrip.h"
+#include "morph/io.h"
+#include "morph/shapes.h"
+#include "morph/vk/context.h"
+#include "plot.h"
+#include "interrupt.h"
+#include "run.h"
+
+namespace morph::tools {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kPlotFrames = 61;  // odd, so that t = 0.5 is one of them
+
+struct DemoCase {
+  const char* name;
+  const char* what;
+  Mesh from, to;
+};
+
+std::vector<DemoCase> demoCases() {
+  std::vector<DemoCase> cases;
+  const Mesh rod = rodMesh(4, 10, 0.5, 6.0);  // the paper's 76-triangle rod (Fig. 6)
+  cases.push_back({"rod", "square rod twisted by 90° (Fig. 6)", rod, twisted(rod, kPi / 2, 6.0)});
+  const Mesh cube = cubeMesh(4);
+  cases.push_back({"cube", "cube turned by 90° about z (Fig. 1)", cube, rotated(cube, {0, 0, 1}, kPi / 2)});
+  cases.push_back({"tilted", "cube turned by 120° about (1, 2, 3)", cube,
+                   rotated(cube, {1, 2, 3}, 2.0 * kPi / 3.0)});
+  const Mesh tongue = capsuleMesh(16, 34, 6, 0.3, 3.0);
+  cases.push_back({"tongue", "capsule bent by 90° in XOZ (Fig. 7)", tongue, bent(tongue, kPi / 2, 0.5, 3.0)});
+  return cases;
+}
+
+/// The morph of one case as a picture (tools/filmstrip.h): DIR/<case>/render.png.
+Status writeRender(vk::Context& context, const DemoCase& c, const MeshPair& pair, const std::string& path) {
+  FilmstripOptions options;
+  options.width = 960;
+  options.height = 650;
+  // The tongue bends in XOZ: seen along y, the bend is in the picture's plane.
+  options.view = std::string(c.name) == "tongue" ? View::Top : View::Iso;
+  options.title = std::string(c.name) + ": " + c.what;
+  Filmstrip picture;
+  if (Status s = renderFilmstrip(context, pair, PlanOptions{}, options, &picture); !s)
+    return Status::failure(path + ": " + s.message);
+  return writeFileAtomic(path, picture.png);
+}
+
+}  // namespace
+
+int demoCommand(const std::string& out_dir, bool quiet) {
+  InterruptScope interrupt_scope;  // a case being written is removed; finished ones stay
+  std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
+  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
+              "uniform", "axis", "midpoint", "arap");
+  // The pictures of the morphs need a Vulkan device; without one the rest still runs.
+  std::unique_ptr<vk::Context> context;
+  if (Status s = vk::Context::create(vk::ContextOptions{}, &context); !s)
+    std::fprintf(stderr, "morph demo: no Vulkan device (%s): no render.png\n", s.message.c_str());
+  for (DemoCase& c : demoCases()) {
+    MeshPair pair;
+    if (Status s = validatePair(c.from, c.to, &pair); !s) {
+      std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
+      return 1;
+    }
+    double deviation[6] = {0, 0, 0, 0, 0, 0};
+    std::string plane;
+    for (const MethodSpec& method : allMethods()) {
+      const size_t m = size_t(method.id);
+      const std::string dir = (std::filesystem::path(out_dir) / c.name / method.name()).string();
+      MorphResult result;
+      nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
+      if (Status s = morphPair(pair, PlanOptions{}, method, 30, dir, inputs, &result); !s) {
+        std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+        return exitCodeAfterFailure(1);
+      }
+      deviation[m] = result.frames.max_deviation_method;
+      if (method.usesPlanes()) plane = result.morph.plan().report.chosenTrial().plane.name;
+    }
+    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what,
+                pair.triangles.size(), plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2],
+                100 * deviation[3], 100 * deviation[4], 100 * deviation[5]);
+
+    // The volume over t of all four methods, as a picture (Fig. 4).
+    VolumeCurves curves;
+    if (Status s = volumeCurves(pair, PlanOptions{}, defaultMethods(), kPlotFrames, &curves); !s) {
+      std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
+      return 1;
+    }
+    const std::filesystem::path case_dir = std::filesystem::path(out_dir) / c.name;
+    const PlotChart chart = volumeChart(curves, std::string(c.name) + ": " + c.what);
+    if (Status s = writeChart(chart, (case_dir / "volume.png").string(), (case_dir / "volume.svg").string()); !s) {
+      std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+      return 1;
+    }
+    if (context) {
+      if (Status s = writeRender(*context, c, pair, (case_dir / "render.png").string()); !s) {
+        std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+        return 1;
+      }
+    }
+  }
+  if (!quiet)
+    std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",
+                out_dir.c_str());
+  if (!quiet)
+    std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of linear, paper, uniform and "
+                "axis (%d frames)\n",
+                out_dir.c_str(), kPlotFrames);
+  if (!quiet && context)
+    std::printf("          %s/<case>/render.png, the morph drawn on %s: one row per method, 5 frames and all "
+                "superimposed\n",
+                out_dir.c_str(), context->deviceName().c_str());
+  return 0;
+}
+
+}  // namespace morph::tools

@@ -1,0 +1,165 @@
+// morphPair (tools/run.h): a Morph, its frames on the CPU or the GPU, their
+// volumes and times, and the staged output — shared by `morph run` and
+// `morph demo`.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "morph/evaluate.h"
+#include "morph/io.h"
+#include "morph/quality.h"
+#include "gpu_frames.h"
+#include "interrupt.h"
+#include "output.h"
+#include "progress.h"
+#include "run.h"
+
+namespace morph::tools {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Where a frame loop writes its frames (nothing when dir is empty).
+struct FrameSink {
+  StagedDirectory* staged = nullptr;
+  std::string dir;
+};
+
+// Evaluates and measures every frame, writing each to `sink`. A device error
+// of `gpu` returns its status with *gpu_failed set, so that the caller may
+// start again on the CPU (all frames then come from one device).
+Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, int frames, const FrameSink& sink,
+                      FrameMeasures* r, bool* gpu_failed) {
+  *r = FrameMeasures{};
+  *gpu_failed = false;
+  const Plan& plan = morph.plan();
+  const bool arcs_beside = !morph.method().hasGpuPlan();  // arap: also time its midpoint arcs
+  const VolumeMeter volume(pair);
+  std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
+  std::vector<glm::vec3> arcs(arcs_beside ? pair.vertexCount() : 0);
+  double eval_total = 0.0, linear_total = 0.0, arc_total = 0.0;
+  Progress progress(sink.dir.empty() ? "evaluating frames" : "writing frames to " + sink.dir, size_t(frames));
+  for (int k = 0; k < frames; ++k) {
+    progress.update(size_t(k));
+    if (Status s = checkInterrupted(); !s) return s;
+    const float t = float(k) / float(frames - 1);
+    auto t0 = Clock::now();
+    if (gpu) {
+      if (Status s = gpu->evaluate(t, morph.kernel(), shape.data()); !s) {
+        *gpu_failed = true;
+        return s;
+      }
+    } else {
+      morph.frame(t, shape.data());
+    }
+    const double ms = msSince(t0);
+    eval_total += ms;
+    r->evaluate_ms_max = std::max(r->evaluate_ms_max, ms);
+    auto t1 = Clock::now();
+    evaluate(plan, t, Method::Linear, line.data());
+    linear_total += msSince(t1);
+    if (arcs_beside) {
+      auto t2 = Clock::now();
+      evaluate(plan, t, morph.kernel(), arcs.data());
+      arc_total += msSince(t2);
+    }
+    r->t.push_back(t);
+    r->volume_method.push_back(volume.volume(shape));
+    r->volume_linear.push_back(volume.volume(line));
+    r->max_deviation_method = std::max(r->max_deviation_method, volume.deviation(t, r->volume_method.back()));
+    r->max_deviation_linear = std::max(r->max_deviation_linear, volume.deviation(t, r->volume_linear.back()));
+    if (!sink.dir.empty()) {
+      std::string path;
+      if (Status s = sink.staged->stagedPath(frameName(size_t(k)), &path); !s) return s;
+      char comment[96];
+      std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.kernel()), k,
+                    frames, double(t));
+      if (Status s = writeObj(path, shape, pair.triangles, comment); !s)
+        return Status::failure(sink.dir + "/" + frameName(size_t(k)) + ": cannot write");
+    }
+  }
+  r->evaluate_ms_mean = eval_total / frames;
+  r->linear_ms_mean = linear_total / frames;
+  r->arcs_ms_mean = arc_total / frames;
+  return Status::success();
+}
+
+// The method's Morph, timed, under a progress line; ARAP failures explained.
+Status createMorph(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method,
+                   const std::string& from, MorphResult* r) {
+  const auto start = Clock::now();
+  const size_t planes = plan_options.planes.size();
+  Progress progress("preprocessing " + std::to_string(pair.vertexCount()) + " vertices" +
+                        (method.hasGpuPlan() ? ", " + std::to_string(planes) + " plane" + (planes == 1 ? "" : "s")
+                                             : std::string(", ARAP")),
+                    0);
+  if (Status s = Morph::create(pair, method, plan_options, &r->morph); !s) return explainArapFailure(s, from);
+  r->preprocess_ms = msSince(start);
+  return Status::success();
+}
+
+}  // namespace
+
+Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method, int frames,
+                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
+                 const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit) {
+  if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
+  if (device != "cpu" && device != "gpu" && device != "auto")
+    return Status::failure("--device must be cpu, gpu or auto (got '" + device + "')");
+  if (!method.hasGpuPlan() && device != "cpu")
+    return Status::failure("--method arap runs on the CPU only (a sparse solve per frame): drop --device " + device);
+  StagedDirectory out;
+  if (!out_dir.empty()) {
+    if (Status s = out.open(out_dir); !s) return s;
+  }
+  const std::string from = inputs.value("from", std::string("the initial mesh"));
+  if (Status s = createMorph(pair, plan_options, method, from, r); !s) return s;
+  if (Status s = checkInterrupted(); !s) return s;
+
+  // --device gpu fails on any device error; --device auto says so in one line
+  // on stderr and evaluates every frame on the CPU instead.
+  std::unique_ptr<GpuFrames> gpu;
+  std::string fallback;
+  auto fallBack = [&](const std::string& why) {
+    fallback = why;
+    gpu.reset();
+    clearProgressLine();
+    std::fprintf(stderr, "morph run: --device auto: %s; evaluating on the CPU\n", why.c_str());
+  };
+  if (device != "cpu") {
+    if (Status s = GpuFrames::create(r->morph.plan(), vk_device, &gpu); !s) {
+      if (device == "gpu") return Status::failure("--device gpu: " + s.message);
+      fallBack(s.message);
+    }
+  }
+  const FrameSink sink{&out, out_dir};
+  bool gpu_failed = false;
+  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, sink, &r->frames, &gpu_failed);
+  if (!s && gpu_failed && device == "auto") {
+    fallBack(s.message);
+    s = evaluateFrames(pair, r->morph, nullptr, frames, sink, &r->frames, &gpu_failed);
+  }
+  if (!s) return s;
+  r->device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")"
+                  : fallback.empty() ? std::string("cpu") : "cpu (--device auto: " + fallback + ")";
+  r->report = runReport(pair, *r, frames, inputs);
+  if (Status s = checkInterrupted(); !s) return s;
+  if (before_commit) {
+    if (Status s = before_commit(r->morph.plan(), &r->report); !s) return s;
+  }
+  if (!out_dir.empty()) {
+    std::string path;
+    if (Status s = out.stagedPath("report.json", &path); !s) return s;
+    if (Status s = writeFileAtomic(path, r->report.dump(2) + "\n"); !s)
+      return Status::failure(out_dir + "/report.json: cannot write");
+    if (Status s = checkInterrupted(); !s) return s;
+    if (Status s = out.commit(); !s) return s;
+  }
+  return Status::success();
+}
+
+}  // namespace morph::tools

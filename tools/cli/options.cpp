@@ -1,0 +1,51 @@
+// tools/options.cpp — option values shared by the subcommands.
+#include "options.h"
+
+#include <cstdio>
+
+#include "morph/morph.h"
+
+namespace morph::tools {
+
+void addPairOptions(CLI::App* cmd, PairCli* o) {
+  cmd->add_option("FROM", o->input.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();
+  cmd->add_option("TO", o->input.to, "target mesh with FROM's vertices and triangles (.obj, .ply)");
+  cmd->add_option("--target", o->input.target, "glTF morph target: name (extras.targetNames) or 0-based index");
+  cmd->add_option("--planes", o->planes, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
+  cmd->add_option("--plane", o->plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
+  cmd->add_option("--normals", o->normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
+}
+
+Status planOptionsFrom(const PairCli& cli, PlanOptions* out) {
+  const int planes = cli.planes;
+  const std::string &plane = cli.plane, &normals = cli.normals;
+  PlanOptions o = *out;
+  if (!parseNormalWeighting(normals, &o.normals))
+    return Status::failure("--normals must be paper, gouraud, angle or area (got '" + normals + "')");
+  if (!plane.empty()) {
+    Plane p;
+    std::string error;
+    if (!parsePlane(plane, &p, &error)) return Status::failure("--plane: " + error);
+    o.planes = {p};
+  } else {
+    o.planes = candidatePlanes(planes);
+    if (o.planes.empty()) return Status::failure("--planes must be 3, 9 or 12 (got " + std::to_string(planes) + ")");
+  }
+  *out = o;
+  return Status::success();
+}
+
+Status parseSize(const std::string& text, int min_w, int min_h, int max_w, int max_h, int* w, int* h) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || (x != 'x' && x != 'X') ||
+      width < min_w || height < min_h || width > max_w || height > max_h)
+    return Status::failure("--size must be WxH with " + std::to_string(min_w) + " <= W <= " + std::to_string(max_w) +
+                           " and " + std::to_string(min_h) + " <= H <= " + std::to_string(max_h) + " (got '" + text +
+                           "')");
+  *w = width;
+  *h = height;
+  return Status::success();
+}
+
+}  // namespace morph::tools

@@ -1,0 +1,111 @@
+// tools/run.h — `morph run` and the pipeline it shares with `morph demo`:
+// mesh pair → plan → frames + report.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "morph/morph.h"
+#include "morph/status.h"
+
+namespace morph::tools {
+
+/// Options of `morph run` (defaults are the command line's defaults).
+struct RunOptions {
+  std::string from, to;     ///< input files; `to` empty for a glTF with `target`
+  std::string target;       ///< glTF morph target name or index
+  std::string out_dir;
+  int frames = 30;
+  MethodSpec method = defaultMethod();
+  int plane_count = 12;     ///< used when `plane` is empty
+  std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
+  NormalWeighting normals = NormalWeighting::Paper;
+  bool quiet = false;
+  /// Where frames are evaluated: "cpu" (the reference; the default), "gpu"
+  /// (any device error fails the run) or "auto" (the GPU when it works, else
+  /// the CPU after a one-line notice on stderr).
+  std::string device = "cpu";
+  /// With "gpu": which Vulkan device (index or name substring; empty: the
+  /// default of morph/vk/context.h, lavapipe if present).
+  std::string vk_device;
+  /// `--gltf OUT.glb|OUT.gltf`: also bake the morph into a glTF asset
+  /// (morph/gltf_export.h); empty: none.
+  std::string gltf;
+  /// `--gltf-tolerance`: chord error relative to the bounding diagonal.
+  double gltf_tolerance = 1e-3;
+  /// `--gltf-plan`: also store the plan as `_MORPH_*` vertex attributes.
+  bool gltf_plan = false;
+  /// `--per-part-planes`: every connected part its own plane
+  /// (PlanOptions::per_part_planes; paper, uniform and linear only).
+  bool per_part_planes = false;
+  /// `--region-planes`: every region (regions/regions.h) its own plane
+  /// (PlanOptions::region_planes; paper, uniform and linear only).
+  bool region_planes = false;
+};
+
+/// The numbers of one morph's frames, as written to report.json.
+struct FrameMeasures {
+  std::vector<double> t, volume_method, volume_linear;
+  double evaluate_ms_mean = 0.0, evaluate_ms_max = 0.0, linear_ms_mean = 0.0;
+  /// --method arap: the CPU evaluation of its midpoint plan, per frame.
+  double arcs_ms_mean = 0.0;
+  double max_deviation_method = 0.0;  ///< max |V(t) − lerp(V0, V1, t)| / mean |V|
+  double max_deviation_linear = 0.0;
+};
+
+/// One morph as morphPair ran it.
+struct MorphResult {
+  Morph morph;
+  double preprocess_ms = 0.0;
+  FrameMeasures frames;
+  std::string device;  ///< report.json's "device": "cpu", "gpu: NAME (DRIVER)", "cpu (--device auto: WHY)"
+  nlohmann::ordered_json report;
+};
+
+/// report.json of one run: the inputs, the plan's report (planes, counts,
+/// volumes, regions, midpoint fit) and the frames' measures — the one
+/// function that writes it.
+nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& result, int frames,
+                                 const nlohmann::ordered_json& inputs);
+
+/// Builds the Morph and evaluates `frames` frames with its method and linear,
+/// measuring volumes and times; writes frame_NNNN.obj files of the method and
+/// report.json under `out_dir` when it is not empty (atomically: all or none).
+/// `device` is "cpu", "gpu" or "auto" (see RunOptions::device; `vk_device`
+/// picks the Vulkan device). Fails with "interrupted by SIGINT …" when a
+/// signal arrives inside an InterruptScope (tools/interrupt.h).
+/// `before_commit`, when given, runs after the frames and the report are built
+/// and before report.json is written and the frames are moved into place; it
+/// may add to the report, and its failure fails the whole run (nothing of
+/// `out_dir` is committed then). --method arap (CPU only: fails on "gpu"
+/// before any work) takes the frames from the ARAP solve and also times the
+/// arc evaluation of its midpoint plan per frame, for comparison.
+using BeforeCommit = std::function<Status(const Plan& plan, nlohmann::ordered_json* report)>;
+Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method, int frames,
+                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result,
+                 const std::string& device = "cpu", const std::string& vk_device = {},
+                 const BeforeCommit& before_commit = {});
+
+/// Loads the inputs named in `options` into a validated pair. Error messages
+/// name the file (or both files for a mismatch between them).
+Status loadPair(const RunOptions& options, MeshPair* pair);
+
+/// A failure of ARAP's preprocessing (arap/arap.h, messages "arap: …"),
+/// which --method arap and --method midpoint (arcs through ARAP's t = 0.5
+/// shape) both start with, as the user reads it: one line naming `from` (the
+/// system matrix is built from the initial mesh's triangles alone), what is
+/// wrong, and the methods that solve no system. Any other status is returned
+/// unchanged. The command stays a hard error: a reference that silently
+/// became another method would not be one.
+Status explainArapFailure(const Status& status, const std::string& from);
+
+/// The whole `morph run`; returns the process exit code, printing errors.
+int runCommand(const RunOptions& options);
+
+/// `morph demo`: generated cases, linear and circular, a table on stdout.
+int demoCommand(const std::string& out_dir, bool quiet);
+
+}  // namespace morph::tools

@@ -1,0 +1,192 @@
+// morph/vk/embed.h — evaluating a plan on the GPU inside a host renderer.
+//
+// The library borrows the host's Vulkan objects, in the manner of
+// VulkanMemoryAllocator and imgui_impl_vulkan: the host passes its instance,
+// physical device, device, queue family and vkGetInstanceProcAddr; the library
+// loads its own function pointers from them (it defines no global vk* symbol
+// and links no Vulkan loader) and never creates a device, never submits, never
+// waits. It owns only what it creates: pipelines, its layout, and the buffers
+// and memory of the plans it uploads.
+//
+// ## Requirements on the host's device
+// - Vulkan 1.1 or later, and the extension VK_KHR_push_descriptor enabled on
+//   the device (the dispatch binds the caller's output buffer by push
+//   descriptors, so nothing has to be updated between frames).
+// - The queue family passed must support compute.
+//
+// ## Synchronisation contract of cmdEvaluate
+// Before: the caller must not have the output range in use by commands that
+// are not ordered before this call. The call itself records, first, a buffer
+// memory barrier on the output range from VERTEX_INPUT | VERTEX_SHADER |
+// COMPUTE_SHADER (SHADER_WRITE) to COMPUTE_SHADER (SHADER_WRITE), so last
+// frame's vertex fetch, shader reads and earlier dispatches of the output
+// finish before it is overwritten; then the dispatches; then a buffer memory
+// barrier on the output
+// range from COMPUTE_SHADER / SHADER_WRITE to VERTEX_INPUT | VERTEX_SHADER |
+// COMPUTE_SHADER | TRANSFER | HOST with VERTEX_ATTRIBUTE_READ | SHADER_READ |
+// TRANSFER_READ | HOST_READ. After the call the output range holds the
+// positions (vec4: xyz, w = 1; stride 16) and is ready to be read as a vertex
+// buffer, by a shader, by a transfer, or by the host once the caller's fence
+// has signalled.
+// On a queue family without graphics (a dedicated compute queue) the vertex
+// stages and VERTEX_ATTRIBUTE_READ are left out of both barriers — such a
+// queue cannot name them — and making the output visible to vertex fetch on
+// the graphics queue is the host's part of the queue handover (a semaphore
+// and, with exclusive sharing, a queue-family ownership transfer).
+// The call changes the command buffer's bound compute pipeline and push
+// constants; a host that relies on its own compute state must bind it again.
+// The plan's buffers must stay alive until the command buffer has completed.
+//
+// ## Thread safety
+// An Evaluator may record into several command buffers from several threads at
+// once (it keeps no per-call state). Creating and destroying plans is not
+// synchronised with recording that uses the same plan.
+#pragma once
+
+// Vulkan's types only: the library calls no vk* prototype (embed.cpp defines
+// VK_NO_PROTOTYPES). A host using volk includes volk.h before this header.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "morph/morph.h"
+#include "morph/mesh.h"
+#include "morph/plan.h"
+#include "morph/status.h"
+
+namespace morph::vk {
+
+/// What the host lends. Zero-initialise, then fill.
+struct EmbedCreateInfo {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  uint32_t queue_family = 0;
+  PFN_vkGetInstanceProcAddr get_instance_proc_addr = nullptr;
+  /// Optional; loaded through get_instance_proc_addr when null.
+  PFN_vkGetDeviceProcAddr get_device_proc_addr = nullptr;
+  const VkAllocationCallbacks* allocator = nullptr;
+  /// For tests: cap on workgroups per dispatch (0: the device's limit), so
+  /// that the splitting of large dispatches can be exercised on small inputs.
+  uint32_t max_workgroups_per_dispatch = 0;
+  /// For tests: cap on the bytes of one storage-buffer binding (0: the
+  /// device's maxStorageBufferRange; values below 8192 count as 8192), so
+  /// that the chunked binding of large plans and rigs can be exercised on
+  /// small inputs.
+  uint64_t max_binding_bytes = 0;
+};
+
+/// Which kernel cmdEvaluate records.
+enum class Kernel {
+  Arc,   ///< the plan's records (methods paper, uniform, linear)
+  Lerp,  ///< baseline: (1 − t)·P + t·P' from two vec4 buffers
+  Copy,  ///< baseline: copy the initial vec4 positions (the practical bandwidth)
+};
+
+class Evaluator;
+
+/// A mesh's connectivity in device memory for the normals pass (triangles and
+/// the CSR vertex → face list of morph/smooth_normals.h). Created by
+/// Evaluator::uploadTopology; owns its buffers and memory.
+class GpuTopology {
+ public:
+  ~GpuTopology();
+  GpuTopology(const GpuTopology&) = delete;
+  GpuTopology& operator=(const GpuTopology&) = delete;
+  uint32_t vertexCount() const { return count_; }
+
+ private:
+  friend class Evaluator;
+  GpuTopology() = default;
+  const Evaluator* owner_ = nullptr;
+  uint32_t count_ = 0;
+  VkBuffer triangles_ = VK_NULL_HANDLE, offsets_ = VK_NULL_HANDLE, faces_ = VK_NULL_HANDLE;
+  VkDeviceMemory memories_[3] = {VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE};
+};
+
+/// A plan in device memory (host-visible, device-local where the device has
+/// such memory). Created by Evaluator::upload; owns its buffers and memory.
+class GpuPlan {
+ public:
+  ~GpuPlan();
+  GpuPlan(const GpuPlan&) = delete;
+  GpuPlan& operator=(const GpuPlan&) = delete;
+  uint32_t vertexCount() const { return count_; }
+  /// Bytes the arc kernel reads per vertex per frame (records + axis words).
+  static constexpr uint32_t kArcBytesPerVertex = 36;
+
+ private:
+  friend class Evaluator;
+  GpuPlan() = default;
+  const Evaluator* owner_ = nullptr;
+  uint32_t count_ = 0;
+  VkBuffer records_ = VK_NULL_HANDLE, axes_ = VK_NULL_HANDLE, targets_ = VK_NULL_HANDLE,
+           initial_ = VK_NULL_HANDLE;
+  VkDeviceMemory memories_[4] = {VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE};
+};
+
+/// The compute pipelines on a borrowed device.
+class Evaluator {
+ public:
+  /// Checks the requirements above and builds the pipelines. Fails with a
+  /// message naming the device and what it lacks.
+  static Status create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>* out);
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  /// Copies the plan into new device buffers (through a mapping: no commands,
+  /// no submission). Fails on an allocation the device refuses (the message
+  /// names the device and the size).
+  /// With `baselines`, also uploads the initial positions as vec4 for the
+  /// Lerp and Copy kernels (16 more bytes per vertex).
+  Status upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool baselines = false) const;
+
+  /// Records the evaluation of `plan` at `t` into `cmd` (which must be in the
+  /// recording state, outside a render pass, on a queue of the family given at
+  /// creation): `plan.vertexCount()` vec4 positions written to `output` from
+  /// byte `offset` (a multiple of the device's minStorageBufferOffsetAlignment
+  /// and of 16). Lerp and Copy need a plan uploaded with baselines (else nothing
+  /// is recorded). Splits the work into several dispatches past
+  /// maxComputeWorkGroupCount[0], and binds the buffers in chunks past
+  /// maxStorageBufferRange. See the synchronisation contract above.
+  /// A plan of 0 vertices records nothing.
+  void cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Method method,
+                   VkBuffer output, VkDeviceSize offset, Kernel kernel = Kernel::Arc) const;
+
+  /// Copies a mesh's triangles and its vertex → face lists to the device, for
+  /// cmdNormals. Fails like upload, or when a buffer would exceed the
+  /// device's maxStorageBufferRange.
+  Status uploadTopology(size_t vertex_count, const std::vector<Triangle>& triangles,
+                        std::unique_ptr<GpuTopology>* out) const;
+
+  /// Records the smooth-normals pass: for every vertex the normalised sum of
+  /// its triangles' cross products, computed from the vec4 positions at
+  /// `positions` + `positions_offset` (e.g. cmdEvaluate's output) and written
+  /// as vec4 (xyz, w = 0) to `normals` + `normals_offset` (offsets as for
+  /// cmdEvaluate). Synchronisation: the positions must be visible to
+  /// COMPUTE_SHADER reads (cmdEvaluate leaves them so); on the normals range
+  /// the call records the same two barriers as cmdEvaluate does on its output,
+  /// and leaves the normals ready for vertex-attribute, shader, transfer and
+  /// host reads.
+  void cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkBuffer positions,
+                  VkDeviceSize positions_offset, VkBuffer normals, VkDeviceSize normals_offset) const;
+
+  /// The device's name, as reported by the driver.
+  const std::string& deviceName() const;
+
+  struct Impl;
+
+ private:
+  friend class GpuPlan;
+  friend class GpuTopology;
+  friend class RigEvaluator;  // morph/vk/rig.h: a sibling on the same borrowed device
+  friend class GpuRig;
+  Evaluator() = default;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace morph::vk
