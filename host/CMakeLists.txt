@@ -58,7 +58,7 @@ target_include_directories(morph_graphics_shaders INTERFACE ${MORPH_GENERATED} $
 add_dependencies(morph_graphics_shaders morph_graphics_shader_headers)
 set(MORPH_SPIRV_FILES ${MORPH_SPIRV_FILES} PARENT_SCOPE)
 
-add_library(morph_vk STATIC src/embed.cpp src/rig.cpp ${MORPH_SHADER_HEADERS})
+add_library(morph_vk STATIC src/embed.cpp src/rig.cpp src/resources.cpp ${MORPH_SHADER_HEADERS})
 add_library(morph::vk ALIAS morph_vk)
 target_include_directories(morph_vk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -82,7 +82,9 @@ install(TARGETS morph_vk EXPORT morphTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # context.h and conformance.h belong to morph_vk_context (volk; the project's
-# own executables), which is not installed.
+# own executables), which is not installed; resources.h is the project's own
+# helpers (compiled into morph_vk, but no part of its API).
 install(DIRECTORY include/morph/vk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/morph
-  FILES_MATCHING PATTERN "*.h" PATTERN "context.h" EXCLUDE PATTERN "conformance.h" EXCLUDE)
+  FILES_MATCHING PATTERN "*.h" PATTERN "context.h" EXCLUDE PATTERN "conformance.h" EXCLUDE
+  PATTERN "resources.h" EXCLUDE)
 endif()
