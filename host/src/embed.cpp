@@ -24,11 +24,19 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   if (!m.vkGetPhysicalDeviceProperties || !m.vkGetDeviceProcAddr)
     return Status::failure("morph::vk::Evaluator: vkGetInstanceProcAddr returned no instance functions");
   m.vkGetPhysicalDeviceProperties(info.physical_device, &m.properties);
-  m.vkGetPhysicalDeviceMemoryProperties(info.physical_device, &m.memory);
   m.name = m.properties.deviceName;
+  ResourceDevice& res = m.resources;
+  m.vkGetPhysicalDeviceMemoryProperties(info.physical_device, &res.memory);
+  res.device = info.device;
+  res.allocator = info.allocator;
+  res.name = m.name;
 #define MORPH_LOAD_DEVICE(fn) m.fn = reinterpret_cast<PFN_##fn>(m.vkGetDeviceProcAddr(info.device, #fn));
   MORPH_VK_DEVICE_FUNCTIONS(MORPH_LOAD_DEVICE)
 #undef MORPH_LOAD_DEVICE
+#define MORPH_LOAD_RESOURCE(name) \
+  res.fn.name = reinterpret_cast<PFN_##name>(m.vkGetDeviceProcAddr(info.device, #name));
+  MORPH_VK_MEMORY_FUNCTIONS(MORPH_LOAD_RESOURCE)
+#undef MORPH_LOAD_RESOURCE
   if (!m.vkCmdPushDescriptorSetKHR)
     return Status::failure(m.name + ": the device was not created with VK_KHR_push_descriptor enabled");
   if (!m.vkCreateComputePipelines || !m.vkCmdDispatch)
@@ -65,10 +73,8 @@ const std::string& Evaluator::deviceName() const { return impl_->name; }
 GpuPlan::~GpuPlan() {
   if (!owner_) return;
   const Evaluator::Impl& m = *owner_->impl_;
-  for (VkBuffer b : {records_, axes_, targets_, initial_})
-    if (b) m.vkDestroyBuffer(m.info.device, b, m.info.allocator);
-  for (VkDeviceMemory mem : memories_)
-    if (mem) m.vkFreeMemory(m.info.device, mem, m.info.allocator);
+  const VkBuffer buffers[4] = {records_, axes_, targets_, initial_};
+  for (int i = 0; i < 4; ++i) destroyBuffer(m.resources, buffers[i], memories_[i]);
 }
 
 Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool baselines) const {
@@ -80,13 +86,13 @@ Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool b
   g->count_ = uint32_t(n);
   std::vector<glm::vec4> targets(n), initial;
   for (uint64_t i = 0; i < n; ++i) targets[i] = glm::vec4(plan.targets[i], 1.0f);
-  if (Status s = m.buffer(n * sizeof(gpu::MorphArcRecord), &g->records_, &g->memories_[0], plan.records.data()); !s) return s;
-  if (Status s = m.buffer(n * sizeof(uint32_t), &g->axes_, &g->memories_[1], plan.axes.data()); !s) return s;
-  if (Status s = m.buffer(n * sizeof(glm::vec4), &g->targets_, &g->memories_[2], targets.data()); !s) return s;
+  if (Status s = m.buffer("the plan", n * sizeof(gpu::MorphArcRecord), plan.records.data(), &g->records_, &g->memories_[0]); !s) return s;
+  if (Status s = m.buffer("the plan", n * sizeof(uint32_t), plan.axes.data(), &g->axes_, &g->memories_[1]); !s) return s;
+  if (Status s = m.buffer("the plan", n * sizeof(glm::vec4), targets.data(), &g->targets_, &g->memories_[2]); !s) return s;
   if (baselines) {
     initial.resize(n);
     for (uint64_t i = 0; i < n; ++i) initial[i] = glm::vec4(glm::vec3(plan.records[i].origin_angle), 1.0f);
-    if (Status s = m.buffer(n * sizeof(glm::vec4), &g->initial_, &g->memories_[3], initial.data()); !s) return s;
+    if (Status s = m.buffer("the plan", n * sizeof(glm::vec4), initial.data(), &g->initial_, &g->memories_[3]); !s) return s;
   }
   *out = std::move(g);
   return Status::success();
@@ -134,10 +140,8 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, M
 GpuTopology::~GpuTopology() {
   if (!owner_) return;
   const Evaluator::Impl& m = *owner_->impl_;
-  for (VkBuffer b : {triangles_, offsets_, faces_})
-    if (b) m.vkDestroyBuffer(m.info.device, b, m.info.allocator);
-  for (VkDeviceMemory mem : memories_)
-    if (mem) m.vkFreeMemory(m.info.device, mem, m.info.allocator);
+  const VkBuffer buffers[3] = {triangles_, offsets_, faces_};
+  for (int i = 0; i < 3; ++i) destroyBuffer(m.resources, buffers[i], memories_[i]);
 }
 
 Status Evaluator::uploadTopology(size_t vertex_count, const std::vector<Triangle>& triangles,
@@ -153,9 +157,9 @@ Status Evaluator::uploadTopology(size_t vertex_count, const std::vector<Triangle
   std::unique_ptr<GpuTopology> g(new GpuTopology());
   g->owner_ = this;
   g->count_ = uint32_t(vertex_count);
-  if (Status s = m.buffer(triangles.size() * 12, &g->triangles_, &g->memories_[0], triangles.data()); !s) return s;
-  if (Status s = m.buffer(vf.offsets.size() * 4, &g->offsets_, &g->memories_[1], vf.offsets.data()); !s) return s;
-  if (Status s = m.buffer(vf.faces.size() * 4, &g->faces_, &g->memories_[2], vf.faces.data()); !s) return s;
+  if (Status s = m.buffer("the topology", triangles.size() * 12, triangles.data(), &g->triangles_, &g->memories_[0]); !s) return s;
+  if (Status s = m.buffer("the topology", vf.offsets.size() * 4, vf.offsets.data(), &g->offsets_, &g->memories_[1]); !s) return s;
+  if (Status s = m.buffer("the topology", vf.faces.size() * 4, vf.faces.data(), &g->faces_, &g->memories_[2]); !s) return s;
   *out = std::move(g);
   return Status::success();
 }

@@ -13,10 +13,13 @@
 #include <vector>
 
 #include "morph/vk/gpu_interface.h"
+#include "morph/vk/resources.h"
 
 namespace morph::vk {
 
-// Every Vulkan entry point the library calls, loaded from the host's loader.
+// Every Vulkan entry point the library calls, loaded from the host's loader:
+// these, and the buffer and memory functions of morph/vk/resources.h
+// (MORPH_VK_MEMORY_FUNCTIONS, in Impl::resources).
 #define MORPH_VK_INSTANCE_FUNCTIONS(X)      \
   X(vkGetPhysicalDeviceProperties)          \
   X(vkGetPhysicalDeviceMemoryProperties)    \
@@ -31,15 +34,6 @@ namespace morph::vk {
   X(vkDestroyPipelineLayout)         \
   X(vkCreateComputePipelines)        \
   X(vkDestroyPipeline)               \
-  X(vkCreateBuffer)                  \
-  X(vkDestroyBuffer)                 \
-  X(vkGetBufferMemoryRequirements)   \
-  X(vkAllocateMemory)                \
-  X(vkFreeMemory)                    \
-  X(vkBindBufferMemory)              \
-  X(vkMapMemory)                     \
-  X(vkUnmapMemory)                   \
-  X(vkFlushMappedMemoryRanges)       \
   X(vkCmdBindPipeline)               \
   X(vkCmdPushConstants)              \
   X(vkCmdDispatch)                   \
@@ -54,8 +48,10 @@ struct Evaluator::Impl {
 #undef MORPH_DECLARE
   EmbedCreateInfo info;
   VkPhysicalDeviceProperties properties{};
-  VkPhysicalDeviceMemoryProperties memory{};
   std::string name;
+  /// The device for the helpers of morph/vk/resources.h: the memory
+  /// functions of this table, the host's device, allocator and memory types.
+  ResourceDevice resources;
   uint32_t max_groups = 65535;
   /// Bytes one storage-buffer binding may span: maxStorageBufferRange, or
   /// less with EmbedCreateInfo::max_binding_bytes.
@@ -187,42 +183,23 @@ struct Evaluator::Impl {
   }
 
   // A buffer with its own memory, host-visible (and device-local if possible),
-  // usable as a storage buffer, a transfer source and `extra_usage`.
-  Status buffer(VkDeviceSize size, VkBuffer* out, VkDeviceMemory* out_memory, const void* data,
+  // usable as a storage buffer, a transfer source and `extra_usage`, holding
+  // the `size` bytes at `data`; `what` names it in failure messages. The
+  // handles go to *out and *out_memory (the caller's to destroy, also after a
+  // failure to fill it).
+  Status buffer(const char* what, VkDeviceSize size, const void* data, VkBuffer* out, VkDeviceMemory* out_memory,
                 VkBufferUsageFlags extra_usage = 0) const {
-    VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    b.size = std::max<VkDeviceSize>(size, 16);
-    b.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | extra_usage;
-    b.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    if (vkCreateBuffer(info.device, &b, info.allocator, out) != VK_SUCCESS)
-      return Status::failure(name + ": cannot create a buffer of " + std::to_string(size) + " bytes");
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(info.device, *out, &req);
-    uint32_t type = UINT32_MAX;
-    const VkMemoryPropertyFlags want[2] = {
-        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT};
-    for (VkMemoryPropertyFlags flags : want) {
-      for (uint32_t i = 0; i < memory.memoryTypeCount && type == UINT32_MAX; ++i)
-        if ((req.memoryTypeBits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & flags) == flags) type = i;
-      if (type != UINT32_MAX) break;
-    }
-    if (type == UINT32_MAX) return Status::failure(name + ": no host-visible memory for the plan");
-    VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    a.allocationSize = req.size;
-    a.memoryTypeIndex = type;
-    VkResult r = vkAllocateMemory(info.device, &a, info.allocator, out_memory);
-    if (r != VK_SUCCESS)
-      return Status::failure(name + ": cannot allocate " + std::to_string(req.size) + " bytes of device memory (" +
-                             (r == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "out of device memory" : "out of memory") + ")");
-    if (vkBindBufferMemory(info.device, *out, *out_memory, 0) != VK_SUCCESS)
-      return Status::failure(name + ": cannot bind buffer memory");
-    void* mapped = nullptr;
-    if (vkMapMemory(info.device, *out_memory, 0, VK_WHOLE_SIZE, 0, &mapped) != VK_SUCCESS)
-      return Status::failure(name + ": cannot map buffer memory");
-    if (size) std::memcpy(mapped, data, size_t(size));
-    vkUnmapMemory(info.device, *out_memory);
-    return Status::success();
+    BufferRequest request;
+    request.size = size;
+    request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | extra_usage;
+    request.required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    request.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    request.what = what;
+    Buffer b;
+    if (Status s = createBuffer(resources, request, &b); !s) return s;
+    *out = b.buffer;
+    *out_memory = b.memory;
+    return writeBuffer(resources, what, b, data, size);
   }
 };
 

@@ -35,10 +35,7 @@ RigEvaluator::~RigEvaluator() {
 GpuRig::~GpuRig() {
   if (!owner_) return;
   const Evaluator::Impl& m = *owner_->evaluator_->impl_;
-  for (VkBuffer b : buffers_)
-    if (b) m.vkDestroyBuffer(m.info.device, b, m.info.allocator);
-  for (VkDeviceMemory mem : memories_)
-    if (mem) m.vkFreeMemory(m.info.device, mem, m.info.allocator);
+  for (int i = 0; i < kBuffers; ++i) destroyBuffer(m.resources, buffers_[i], memories_[i]);
 }
 
 namespace {
@@ -135,7 +132,7 @@ Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const 
   };
   for (int i = 0; i < GpuRig::kBuffers; ++i) {
     const VkBufferUsageFlags extra = i == kWeights ? VK_BUFFER_USAGE_TRANSFER_DST_BIT : 0;
-    if (Status s = m.buffer(data[i].bytes, &g->buffers_[i], &g->memories_[i], data[i].data, extra); !s) return s;
+    if (Status s = m.buffer("the rig", data[i].bytes, data[i].data, &g->buffers_[i], &g->memories_[i], extra); !s) return s;
   }
   *out = std::move(g);
   return Status::success();
