@@ -27,18 +27,6 @@ bool hasLayer(const char* name) {
   return false;
 }
 
-const char* resultName(VkResult r) {
-  switch (r) {
-    case VK_ERROR_DEVICE_LOST: return "VK_ERROR_DEVICE_LOST: the device was lost";
-    case VK_ERROR_OUT_OF_DEVICE_MEMORY: return "VK_ERROR_OUT_OF_DEVICE_MEMORY";
-    case VK_ERROR_OUT_OF_HOST_MEMORY: return "VK_ERROR_OUT_OF_HOST_MEMORY";
-    case VK_ERROR_INITIALIZATION_FAILED: return "VK_ERROR_INITIALIZATION_FAILED";
-    case VK_ERROR_INCOMPATIBLE_DRIVER: return "VK_ERROR_INCOMPATIBLE_DRIVER";
-    case VK_TIMEOUT: return "VK_TIMEOUT";
-    default: return "VkResult error";
-  }
-}
-
 }  // namespace
 
 int chooseComputeQueueFamily(const std::vector<VkQueueFamilyProperties>& families) {
@@ -166,7 +154,7 @@ Status Context::create(const ContextOptions& options, std::unique_ptr<Context>* 
   }
   c->physical_ = devices[chosen];
   vkGetPhysicalDeviceProperties(c->physical_, &c->properties_);
-  vkGetPhysicalDeviceMemoryProperties(c->physical_, &c->memory_);
+  vkGetPhysicalDeviceMemoryProperties(c->physical_, &c->resources_.memory);
   c->device_name_ = c->properties_.deviceName;
   {
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
@@ -229,6 +217,12 @@ Status Context::create(const ContextOptions& options, std::unique_ptr<Context>* 
   r = vkCreateDevice(c->physical_, &dci, nullptr, &c->device_);
   if (r != VK_SUCCESS) return Status::failure(c->device_name_ + ": cannot create a device (" + resultName(r) + ")");
   volkLoadDevice(c->device_);
+  c->resources_.device = c->device_;
+  c->resources_.name = c->device_name_;
+#define MORPH_FROM_VOLK(name) c->resources_.fn.name = ::name;
+  MORPH_VK_MEMORY_FUNCTIONS(MORPH_FROM_VOLK)
+  MORPH_VK_TIMESTAMP_FUNCTIONS(MORPH_FROM_VOLK)
+#undef MORPH_FROM_VOLK
   vkGetDeviceQueue(c->device_, c->family_, 0, &c->queue_);
   VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -293,35 +287,23 @@ Status Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record
 }
 
 Status Context::createHostBuffer(VkDeviceSize size, HostBuffer* out) {
-  VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  b.size = std::max<VkDeviceSize>(size, 16);
-  b.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
-            VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-  VkResult r = vkCreateBuffer(device_, &b, nullptr, &out->buffer);
-  if (r != VK_SUCCESS) return Status::failure(device_name_ + ": cannot create a buffer (" + resultName(r) + ")");
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(device_, out->buffer, &req);
-  uint32_t type = UINT32_MAX;
-  const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  for (uint32_t i = 0; i < memory_.memoryTypeCount && type == UINT32_MAX; ++i)
-    if ((req.memoryTypeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & want) == want) type = i;
-  if (type == UINT32_MAX) return Status::failure(device_name_ + ": no host-visible memory");
-  VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  a.allocationSize = req.size;
-  a.memoryTypeIndex = type;
-  r = vkAllocateMemory(device_, &a, nullptr, &out->memory);
-  if (r != VK_SUCCESS) return Status::failure(device_name_ + ": cannot allocate " + std::to_string(req.size) + " bytes (" + resultName(r) + ")");
-  vkBindBufferMemory(device_, out->buffer, out->memory, 0);
-  r = vkMapMemory(device_, out->memory, 0, VK_WHOLE_SIZE, 0, &out->mapped);
-  if (r != VK_SUCCESS) return Status::failure(device_name_ + ": cannot map memory (" + resultName(r) + ")");
-  out->size = size;
+  BufferRequest request;
+  request.size = size;
+  request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  request.required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  request.what = "a host buffer";
+  HostBuffer b;
+  if (Status s = createBuffer(resources_, request, &b); !s) return s;
+  if (Status s = mapBuffer(resources_, request.what, &b); !s) {
+    destroyBuffer(resources_, &b);
+    return s;
+  }
+  *out = b;
   return Status::success();
 }
 
-void Context::destroyHostBuffer(HostBuffer* b) {
-  if (b->memory) vkFreeMemory(device_, b->memory, nullptr);
-  if (b->buffer) vkDestroyBuffer(device_, b->buffer, nullptr);
-  *b = HostBuffer{};
-}
+void Context::destroyHostBuffer(HostBuffer* b) { destroyBuffer(resources_, b); }
 
 }  // namespace morph::vk

@@ -20,6 +20,7 @@
 #include <volk.h>
 
 #include "morph/vk/embed.h"
+#include "morph/vk/resources.h"
 
 namespace morph::vk {
 
@@ -41,13 +42,9 @@ struct ContextOptions {
 /// family supports compute").
 int chooseComputeQueueFamily(const std::vector<VkQueueFamilyProperties>& families);
 
-/// A host-visible buffer the context owns (for outputs and readbacks).
-struct HostBuffer {
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkDeviceSize size = 0;
-  void* mapped = nullptr;
-};
+/// A host-visible buffer the context owns (for outputs and readbacks): a
+/// Buffer of morph/vk/resources.h, mapped while it lives.
+using HostBuffer = Buffer;
 
 class Context {
  public:
@@ -68,9 +65,17 @@ class Context {
   Status submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
   /// A host-visible, host-coherent buffer, mapped, usable as a storage,
-  /// vertex or index buffer and as a transfer source or destination.
+  /// vertex or index buffer and as a transfer source or destination
+  /// (createBuffer and mapBuffer of morph/vk/resources.h; their messages on
+  /// failure, *out then left untouched).
   Status createHostBuffer(VkDeviceSize size, HostBuffer* out);
+  /// Unmaps and destroys a buffer of createHostBuffer and clears *buffer.
   void destroyHostBuffer(HostBuffer* buffer);
+
+  /// This context's device for the helpers of morph/vk/resources.h: volk's
+  /// entry points (the memory and the timestamp ones), the device, no
+  /// allocator, the memory types, the device's name. Valid while the context is.
+  const ResourceDevice& resources() const { return resources_; }
 
   const std::string& deviceName() const { return device_name_; }
   std::string driverInfo() const { return driver_info_; }
@@ -108,7 +113,7 @@ class Context {
   uint32_t family_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
-  VkPhysicalDeviceMemoryProperties memory_{};
+  ResourceDevice resources_;
   std::string device_name_, driver_info_;
   uint32_t messages_ = 0;
   std::vector<Message> log_;
