@@ -24,7 +24,6 @@ struct Rasteriser::Impl {
   int width = 0, height = 0;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
-  VkPhysicalDeviceMemoryProperties memory{};
 
   struct Image {
     VkImage image = VK_NULL_HANDLE;
@@ -63,23 +62,6 @@ struct Rasteriser::Impl {
     return Status::failure(context->deviceName() + ": cannot " + what + " (VkResult " + std::to_string(int(r)) + ")");
   }
 
-  /// Memory of a type that `req` allows, with the properties `want` if one has
-  /// them, else any allowed type.
-  Status allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags want, VkDeviceMemory* out) const {
-    uint32_t type = UINT32_MAX;
-    for (uint32_t pass = 0; pass < 2 && type == UINT32_MAX; ++pass)
-      for (uint32_t i = 0; i < memory.memoryTypeCount && type == UINT32_MAX; ++i)
-        if ((req.memoryTypeBits & (1u << i)) && (pass == 1 || (memory.memoryTypes[i].propertyFlags & want) == want))
-          type = i;
-    if (type == UINT32_MAX) return Status::failure(context->deviceName() + ": no memory type for an image");
-    VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    a.allocationSize = req.size;
-    a.memoryTypeIndex = type;
-    if (VkResult r = vkAllocateMemory(device, &a, nullptr, out); r != VK_SUCCESS)
-      return fail("allocate " + std::to_string(req.size) + " bytes", r);
-    return Status::success();
-  }
-
   Status createImage(VkFormat format, VkImageUsageFlags usage, VkSampleCountFlagBits count, VkImageAspectFlags aspect,
                      Image* out) {
     VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -96,7 +78,11 @@ struct Rasteriser::Impl {
     if (VkResult r = vkCreateImage(device, &ci, nullptr, &out->image); r != VK_SUCCESS) return fail("create an image", r);
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, out->image, &req);
-    if (Status s = allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &out->memory); !s) return s;
+    // Device-local memory if an allowed type has it, else any allowed type.
+    if (Status s = vk::allocateMemory(context->resources(), req, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "an image",
+                                      &out->memory);
+        !s)
+      return s;
     vkBindImageMemory(device, out->image, out->memory, 0);
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = out->image;
@@ -287,7 +273,6 @@ Status Rasteriser::create(vk::Context& context, int width, int height, std::uniq
   m.device = context.device();
   m.width = width;
   m.height = height;
-  vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &m.memory);
   for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM}) {
     VkFormatProperties p;
     vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), f, &p);
