@@ -145,16 +145,6 @@ float frameT(int k) { return 0.05f + 0.9f * float(k % 19) / 18.0f; }
 
 // ---------------------------------------------------------------- Vulkan helpers
 
-const char* resultName(VkResult r) {
-  switch (r) {
-    case VK_ERROR_OUT_OF_DEVICE_MEMORY: return "out of device memory";
-    case VK_ERROR_OUT_OF_HOST_MEMORY: return "out of host memory";
-    case VK_ERROR_DEVICE_LOST: return "device lost";
-    case VK_NOT_READY: return "not ready";
-    default: return "Vulkan error";
-  }
-}
-
 // A device-local storage buffer for the kernels' output (any memory type if
 // the device has no device-local one the buffer can use).
 class OutputBuffer {
@@ -166,48 +156,20 @@ class OutputBuffer {
 
   Status create(VkDeviceSize size) {
     release();
-    VkDevice d = c_->device();
-    VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    b.size = std::max<VkDeviceSize>(size, 16);
-    b.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    b.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VkResult r = vkCreateBuffer(d, &b, nullptr, &buffer_);
-    if (r != VK_SUCCESS) return Status::failure(c_->deviceName() + ": cannot create an output buffer (" + resultName(r) + ")");
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(d, buffer_, &req);
-    VkPhysicalDeviceMemoryProperties mp;
-    vkGetPhysicalDeviceMemoryProperties(c_->physicalDevice(), &mp);
-    uint32_t type = UINT32_MAX;
-    for (VkMemoryPropertyFlags want : {VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT), VkMemoryPropertyFlags(0)})
-      for (uint32_t i = 0; i < mp.memoryTypeCount && type == UINT32_MAX; ++i)
-        if ((req.memoryTypeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & want) == want) type = i;
-    if (type == UINT32_MAX) return Status::failure(c_->deviceName() + ": no memory type for the output buffer");
-    device_local_ = (mp.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) != 0;
-    VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    a.allocationSize = req.size;
-    a.memoryTypeIndex = type;
-    r = vkAllocateMemory(d, &a, nullptr, &memory_);
-    if (r != VK_SUCCESS)
-      return Status::failure(c_->deviceName() + ": cannot allocate " + std::to_string(req.size) +
-                             " bytes for the output (" + resultName(r) + ")");
-    r = vkBindBufferMemory(d, buffer_, memory_, 0);
-    if (r != VK_SUCCESS) return Status::failure(c_->deviceName() + ": cannot bind the output memory (" + resultName(r) + ")");
-    return Status::success();
+    vk::BufferRequest request;
+    request.size = size;
+    request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    request.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    request.what = "the output";
+    return vk::createBuffer(c_->resources(), request, &buffer_);
   }
-  void release() {
-    if (buffer_) vkDestroyBuffer(c_->device(), buffer_, nullptr);
-    if (memory_) vkFreeMemory(c_->device(), memory_, nullptr);
-    buffer_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
-  }
-  VkBuffer buffer() const { return buffer_; }
-  bool deviceLocal() const { return device_local_; }
+  void release() { vk::destroyBuffer(c_->resources(), &buffer_); }
+  VkBuffer buffer() const { return buffer_.buffer; }
+  bool deviceLocal() const { return (buffer_.flags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) != 0; }
 
  private:
   vk::Context* c_;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
-  bool device_local_ = false;
+  vk::Buffer buffer_;
 };
 
 // A pair of timestamp queries around whatever a frame records. One frame is
@@ -215,9 +177,7 @@ class OutputBuffer {
 class TimestampTimer {
  public:
   explicit TimestampTimer(vk::Context* c) : c_(c) {}
-  ~TimestampTimer() {
-    if (pool_) vkDestroyQueryPool(c_->device(), pool_, nullptr);
-  }
+  ~TimestampTimer() { vk::destroyTimestampPool(c_->resources(), &pool_); }
   TimestampTimer(const TimestampTimer&) = delete;
   TimestampTimer& operator=(const TimestampTimer&) = delete;
 
@@ -235,32 +195,21 @@ class TimestampTimer {
                              (c_->properties().limits.timestampComputeAndGraphics ? "" : ", timestampComputeAndGraphics = false") +
                              "); cannot time the kernels");
     if (period_ns_ <= 0) return Status::failure(c_->deviceName() + ": timestampPeriod is 0; cannot time the kernels");
-    mask_ = valid_bits_ >= 64 ? ~uint64_t(0) : (uint64_t(1) << valid_bits_) - 1;
-    VkQueryPoolCreateInfo q{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    q.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    q.queryCount = 2;
-    VkResult r = vkCreateQueryPool(c_->device(), &q, nullptr, &pool_);
-    if (r != VK_SUCCESS) return Status::failure(c_->deviceName() + ": cannot create a timestamp query pool (" + resultName(r) + ")");
-    return Status::success();
+    return vk::createTimestampPool(c_->resources(), 2, valid_bits_, period_ns_, &pool_);
   }
 
   /// One frame: reset, timestamp, `record`, timestamp; submit, wait; the
   /// elapsed device time in ms.
   Status time(const std::function<void(VkCommandBuffer)>& record, double* ms) {
+    const vk::ResourceDevice& d = c_->resources();
     Status s = c_->submitAndWait([&](VkCommandBuffer cmd) {
-      vkCmdResetQueryPool(cmd, pool_, 0, 2);
-      vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool_, 0);
+      vk::cmdResetTimestamps(d, cmd, pool_);
+      vk::cmdWriteTimestamp(d, cmd, pool_, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0);
       record(cmd);
-      vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool_, 1);
+      vk::cmdWriteTimestamp(d, cmd, pool_, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 1);
     });
     if (!s) return s;
-    uint64_t ticks[2] = {0, 0};
-    VkResult r = vkGetQueryPoolResults(c_->device(), pool_, 0, 2, sizeof ticks, ticks, sizeof(uint64_t),
-                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-    if (r != VK_SUCCESS) return Status::failure(c_->deviceName() + ": cannot read the timestamps (" + resultName(r) + ")");
-    const uint64_t delta = ((ticks[1] & mask_) - (ticks[0] & mask_)) & mask_;  // wraps at validBits
-    *ms = double(delta) * period_ns_ * 1e-6;
-    return Status::success();
+    return vk::readTimestampMs(d, pool_, 0, ms);
   }
 
   uint32_t validBits() const { return valid_bits_; }
@@ -268,9 +217,8 @@ class TimestampTimer {
 
  private:
   vk::Context* c_;
-  VkQueryPool pool_ = VK_NULL_HANDLE;
+  vk::TimestampPool pool_;
   uint32_t valid_bits_ = 0;
-  uint64_t mask_ = 0;
   double period_ns_ = 0;
 };
 
