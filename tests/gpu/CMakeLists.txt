@@ -1,5 +1,6 @@
 # GPU tests (label gpu): lavapipe by default, validation layers on.
-add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp device_fault_test.cpp rig_gpu_test.cpp)
+add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp device_fault_test.cpp rig_gpu_test.cpp
+  resources_test.cpp)
 target_include_directories(morph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(morph_gpu_tests PRIVATE morph_vk_context GTest::gtest_main)
 target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases"
