@@ -1,7 +1,8 @@
 # A consumer of morph, built the two ways a user would: against the source tree
 # (-DMORPH_SOURCE_DIR=…, add_subdirectory) or against an installed package
 # (find_package(morph), CMAKE_PREFIX_PATH at the install prefix). It plays a
-# renderer: its own instance and device, with the system Vulkan loader.
+# renderer: its own instance and device, with the system Vulkan loader. It
+# also compiles and links the README's embedding example (readme_example.cmake).
 cmake_minimum_required(VERSION 3.20)
 project(morph_consumer LANGUAGES CXX)
 
@@ -29,3 +30,9 @@ find_package(Vulkan REQUIRED)
 add_executable(morph_consumer main.cpp)
 target_link_libraries(morph_consumer PRIVATE morph::vk morph::engine Vulkan::Vulkan)
 target_compile_definitions(morph_consumer PRIVATE MORPH_CONSUMER_HOW="${how}")
+
+# The README's embedding example, as written there (not run: it needs a
+# renderer around it).
+set(MORPH_README "${CMAKE_CURRENT_SOURCE_DIR}/../../README.md" CACHE FILEPATH
+    "README.md whose embedding example is compiled")
+include(${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)

@@ -13,9 +13,11 @@
 #   the consumer with CMAKE_PREFIX_PATH=WORK/prefix (find_package(morph)).
 # mode=subdir: configures the consumer with -DMORPH_SOURCE_DIR=SOURCE
 #   (add_subdirectory; the engine is compiled again, inside the consumer).
-# Both build with 2 jobs and run the consumer, whose exit status is this
-# script's: 0 pass, 77 no Vulkan device (skip; the consumer itself fails instead
-# when MORPH_REQUIRE_GPU is set), anything else a failure.
+# Both build with 2 jobs, also morph_readme_example (the README's embedding
+# example: failing to compile or link it fails the test), and run the
+# consumer, whose exit status is this script's: 0 pass, 77 no Vulkan device
+# (skip; the consumer itself fails instead when MORPH_REQUIRE_GPU is set),
+# anything else a failure.
 set -euo pipefail
 
 mode= work= source= build= cmake=cmake generator= make= cc= cxx= config=Release nm=nm prefix_path= toolchain=
@@ -60,6 +62,8 @@ args=(-S "$source/tests/consumer" -B "$work/build" -DCMAKE_BUILD_TYPE="$config")
 [ -n "$cc" ] && args+=(-DCMAKE_C_COMPILER="$cc")
 [ -n "$cxx" ] && args+=(-DCMAKE_CXX_COMPILER="$cxx")
 [ -n "$toolchain" ] && args+=(-DCMAKE_TOOLCHAIN_FILE="$toolchain")
+# The README whose embedding example the consumer compiles (readme_example.cmake).
+args+=(-DMORPH_README="$source/README.md")
 
 case $mode in
   install)
