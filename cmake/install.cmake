@@ -1,7 +1,8 @@
 # The package config: `cmake --install` puts lib/cmake/morph/ beside the
-# libraries and headers that engine/ and host/ install, and a consumer's
-# find_package(morph) gets the imported targets morph::engine (the CPU engine)
-# and morph::vk (the embeddable Vulkan evaluator; no loader, no volk).
+# libraries and headers that engine/, io/ and vk/ install, and a consumer's
+# find_package(morph) gets the imported targets morph::engine (the CPU
+# engine), morph::io (file formats) and morph::vk (the embeddable Vulkan
+# evaluator; no loader, no volk).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

@@ -28,7 +28,7 @@ endif()
 find_package(Vulkan REQUIRED)
 
 add_executable(morph_consumer main.cpp)
-target_link_libraries(morph_consumer PRIVATE morph::vk morph::engine Vulkan::Vulkan)
+target_link_libraries(morph_consumer PRIVATE morph::vk morph::io morph::engine Vulkan::Vulkan)
 target_compile_definitions(morph_consumer PRIVATE MORPH_CONSUMER_HOW="${how}")
 
 # The README's embedding example, as written there (not run: it needs a

@@ -3,7 +3,8 @@
 // morph::vk::Evaluator as embed.h describes. It morphs a cube into a turned
 // copy of itself, evaluates every method at t = 0, 0.5, 1 on the GPU in one
 // submission, and checks the results against morph::evaluate (the CPU
-// reference): t = 0.5 within 1e-5 relative, t = 0 and 1 bit for bit.
+// reference): t = 0.5 within 1e-5 relative, t = 0 and 1 bit for bit. It
+// also writes and reads the cube through morph::io.
 //
 // Exit status: 0 when everything matches, 1 on any failure or mismatch, 77
 // (ctest's SKIP_RETURN_CODE) when there is no usable Vulkan device, unless
@@ -22,12 +23,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "morph/evaluate.h"
 #include "morph/mesh.h"
+#include "morph/io.h"
 #include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/morph.h"
@@ -253,6 +258,19 @@ int main() {
   // 1.2 rad about a tilted axis; the plan; the reference positions.
   const morph::Mesh from = cubeOf(8);
   const morph::Mesh to = turned(from, glm::dvec3(0.3, 0.4, 1.0), 1.2);
+  // morph::io as a host that loads its meshes would use it: the cube written
+  // as OBJ and read back (9 significant digits round-trip float exactly).
+  {
+    const std::string obj = (std::filesystem::temp_directory_path() /
+                             ("morph_consumer_" + std::to_string(::getpid()) + ".obj")).string();
+    morph::Mesh back;
+    morph::Status io = morph::writeObj(obj, from.positions, from.triangles, "morph_consumer");
+    if (io) io = morph::readMesh(obj, &back);
+    std::remove(obj.c_str());
+    if (!io) return fail("morph::io: " + io.message);
+    if (back.positions != from.positions || back.triangles != from.triangles)
+      return fail("morph::io: the cube read back differs from the one written");
+  }
   morph::MeshPair pair;
   morph::Status s = morph::validatePair(from, to, &pair);
   if (!s) return fail("validatePair: " + s.message);
