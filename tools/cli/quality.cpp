@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "chart.h"
 #include "commands.h"
 #include "filmstrip.h"
 #include "interrupt.h"
@@ -16,7 +17,6 @@
 #include "morph/io.h"
 #include "morph/quality.h"
 #include "options.h"
-#include "plot.h"
 #include "progress.h"
 
 namespace morph::tools {
