@@ -83,6 +83,96 @@ PlotChart qualityChart(const std::vector<MethodResult>& results, const std::stri
 
 nlohmann::ordered_json curveJson(const std::vector<double>& v) { return nlohmann::ordered_json(v); }
 
+/// --reference: a mesh with the pair's vertices, all finite.
+Status readReference(const std::string& file, const MeshPair& pair, Mesh* reference) {
+  if (Status s = readMesh(file, reference); !s) return s;
+  if (reference->positions.size() != pair.vertexCount())
+    return Status::failure(file + ": has " + std::to_string(reference->positions.size()) + " vertices, the pair has " +
+                           std::to_string(pair.vertexCount()));
+  for (size_t i = 0; i < reference->positions.size(); ++i) {
+    const glm::vec3& p = reference->positions[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return Status::failure(file + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  return Status::success();
+}
+
+/// One method's Morph built and its frames measured and timed.
+Status measureMethod(const QualityCli& o, const MeshPair& pair, const MethodSpec& m, const PlanOptions& plan_options,
+                     const Mesh& reference, MethodResult* out) {
+  MethodResult r;
+  r.name = m.name();
+  Morph morph;
+  const auto start = Clock::now();
+  {
+    Progress progress("morph quality: preprocessing for " + r.name, 0);
+    if (Status s = Morph::create(pair, m, plan_options, &morph); !s) return explainArapFailure(s, o.pair.input.from);
+  }
+  r.preprocess_ms = msSince(start);
+  QualityMeter meter(pair, o.reference.empty() ? nullptr : &reference.positions);
+  Progress progress("morph quality: " + r.name + " frames", size_t(o.frames));
+  std::vector<glm::vec3> frame(pair.vertexCount());
+  double total = 0.0;
+  for (int k = 0; k < o.frames; ++k) {
+    progress.update(size_t(k));
+    if (Status s = checkInterrupted(); !s) return s;
+    const float t = float(k) / float(o.frames - 1);
+    const auto t0 = Clock::now();
+    morph.frame(t, frame.data());
+    total += msSince(t0);
+    meter.add(t, frame);
+  }
+  r.frame_ms = total / o.frames;
+  r.q = meter.result();
+  *out = std::move(r);
+  return Status::success();
+}
+
+/// --json: the table and every curve.
+nlohmann::ordered_json qualityJson(const QualityCli& o, const MeshPair& pair, const std::vector<MethodResult>& results) {
+  nlohmann::ordered_json doc = {{"from", o.pair.input.from}, {"frames", o.frames}, {"vertices", pair.vertexCount()}};
+  if (!o.pair.input.to.empty()) doc["to"] = o.pair.input.to;
+  if (!o.pair.input.target.empty()) doc["target"] = o.pair.input.target;
+  if (!o.reference.empty()) doc["reference"] = o.reference;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const MethodResult& r : results) {
+    nlohmann::ordered_json j = {{"method", r.name},
+                                {"max_volume_deviation", r.q.max_volume_deviation},
+                                {"max_area_deviation", r.q.max_area_deviation},
+                                {"max_edge_distortion", r.q.max_edge_distortion},
+                                {"preprocess_ms", r.preprocess_ms},
+                                {"cpu_ms_per_frame", r.frame_ms},
+                                {"t", curveJson(r.q.t)},
+                                {"volume", curveJson(r.q.volume)},
+                                {"area", curveJson(r.q.area)},
+                                {"edge_distortion", curveJson(r.q.edge_distortion)}};
+    if (!o.reference.empty()) {
+      j["reference_t"] = r.q.reference_t;
+      j["reference_rms"] = r.q.reference_rms;
+      j["reference_max"] = r.q.reference_max;
+    }
+    list.push_back(std::move(j));
+  }
+  doc["methods"] = std::move(list);
+  return doc;
+}
+
+/// The table on stdout and the summary line.
+void printQuality(const QualityCli& o, const MeshPair& pair, const std::vector<MethodResult>& results) {
+  std::printf("%-10s %10s %10s %10s", "method", "volume", "area", "edges");
+  if (!o.reference.empty()) std::printf(" %11s %11s", "ref rms", "ref max");
+  std::printf(" %12s %12s\n", "preproc ms", "ms/frame");
+  for (const MethodResult& r : results) {
+    std::printf("%-10s %9.3f%% %9.3f%% %9.3f%%", r.name.c_str(), 100.0 * r.q.max_volume_deviation,
+                100.0 * r.q.max_area_deviation, 100.0 * r.q.max_edge_distortion);
+    if (!o.reference.empty()) std::printf(" %10.4f%% %10.4f%%", 100.0 * r.q.reference_rms, 100.0 * r.q.reference_max);
+    std::printf(" %12.2f %12.3f\n", r.preprocess_ms, r.frame_ms);
+  }
+  std::printf("morph quality: %zu methods, %d frames, %zu vertices%s%s%s%s\n", results.size(), o.frames,
+              pair.vertexCount(), o.png.empty() ? "" : "; chart ", o.png.c_str(), o.json.empty() ? "" : "; ",
+              o.json.c_str());
+}
+
 int runQuality(const QualityCli& o) {
   InterruptScope interrupt_scope;
   enableProgress(!o.quiet);
@@ -105,44 +195,13 @@ int runQuality(const QualityCli& o) {
   if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
   Mesh reference;
   if (!o.reference.empty()) {
-    if (Status s = readMesh(o.reference, &reference); !s) return fail(1, s.message);
-    if (reference.positions.size() != pair.vertexCount())
-      return fail(1, o.reference + ": has " + std::to_string(reference.positions.size()) +
-                         " vertices, the pair has " + std::to_string(pair.vertexCount()));
-    for (size_t i = 0; i < reference.positions.size(); ++i) {
-      const glm::vec3& p = reference.positions[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        return fail(1, o.reference + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
-    }
+    if (Status s = readReference(o.reference, pair, &reference); !s) return fail(1, s.message);
   }
 
   std::vector<MethodResult> results;
-  std::vector<glm::vec3> frame(pair.vertexCount());
   for (const MethodSpec& m : methods) {
     MethodResult r;
-    r.name = m.name();
-    Morph morph;
-    const auto start = Clock::now();
-    {
-      Progress progress("morph quality: preprocessing for " + r.name, 0);
-      if (Status s = Morph::create(pair, m, plan_options, &morph); !s)
-        return fail(1, explainArapFailure(s, o.pair.input.from).message);
-    }
-    r.preprocess_ms = msSince(start);
-    QualityMeter meter(pair, o.reference.empty() ? nullptr : &reference.positions);
-    Progress progress("morph quality: " + r.name + " frames", size_t(o.frames));
-    double total = 0.0;
-    for (int k = 0; k < o.frames; ++k) {
-      progress.update(size_t(k));
-      if (Status s = checkInterrupted(); !s) return fail(1, s.message);
-      const float t = float(k) / float(o.frames - 1);
-      const auto t0 = Clock::now();
-      morph.frame(t, frame.data());
-      total += msSince(t0);
-      meter.add(t, frame);
-    }
-    r.frame_ms = total / o.frames;
-    r.q = meter.result();
+    if (Status s = measureMethod(o, pair, m, plan_options, reference, &r); !s) return fail(1, s.message);
     results.push_back(std::move(r));
   }
 
@@ -154,30 +213,7 @@ int runQuality(const QualityCli& o) {
       return fail(1, s.message);
   }
   if (!o.json.empty()) {
-    nlohmann::ordered_json doc = {{"from", o.pair.input.from}, {"frames", o.frames}, {"vertices", pair.vertexCount()}};
-    if (!o.pair.input.to.empty()) doc["to"] = o.pair.input.to;
-    if (!o.pair.input.target.empty()) doc["target"] = o.pair.input.target;
-    if (!o.reference.empty()) doc["reference"] = o.reference;
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const MethodResult& r : results) {
-      nlohmann::ordered_json j = {{"method", r.name},
-                                  {"max_volume_deviation", r.q.max_volume_deviation},
-                                  {"max_area_deviation", r.q.max_area_deviation},
-                                  {"max_edge_distortion", r.q.max_edge_distortion},
-                                  {"preprocess_ms", r.preprocess_ms},
-                                  {"cpu_ms_per_frame", r.frame_ms},
-                                  {"t", curveJson(r.q.t)},
-                                  {"volume", curveJson(r.q.volume)},
-                                  {"area", curveJson(r.q.area)},
-                                  {"edge_distortion", curveJson(r.q.edge_distortion)}};
-      if (!o.reference.empty()) {
-        j["reference_t"] = r.q.reference_t;
-        j["reference_rms"] = r.q.reference_rms;
-        j["reference_max"] = r.q.reference_max;
-      }
-      list.push_back(std::move(j));
-    }
-    doc["methods"] = std::move(list);
+    const nlohmann::ordered_json doc = qualityJson(o, pair, results);
     if (Status s = checkInterrupted(); !s) return fail(1, s.message);
     if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) {
       // All or nothing: the chart written above goes again.
@@ -186,20 +222,7 @@ int runQuality(const QualityCli& o) {
       return fail(1, s.message);
     }
   }
-  if (!o.quiet) {
-    std::printf("%-10s %10s %10s %10s", "method", "volume", "area", "edges");
-    if (!o.reference.empty()) std::printf(" %11s %11s", "ref rms", "ref max");
-    std::printf(" %12s %12s\n", "preproc ms", "ms/frame");
-    for (const MethodResult& r : results) {
-      std::printf("%-10s %9.3f%% %9.3f%% %9.3f%%", r.name.c_str(), 100.0 * r.q.max_volume_deviation,
-                  100.0 * r.q.max_area_deviation, 100.0 * r.q.max_edge_distortion);
-      if (!o.reference.empty()) std::printf(" %10.4f%% %10.4f%%", 100.0 * r.q.reference_rms, 100.0 * r.q.reference_max);
-      std::printf(" %12.2f %12.3f\n", r.preprocess_ms, r.frame_ms);
-    }
-    std::printf("morph quality: %zu methods, %d frames, %zu vertices%s%s%s%s\n", results.size(), o.frames,
-                pair.vertexCount(), o.png.empty() ? "" : "; chart ", o.png.c_str(), o.json.empty() ? "" : "; ",
-                o.json.c_str());
-  }
+  if (!o.quiet) printQuality(o, pair, results);
   return 0;
 }
 

@@ -89,10 +89,9 @@ int fail(const std::string& message) {
   return exitCodeAfterFailure(1);
 }
 
-int runRig(const RigOptions& o) {
-  InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
-  enableProgress(!o.quiet);
-  PlanOptions plan_options;
+/// The plan options and kernel of --method and --planes, and --device
+/// checked; prints the error and returns 2 on a bad flag, else 0.
+int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Method* method) {
   // A rig's targets are plans evaluated on the GPU: not midpoint or arap,
   // whose ARAP solve per target is not wired into rigs.
   MethodSpec spec;
@@ -100,10 +99,10 @@ int runRig(const RigOptions& o) {
     std::fprintf(stderr, "morph rig: --method must be paper, uniform, linear or axis (got '%s')\n", o.method.c_str());
     return 2;
   }
-  plan_options.centres = spec.centres();
-  const Method method = spec.kernel();
-  plan_options.planes = candidatePlanes(o.plane_count);
-  if (plan_options.planes.empty()) {
+  plan_options->centres = spec.centres();
+  *method = spec.kernel();
+  plan_options->planes = candidatePlanes(o.plane_count);
+  if (plan_options->planes.empty()) {
     std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
     return 2;
   }
@@ -111,92 +110,141 @@ int runRig(const RigOptions& o) {
     std::fprintf(stderr, "morph rig: --device must be cpu or gpu (got '%s')\n", o.device.c_str());
     return 2;
   }
-  const auto start = std::chrono::steady_clock::now();
+  return 0;
+}
+
+/// What `morph rig` reads: the meshes, the file each target came from (for
+/// messages and the report) and the weights.
+struct RigInputs {
   Mesh neutral;
   std::vector<NamedMesh> targets;
-  std::vector<std::string> target_files = o.targets;  // for messages and the report
+  std::vector<std::string> target_files;
+  RigWeights weights;
+};
+
+/// Reads the meshes (one glTF file, or NEUTRAL and TARGETS), then the
+/// weights (--weights, else a glTF's animation): before the plans, so that a
+/// bad CSV costs nothing.
+Status readRigInputs(const RigOptions& o, RigInputs* in) {
+  in->target_files = o.targets;
   if (isGltf(o.neutral)) {
     if (!o.targets.empty())
-      return fail(o.neutral + ": a glTF file holds the whole rig: give no target files (got " + o.targets[0] + ")");
-    if (Status s = readGltfRig(o.neutral, &neutral, &targets); !s) return fail(s.message);
-    target_files.clear();
-    for (const NamedMesh& t : targets) target_files.push_back(o.neutral + " (target " + t.name + ")");
+      return Status::failure(o.neutral + ": a glTF file holds the whole rig: give no target files (got " +
+                             o.targets[0] + ")");
+    if (Status s = readGltfRig(o.neutral, &in->neutral, &in->targets); !s) return s;
+    in->target_files.clear();
+    for (const NamedMesh& t : in->targets) in->target_files.push_back(o.neutral + " (target " + t.name + ")");
   } else {
-    if (o.targets.empty()) return fail(o.neutral + ": needs target mesh files (TARGETS), or give one glTF file");
-    if (Status s = readRigMeshes(o.neutral, o.targets, &neutral, &targets); !s) return fail(s.message);
+    if (o.targets.empty())
+      return Status::failure(o.neutral + ": needs target mesh files (TARGETS), or give one glTF file");
+    if (Status s = readRigMeshes(o.neutral, o.targets, &in->neutral, &in->targets); !s) return s;
   }
   std::vector<std::string> names;
-  for (const NamedMesh& t : targets) names.push_back(t.name);
-  // The weights before the plans: a bad CSV costs nothing.
-  RigWeights weights;
+  for (const NamedMesh& t : in->targets) names.push_back(t.name);
   if (!o.weights.empty()) {
-    if (Status s = readRigWeights(o.weights, names, &weights); !s) return fail(s.message);
+    if (Status s = readRigWeights(o.weights, names, &in->weights); !s) return s;
   } else if (isGltf(o.neutral)) {
-    if (Status s = readGltfRigWeights(o.neutral, &weights); !s) return fail(s.message + " (give --weights)");
+    if (Status s = readGltfRigWeights(o.neutral, &in->weights); !s)
+      return Status::failure(s.message + " (give --weights)");
   } else {
-    return fail(o.neutral + ": --weights FILE.csv is required (only a glTF input can bring its own animation)");
+    return Status::failure(o.neutral +
+                           ": --weights FILE.csv is required (only a glTF input can bring its own animation)");
   }
-  StagedDirectory out;
-  if (Status s = out.open(o.out_dir); !s) return fail(s.message);
+  return Status::success();
+}
 
-  Rig rig;
-  const auto t0 = std::chrono::steady_clock::now();
-  if (Status s = buildRig(neutral, targets, plan_options, method, &rig); !s) {
-    // buildRig names the target; name its file.
-    for (size_t k = 0; k < targets.size(); ++k)
-      if (s.message.rfind(targets[k].name + ": ", 0) == 0)
-        return fail(target_files[k] + s.message.substr(targets[k].name.size()));
-    const std::string prefix = "neutral mesh: ";
-    const bool neutral_error = s.message.rfind(prefix, 0) == 0;
-    return fail(o.neutral + ": " + (neutral_error ? s.message.substr(prefix.size()) : s.message));
-  }
-  const double preprocess_ms = msSince(t0);
-  targets.clear();
-  std::unique_ptr<GpuRigFrames> gpu;
-  if (o.device == "gpu") {
-    gpu = std::make_unique<GpuRigFrames>();
-    if (Status s = gpu->create(rig, o.vk_device); !s) return fail("--device gpu: " + s.message);
-  }
+/// buildRig, its error naming the file: the target's, or NEUTRAL.
+Status buildRigFromFiles(const RigOptions& o, const RigInputs& in, const PlanOptions& plan_options, Method method,
+                         Rig* rig) {
+  Status s = buildRig(in.neutral, in.targets, plan_options, method, rig);
+  if (s) return s;
+  // buildRig names the target; name its file.
+  for (size_t k = 0; k < in.targets.size(); ++k)
+    if (s.message.rfind(in.targets[k].name + ": ", 0) == 0)
+      return Status::failure(in.target_files[k] + s.message.substr(in.targets[k].name.size()));
+  const std::string prefix = "neutral mesh: ";
+  const bool neutral_error = s.message.rfind(prefix, 0) == 0;
+  return Status::failure(o.neutral + ": " + (neutral_error ? s.message.substr(prefix.size()) : s.message));
+}
 
+/// Evaluates and stages every frame_NNNN.obj; adds the evaluation time to
+/// `eval_total`.
+Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& weights, GpuRigFrames* gpu,
+                      StagedDirectory& out, Progress& progress, double* eval_total) {
   std::vector<glm::vec3> shape(rig.vertexCount());
-  double eval_total = 0.0;
-  auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, weights.frames.size());
   for (size_t f = 0; f < weights.frames.size(); ++f) {
-    progress->update(f);
-    if (Status s = checkInterrupted(); !s) return fail(s.message);
+    progress.update(f);
+    if (Status s = checkInterrupted(); !s) return s;
     const auto t1 = std::chrono::steady_clock::now();
     if (gpu) {
-      if (Status s = gpu->evaluate(weights.frames[f], shape.data()); !s) return fail(s.message);
+      if (Status s = gpu->evaluate(weights.frames[f], shape.data()); !s) return s;
     } else {
       evaluateRig(rig, weights.frames[f].data(), shape.data());
     }
-    eval_total += msSince(t1);
+    *eval_total += msSince(t1);
     std::string path;
-    if (Status s = out.stagedPath(frameName(f), &path); !s) return fail(s.message);
+    if (Status s = out.stagedPath(frameName(f), &path); !s) return s;
     char comment[96];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
                   o.method.c_str());
     if (Status s = writeObj(path, shape, rig.triangles, comment); !s)
-      return fail(o.out_dir + "/" + frameName(f) + ": cannot write");
+      return Status::failure(o.out_dir + "/" + frameName(f) + ": cannot write");
   }
+  return Status::success();
+}
 
+/// report.json of `morph rig`.
+nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std::vector<std::string>& target_files,
+                                 const std::string& device, size_t frames, double preprocess_ms, double eval_total) {
   nlohmann::ordered_json target_list = nlohmann::ordered_json::array();
   for (size_t k = 0; k < rig.targets.size(); ++k)
     target_list.push_back({{"name", rig.targets[k].name},
                            {"file", target_files[k]},
                            {"moved_vertices", rig.targets[k].vertices.size()},
                            {"plane", rig.targets[k].plane}});
-  const nlohmann::ordered_json report = {
+  return {
       {"inputs", {{"neutral", o.neutral}, {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}}},
       {"method", o.method},
-      {"device", gpu ? gpu->describe() : std::string("cpu")},
-      {"frames", weights.frames.size()},
+      {"device", device},
+      {"frames", frames},
       {"vertices", rig.vertexCount()},
       {"triangles", rig.triangles.size()},
       {"entries", rig.entryCount()},
       {"targets", target_list},
-      {"timing_ms", {{"preprocess", preprocess_ms}, {"evaluate_per_frame_mean", eval_total / double(weights.frames.size())}}},
+      {"timing_ms", {{"preprocess", preprocess_ms}, {"evaluate_per_frame_mean", eval_total / double(frames)}}},
   };
+}
+
+int runRig(const RigOptions& o) {
+  InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
+  enableProgress(!o.quiet);
+  PlanOptions plan_options;
+  Method method{};
+  if (int code = rigPlanOptions(o, &plan_options, &method)) return code;
+  const auto start = std::chrono::steady_clock::now();
+  RigInputs in;
+  if (Status s = readRigInputs(o, &in); !s) return fail(s.message);
+  StagedDirectory out;
+  if (Status s = out.open(o.out_dir); !s) return fail(s.message);
+
+  Rig rig;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (Status s = buildRigFromFiles(o, in, plan_options, method, &rig); !s) return fail(s.message);
+  const double preprocess_ms = msSince(t0);
+  in.targets.clear();
+  std::unique_ptr<GpuRigFrames> gpu;
+  if (o.device == "gpu") {
+    gpu = std::make_unique<GpuRigFrames>();
+    if (Status s = gpu->create(rig, o.vk_device); !s) return fail("--device gpu: " + s.message);
+  }
+
+  const size_t frames = in.weights.frames.size();
+  double eval_total = 0.0;
+  auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
+  if (Status s = writeRigFrames(o, rig, in.weights, gpu.get(), out, *progress, &eval_total); !s)
+    return fail(s.message);
+  const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
+                                                  frames, preprocess_ms, eval_total);
   std::string path;
   if (Status s = out.stagedPath("report.json", &path); !s) return fail(s.message);
   if (Status s = writeFileAtomic(path, report.dump(2) + "\n"); !s) return fail(o.out_dir + "/report.json: cannot write");
@@ -206,8 +254,8 @@ int runRig(const RigOptions& o) {
     std::printf("morph rig: %zu vertices, %zu targets (%zu entries); %s on %s: %zu frames and report.json in %s "
                 "(preprocessing %.0f ms, evaluation %.3f ms/frame, %.0f ms in all)\n",
                 rig.vertexCount(), rig.targets.size(), rig.entryCount(), o.method.c_str(),
-                report["device"].get<std::string>().c_str(), weights.frames.size(), o.out_dir.c_str(), preprocess_ms,
-                eval_total / double(weights.frames.size()), msSince(start));
+                report["device"].get<std::string>().c_str(), frames, o.out_dir.c_str(), preprocess_ms,
+                eval_total / double(frames), msSince(start));
   return 0;
 }
 

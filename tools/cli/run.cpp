@@ -64,18 +64,14 @@ Status explainArapFailure(const Status& status, const std::string& from) {
                          status.message.substr(kPrefix.size()) + "; try --method axis or uniform, which need no solve");
 }
 
-int runCommand(const RunOptions& o) {
-  InterruptScope interrupt_scope;
-  enableProgress(!o.quiet);
-  MeshPair pair;
-  if (Status s = loadPair(o, &pair); !s) {
-    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
-    return 1;
-  }
-  PlanOptions plan_options;
-  plan_options.normals = o.normals;
-  if (o.per_part_planes) plan_options.scope = PlaneScope::Parts;
-  if (o.region_planes) plan_options.scope = PlaneScope::Regions;
+namespace {
+
+/// The plan options of `morph run` from its flags; prints the error and
+/// returns the exit code (2) on bad flags, 0 when they are good.
+int runPlanOptions(const RunOptions& o, PlanOptions* plan_options) {
+  plan_options->normals = o.normals;
+  if (o.per_part_planes) plan_options->scope = PlaneScope::Parts;
+  if (o.region_planes) plan_options->scope = PlaneScope::Regions;
   for (const auto& [flag, set] : {std::pair{"--per-part-planes", o.per_part_planes},
                                   std::pair{"--region-planes", o.region_planes}}) {
     if (set && !o.method.usesPlanes()) {
@@ -95,106 +91,141 @@ int runCommand(const RunOptions& o) {
       std::fprintf(stderr, "morph run: --plane: %s\n", error.c_str());
       return 2;
     }
-    plan_options.planes = {plane};
+    plan_options->planes = {plane};
   } else {
-    plan_options.planes = candidatePlanes(o.plane_count);
-    if (plan_options.planes.empty()) {
+    plan_options->planes = candidatePlanes(o.plane_count);
+    if (plan_options->planes.empty()) {
       std::fprintf(stderr, "morph run: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
       return 2;
     }
   }
-  GltfExportOptions gltf_options;
-  gltf_options.tolerance = o.gltf_tolerance;
-  gltf_options.method = o.method.kernel();
-  gltf_options.plan_attributes = o.gltf_plan;
-  if (!o.gltf.empty()) {
-    // Checked before the work, so that a bad option costs nothing.
-    if (!o.method.hasGpuPlan()) {
-      std::fprintf(stderr, "morph run: %s: --gltf bakes a plan's arcs, not --method arap's solves (use --method midpoint)\n",
-                   o.gltf.c_str());
-      return 2;
-    }
-    if (!endsWithGltf(o.gltf)) {
-      std::fprintf(stderr, "morph run: %s: --gltf needs a .glb or .gltf file name\n", o.gltf.c_str());
-      return 2;
-    }
-    if (!(o.gltf_tolerance > 0.0) || !std::isfinite(o.gltf_tolerance)) {
-      std::fprintf(stderr, "morph run: %s: --gltf-tolerance must be a positive number (got %g)\n", o.gltf.c_str(),
-                   o.gltf_tolerance);
-      return 2;
-    }
+  return 0;
+}
+
+/// --gltf's flags, checked before the work so that a bad option costs
+/// nothing; prints the error and returns 2, or 0 when they are good.
+int checkGltfOptions(const RunOptions& o) {
+  if (o.gltf.empty()) return 0;
+  if (!o.method.hasGpuPlan()) {
+    std::fprintf(stderr, "morph run: %s: --gltf bakes a plan's arcs, not --method arap's solves (use --method midpoint)\n",
+                 o.gltf.c_str());
+    return 2;
   }
+  if (!endsWithGltf(o.gltf)) {
+    std::fprintf(stderr, "morph run: %s: --gltf needs a .glb or .gltf file name\n", o.gltf.c_str());
+    return 2;
+  }
+  if (!(o.gltf_tolerance > 0.0) || !std::isfinite(o.gltf_tolerance)) {
+    std::fprintf(stderr, "morph run: %s: --gltf-tolerance must be a positive number (got %g)\n", o.gltf.c_str(),
+                 o.gltf_tolerance);
+    return 2;
+  }
+  return 0;
+}
+
+/// The glTF of `morph run --gltf`: written under a hidden name beside its
+/// destination after everything else is ready, and renamed into place after
+/// the frames: a failure or an interrupt before that removes it and leaves
+/// an existing file of that name as it was.
+struct GltfStage {
+  GltfExportOptions options;
+  GltfExportReport report;
+  std::string staged;  // the hidden name; empty without --gltf
+  bool written = false;
+
+  explicit GltfStage(const RunOptions& o) {
+    options.tolerance = o.gltf_tolerance;
+    options.method = o.method.kernel();
+    options.plan_attributes = o.gltf_plan;
+    if (o.gltf.empty()) return;
+    const size_t slash = o.gltf.find_last_of('/');
+    const size_t dot = o.gltf.find_last_of('.');
+    staged = o.gltf.substr(0, slash + 1) + ".morph-partial-" + std::to_string(::getpid()) + "-" +
+             o.gltf.substr(slash + 1, dot - slash - 1) + o.gltf.substr(dot);
+  }
+
+  /// morphPair's BeforeCommit: exports to the hidden name and adds "gltf" to
+  /// the report; none without --gltf. Keeps a reference to this stage.
+  BeforeCommit exporter(const RunOptions& o, const MeshPair& pair) {
+    if (o.gltf.empty()) return {};
+    return [this, &o, &pair](const Plan& plan, nlohmann::ordered_json* out) {
+      if (Status s = exportGltf(plan, pair.triangles, options, staged, &report); !s) {
+        if (s.message.rfind(staged, 0) == 0) s.message = o.gltf + s.message.substr(staged.size());
+        return s;
+      }
+      written = true;
+      (*out)["gltf"] = {{"path", o.gltf},
+                        {"method", toString(options.method)},
+                        {"targets", report.targets},
+                        {"targets_needed", report.targets_needed},
+                        {"capped", report.capped},
+                        {"tolerance", options.tolerance},
+                        {"tolerance_abs", report.tolerance_abs},
+                        {"chord_error_bound", report.bound_error},
+                        {"measured_error", report.measured_error},
+                        {"plan_attributes", options.plan_attributes},
+                        {"bytes", report.bytes}};
+      return Status::success();
+    };
+  }
+};
+
+/// The two lines `morph run` prints on success.
+void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResult& result,
+                     const GltfExportReport& gltf, double ms) {
+  const std::string method = result.report["method"].get<std::string>();
+  std::string gltf_note;
+  if (!o.gltf.empty()) {
+    char note[512];
+    std::snprintf(note, sizeof note, ", %s with %d morph target%s (chord error %.3g = %.3g x diagonal%s)",
+                  o.gltf.c_str(), gltf.targets, gltf.targets == 1 ? "" : "s", gltf.bound_error,
+                  gltf.diagonal > 0.0 ? gltf.bound_error / gltf.diagonal : 0.0,
+                  gltf.capped ? ("; capped: the tolerance needs " + std::to_string(gltf.targets_needed)).c_str()
+                              : "");
+    gltf_note = note;
+  }
+  std::printf("morph run: max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
+              method.c_str(), 100.0 * result.frames.max_deviation_method,
+              100.0 * result.frames.max_deviation_linear, result.preprocess_ms, result.frames.evaluate_ms_mean);
+  std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
+              "plane %s of %zu)\n",
+              o.frames, o.out_dir.c_str(), gltf_note.c_str(), ms / 1000.0, pair.vertexCount(),
+              pair.triangles.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
+              result.morph.plan().report.chosenTrial().plane.name.c_str(), result.morph.plan().report.trials.size());
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& o) {
+  InterruptScope interrupt_scope;
+  enableProgress(!o.quiet);
+  MeshPair pair;
+  if (Status s = loadPair(o, &pair); !s) {
+    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
+    return 1;
+  }
+  PlanOptions plan_options;
+  if (int code = runPlanOptions(o, &plan_options)) return code;
+  if (int code = checkGltfOptions(o)) return code;
   nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
   MorphResult result;
-  GltfExportReport gltf;
-  bool gltf_written = false;
-  BeforeCommit export_gltf;
-  // The glTF is written under a hidden name beside its destination after
-  // everything else is ready, and renamed into place after the frames: a
-  // failure or an interrupt before that removes it and leaves an existing
-  // file of that name as it was.
-  std::string staged_gltf;
-  if (!o.gltf.empty()) {
-    const size_t slash = o.gltf.find_last_of('/');
-    const size_t dot = o.gltf.find_last_of('.');
-    staged_gltf = o.gltf.substr(0, slash + 1) + ".morph-partial-" + std::to_string(::getpid()) + "-" +
-                  o.gltf.substr(slash + 1, dot - slash - 1) + o.gltf.substr(dot);
-    export_gltf = [&](const Plan& plan, nlohmann::ordered_json* report) {
-      if (Status s = exportGltf(plan, pair.triangles, gltf_options, staged_gltf, &gltf); !s) {
-        if (s.message.rfind(staged_gltf, 0) == 0) s.message = o.gltf + s.message.substr(staged_gltf.size());
-        return s;
-      }
-      gltf_written = true;
-      (*report)["gltf"] = {{"path", o.gltf},
-                           {"method", toString(gltf_options.method)},
-                           {"targets", gltf.targets},
-                           {"targets_needed", gltf.targets_needed},
-                           {"capped", gltf.capped},
-                           {"tolerance", gltf_options.tolerance},
-                           {"tolerance_abs", gltf.tolerance_abs},
-                           {"chord_error_bound", gltf.bound_error},
-                           {"measured_error", gltf.measured_error},
-                           {"plan_attributes", gltf_options.plan_attributes},
-                           {"bytes", gltf.bytes}};
-      return Status::success();
-    };
-  }
+  GltfStage gltf(o);
   auto start = Clock::now();
   if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device,
-                           export_gltf);
+                           gltf.exporter(o, pair));
       !s) {
-    if (gltf_written) std::remove(staged_gltf.c_str());
+    if (gltf.written) std::remove(gltf.staged.c_str());
     std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
     return exitCodeAfterFailure(1);
   }
-  if (gltf_written && std::rename(staged_gltf.c_str(), o.gltf.c_str()) != 0) {
+  if (gltf.written && std::rename(gltf.staged.c_str(), o.gltf.c_str()) != 0) {
     std::fprintf(stderr, "morph run: %s: cannot write (%s)\n", o.gltf.c_str(), std::strerror(errno));
-    std::remove(staged_gltf.c_str());
+    std::remove(gltf.staged.c_str());
     return 1;
   }
-  if (!o.quiet) {
-    const std::string method = result.report["method"].get<std::string>();
-    std::string gltf_note;
-    if (!o.gltf.empty()) {
-      char note[512];
-      std::snprintf(note, sizeof note, ", %s with %d morph target%s (chord error %.3g = %.3g x diagonal%s)",
-                    o.gltf.c_str(), gltf.targets, gltf.targets == 1 ? "" : "s", gltf.bound_error,
-                    gltf.diagonal > 0.0 ? gltf.bound_error / gltf.diagonal : 0.0,
-                    gltf.capped ? ("; capped: the tolerance needs " + std::to_string(gltf.targets_needed)).c_str()
-                                : "");
-      gltf_note = note;
-    }
-    std::printf("morph run: max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
-                method.c_str(), 100.0 * result.frames.max_deviation_method,
-                100.0 * result.frames.max_deviation_linear, result.preprocess_ms, result.frames.evaluate_ms_mean);
-    std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
-                "plane %s of %zu)\n",
-                o.frames, o.out_dir.c_str(), gltf_note.c_str(), msSince(start) / 1000.0, pair.vertexCount(),
-                pair.triangles.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
-                result.morph.plan().report.chosenTrial().plane.name.c_str(), result.morph.plan().report.trials.size());
-  }
+  if (!o.quiet) printRunSummary(o, pair, result, gltf.report, msSince(start));
   return 0;
 }
 

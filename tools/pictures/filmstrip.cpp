@@ -75,17 +75,19 @@ std::array<float, 3> frameColour(double t) {
   return c;
 }
 
-Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOptions& plan_options,
-                       const FilmstripOptions& o, Filmstrip* out) {
-  if (o.frames < 2 || o.frames > 16)
-    return Status::failure("-n must be between 2 and 16 (got " + std::to_string(o.frames) + ")");
-  if (o.methods.empty()) return Status::failure("--method: no method given");
-  const int rows = int(o.methods.size());
-  FilmstripLayout layout;
-  if (Status s = filmstripLayout(o.width, o.height, rows, o.frames, &layout); !s) return s;
+namespace {
 
-  // Frames of every row, on the CPU, each from its method's Morph.
+/// The CPU frames of a film strip and what frames them.
+struct StripFrames {
   std::vector<RasterMesh> meshes;  // meshes[r * frames + k]
+  glm::dvec3 lo{INFINITY}, hi{-INFINITY};  // their union bounding box
+  std::string plane;  // the paper's pipeline's plane, else axis's
+};
+
+/// Frames of every row, on the CPU, each from its method's Morph, with
+/// smooth normals.
+Status evaluateFrames(const MeshPair& pair, const PlanOptions& plan_options, const FilmstripOptions& o,
+                      StripFrames* out) {
   const VertexFaces vertex_faces = buildVertexFaces(pair.vertexCount(), pair.triangles);
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   std::string plane, axis_plane;
@@ -104,23 +106,25 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
         lo = glm::min(lo, glm::dvec3(p));
         hi = glm::max(hi, glm::dvec3(p));
       }
-      meshes.push_back(std::move(mesh));
+      out->meshes.push_back(std::move(mesh));
     }
   }
   if (plane.empty()) plane = axis_plane;
   if (!(lo.x <= hi.x)) lo = hi = glm::dvec3(0.0);  // no vertices
-  std::vector<uint32_t> indices;
-  indices.reserve(pair.triangles.size() * 3);
-  for (const Triangle& tri : pair.triangles)
-    for (int c = 0; c < 3; ++c) indices.push_back(tri[c]);
+  out->lo = lo;
+  out->hi = hi;
+  out->plane = plane;
+  return Status::success();
+}
 
-  const int cell = layout.cells[0][0].width;
-  const Camera camera = frameBox(lo, hi, o.view, 1.0, kFilmstripMargin);
+/// The draws of every cell: the frame cells, then every frame over the
+/// others in the last cell of each row.
+std::vector<RasterDraw> cellDraws(const FilmstripLayout& layout, const Camera& camera, const FilmstripOptions& o) {
+  const int rows = int(o.methods.size());
   std::vector<RasterDraw> draws;
   for (int r = 0; r < rows; ++r) {
     for (int k = 0; k <= o.frames; ++k) {
       const FilmstripLayout::Rect& c = layout.cells[r][k];
-      // The frame cells, then every frame over the others in the last cell.
       const int first = k < o.frames ? k : 0, last = k < o.frames ? k : o.frames - 1;
       for (int f = first; f <= last; ++f) {
         RasterDraw d;
@@ -136,13 +140,15 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
       }
     }
   }
-  std::unique_ptr<Rasteriser> raster;
-  if (Status s = Rasteriser::create(context, o.width, o.height, &raster); !s) return s;
-  std::vector<uint8_t> rgba;
-  if (Status s = raster->render(indices, meshes, draws, {1.0f, 1.0f, 1.0f}, &rgba); !s) return s;
+  return draws;
+}
 
-  // Silhouette outlines in the superimposed cell: the pixels of frame k's
-  // own cell that are covered and have an uncovered pixel within `radius`.
+/// Silhouette outlines in the superimposed cell: the pixels of frame k's
+/// own cell that are covered and have an uncovered pixel within `radius`.
+void outlineSilhouettes(const FilmstripLayout& layout, const FilmstripOptions& o, std::vector<uint8_t>* pixels) {
+  std::vector<uint8_t>& rgba = *pixels;
+  const int rows = int(o.methods.size());
+  const int cell = layout.cells[0][0].width;
   const int radius = cell >= 160 ? 2 : 1;
   auto covered = [&](int x, int y) { return rgba[(size_t(y) * o.width + x) * 4 + 3] >= 128; };
   for (int r = 0; r < rows; ++r) {
@@ -167,6 +173,60 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
         }
     }
   }
+}
+
+/// Title, subtitle, column headings and row labels.
+void drawStripText(const FilmstripLayout& layout, const FilmstripOptions& o, Canvas* canvas) {
+  const int rows = int(o.methods.size());
+  const int cell = layout.cells[0][0].width;
+  const Rgb text{30, 30, 30}, muted{95, 95, 95};
+  const double title_scale = std::min(2.2, (o.width - 16) / std::max(1.0, fontWidth(asciiText(o.title)) + 0.45));
+  canvas->text(o.title, o.width / 2.0, layout.title_y, title_scale, Align::Centre, false, {0, 0, 0}, true);
+  const std::string subtitle = std::string("view ") + toString(o.view) +
+                               ", one camera for all cells; colour by t: blue 0, purple 0.5, orange 1; "
+                               "last column: all frames superimposed";
+  const double subtitle_scale = std::min(1.5, (o.width - 16) / std::max(1.0, fontWidth(asciiText(subtitle))));
+  canvas->text(subtitle, o.width / 2.0, layout.subtitle_y, subtitle_scale, Align::Centre, false, muted);
+  const double label_scale = std::clamp(cell / 90.0, 1.2, 2.2);
+  for (int k = 0; k <= o.frames; ++k) {
+    const FilmstripLayout::Rect& c = layout.cells[0][k];
+    const std::string heading = k < o.frames ? tLabel(double(k) / (o.frames - 1)) : "all frames";
+    const double fit = (c.width - 2.0) / std::max(1.0, fontWidth(heading));  // no wider than its cell
+    canvas->text(heading, c.x + c.width / 2.0, layout.header_y, std::min({label_scale, 1.8, fit}), Align::Centre,
+                 false, text);
+  }
+  for (int r = 0; r < rows; ++r) {
+    const FilmstripLayout::Rect& c = layout.cells[r][0];
+    canvas->text(o.methods[r].name(), layout.label_x, c.y + c.height / 2.0, label_scale, Align::Right, false, text,
+                 true);
+  }
+}
+
+}  // namespace
+
+Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOptions& plan_options,
+                       const FilmstripOptions& o, Filmstrip* out) {
+  if (o.frames < 2 || o.frames > 16)
+    return Status::failure("-n must be between 2 and 16 (got " + std::to_string(o.frames) + ")");
+  if (o.methods.empty()) return Status::failure("--method: no method given");
+  const int rows = int(o.methods.size());
+  FilmstripLayout layout;
+  if (Status s = filmstripLayout(o.width, o.height, rows, o.frames, &layout); !s) return s;
+
+  StripFrames frames;
+  if (Status s = evaluateFrames(pair, plan_options, o, &frames); !s) return s;
+  std::vector<uint32_t> indices;
+  indices.reserve(pair.triangles.size() * 3);
+  for (const Triangle& tri : pair.triangles)
+    for (int c = 0; c < 3; ++c) indices.push_back(tri[c]);
+
+  const Camera camera = frameBox(frames.lo, frames.hi, o.view, 1.0, kFilmstripMargin);
+  const std::vector<RasterDraw> draws = cellDraws(layout, camera, o);
+  std::unique_ptr<Rasteriser> raster;
+  if (Status s = Rasteriser::create(context, o.width, o.height, &raster); !s) return s;
+  std::vector<uint8_t> rgba;
+  if (Status s = raster->render(indices, frames.meshes, draws, {1.0f, 1.0f, 1.0f}, &rgba); !s) return s;
+  outlineSilhouettes(layout, o, &rgba);
 
   Canvas canvas(o.width, o.height);
   for (int y = 0; y < o.height; ++y)
@@ -174,26 +234,7 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
       const uint8_t* p = &rgba[(size_t(y) * o.width + x) * 4];
       if (p[0] != 255 || p[1] != 255 || p[2] != 255) canvas.blend(x, y, {p[0], p[1], p[2]}, 1.0);
     }
-  const Rgb text{30, 30, 30}, muted{95, 95, 95};
-  const double title_scale = std::min(2.2, (o.width - 16) / std::max(1.0, fontWidth(asciiText(o.title)) + 0.45));
-  canvas.text(o.title, o.width / 2.0, layout.title_y, title_scale, Align::Centre, false, {0, 0, 0}, true);
-  const std::string subtitle = std::string("view ") + toString(o.view) +
-                               ", one camera for all cells; colour by t: blue 0, purple 0.5, orange 1; "
-                               "last column: all frames superimposed";
-  const double subtitle_scale = std::min(1.5, (o.width - 16) / std::max(1.0, fontWidth(asciiText(subtitle))));
-  canvas.text(subtitle, o.width / 2.0, layout.subtitle_y, subtitle_scale, Align::Centre, false, muted);
-  const double label_scale = std::clamp(cell / 90.0, 1.2, 2.2);
-  for (int k = 0; k <= o.frames; ++k) {
-    const FilmstripLayout::Rect& c = layout.cells[0][k];
-    const std::string heading = k < o.frames ? tLabel(double(k) / (o.frames - 1)) : "all frames";
-    const double fit = (c.width - 2.0) / std::max(1.0, fontWidth(heading));  // no wider than its cell
-    canvas.text(heading, c.x + c.width / 2.0, layout.header_y, std::min({label_scale, 1.8, fit}), Align::Centre,
-                false, text);
-  }
-  for (int r = 0; r < rows; ++r) {
-    const FilmstripLayout::Rect& c = layout.cells[r][0];
-    canvas.text(o.methods[r].name(), layout.label_x, c.y + c.height / 2.0, label_scale, Align::Right, false, text, true);
-  }
+  drawStripText(layout, o, &canvas);
 
   Filmstrip result;
   result.width = o.width;
@@ -201,9 +242,9 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   result.rgb = canvas.bytes();
   if (Status s = canvas.png(&result.png); !s) return s;
   result.layout = std::move(layout);
-  result.plane = plane;
-  result.box_lo = lo;
-  result.box_hi = hi;
+  result.plane = frames.plane;
+  result.box_lo = frames.lo;
+  result.box_hi = frames.hi;
   *out = std::move(result);
   return Status::success();
 }

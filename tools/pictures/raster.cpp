@@ -251,6 +251,14 @@ struct Rasteriser::Impl {
     return Status::success();
   }
 
+  // The steps of render(), defined below it.
+  struct Buffers;  // the host-visible vertex and index buffers of one render()
+  Status checkDraws(const std::vector<uint32_t>& indices, const std::vector<RasterMesh>& meshes,
+                    const std::vector<RasterDraw>& draws, std::vector<VkDeviceSize>* offsets,
+                    VkDeviceSize* vertex_bytes) const;
+  void clearReadback(const std::array<float, 3>& background);
+  void recordRun(VkCommandBuffer cmd, const std::vector<RasterDraw>& draws, size_t first, size_t end,
+                 const Buffers& buffers, const VkClearValue* clears) const;
 };
 
 Status Rasteriser::create(vk::Context& context, int width, int height, std::unique_ptr<Rasteriser>* out) {
@@ -314,47 +322,28 @@ int Rasteriser::width() const { return impl_->width; }
 int Rasteriser::height() const { return impl_->height; }
 int Rasteriser::samples() const { return int(impl_->samples); }
 
-Status Rasteriser::render(const std::vector<uint32_t>& indices, const std::vector<RasterMesh>& meshes,
-                          const std::vector<RasterDraw>& draws, const std::array<float, 3>& background,
-                          std::vector<uint8_t>* rgba) {
-  Impl& m = *impl_;
-  if (indices.size() % 3 != 0) return Status::failure("raster: the index count is not a multiple of 3");
-  uint32_t max_index = 0;
-  for (uint32_t i : indices) max_index = std::max(max_index, i);
-  std::vector<VkDeviceSize> offsets(meshes.size());
-  VkDeviceSize vertex_bytes = 0;
-  for (size_t k = 0; k < meshes.size(); ++k) {
-    const RasterMesh& mesh = meshes[k];
-    if (mesh.normals.size() != mesh.positions.size())
-      return Status::failure("raster: mesh " + std::to_string(k) + " has " + std::to_string(mesh.positions.size()) +
-                             " positions but " + std::to_string(mesh.normals.size()) + " normals");
-    if (!indices.empty() && max_index >= mesh.positions.size())
-      return Status::failure("raster: index " + std::to_string(max_index) + " is beyond mesh " + std::to_string(k) +
-                             "'s " + std::to_string(mesh.positions.size()) + " vertices");
-    offsets[k] = vertex_bytes;
-    vertex_bytes += VkDeviceSize(mesh.positions.size()) * MORPH_RASTER_VERTEX_STRIDE;
+/// Host-visible: written by render(), read by the draws after the
+/// submission; released when render() returns.
+struct Rasteriser::Impl::Buffers {
+  vk::Context& context;
+  vk::HostBuffer vertices, indices;
+  std::vector<VkDeviceSize> offsets;  // of each mesh in `vertices`
+  uint32_t index_count = 0;
+  bool indexed = false;  // any indices
+  ~Buffers() {
+    context.destroyHostBuffer(&vertices);
+    context.destroyHostBuffer(&indices);
   }
-  for (const RasterDraw& d : draws) {
-    if (d.mesh >= meshes.size()) return Status::failure("raster: a draw names mesh " + std::to_string(d.mesh));
-    if (d.width < 1 || d.height < 1 || d.x < 0 || d.y < 0 || d.x + d.width > m.width || d.y + d.height > m.height)
-      return Status::failure("raster: a viewport lies outside the image");
-  }
+};
 
-  // Host-visible: written here, read by the draws after the submission.
-  vk::HostBuffer vertices, index_buffer;
-  struct Release {
-    vk::Context& context;
-    vk::HostBuffer& a;
-    vk::HostBuffer& b;
-    ~Release() {
-      context.destroyHostBuffer(&a);
-      context.destroyHostBuffer(&b);
-    }
-  } release{*m.context, vertices, index_buffer};
-  if (Status s = m.context->createHostBuffer(vertex_bytes, &vertices); !s) return s;
-  if (Status s = m.context->createHostBuffer(indices.size() * 4, &index_buffer); !s) return s;
+namespace {
+
+/// Every mesh's positions and normals (8 floats per vertex) at its offset,
+/// and the indices.
+void uploadMeshes(const std::vector<uint32_t>& indices, const std::vector<RasterMesh>& meshes,
+                  const std::vector<VkDeviceSize>& offsets, vk::HostBuffer* vertices, vk::HostBuffer* index_buffer) {
   for (size_t k = 0; k < meshes.size(); ++k) {
-    float* f = reinterpret_cast<float*>(static_cast<char*>(vertices.mapped) + offsets[k]);
+    float* f = reinterpret_cast<float*>(static_cast<char*>(vertices->mapped) + offsets[k]);
     const RasterMesh& mesh = meshes[k];
     for (size_t i = 0; i < mesh.positions.size(); ++i, f += 8) {
       const glm::vec3 &p = mesh.positions[i], &n = mesh.normals[i];
@@ -362,78 +351,41 @@ Status Rasteriser::render(const std::vector<uint32_t>& indices, const std::vecto
       std::memcpy(f, v, sizeof v);
     }
   }
-  if (!indices.empty()) std::memcpy(index_buffer.mapped, indices.data(), indices.size() * 4);
+  if (!indices.empty()) std::memcpy(index_buffer->mapped, indices.data(), indices.size() * 4);
+}
 
-  // Pixels outside every viewport stay background, alpha 0; the GPU copies
-  // each pass into its rectangle of this buffer.
-  {
-    uint8_t bg[4];
-    for (int c = 0; c < 3; ++c) bg[c] = uint8_t(std::lround(std::clamp(background[c], 0.0f, 1.0f) * 255.0f));
-    bg[3] = 0;
-    uint8_t* p = static_cast<uint8_t*>(m.readback.mapped);
-    for (size_t i = 0; i < size_t(m.width) * m.height; ++i) std::memcpy(p + 4 * i, bg, 4);
-  }
+/// The end of the run of draws with the same rectangle as draws[first].
+size_t runEnd(const std::vector<RasterDraw>& draws, size_t first) {
+  const RasterDraw& head = draws[first];
+  size_t end = first + 1;
+  while (end < draws.size() && draws[end].x == head.x && draws[end].y == head.y &&
+         draws[end].width == head.width && draws[end].height == head.height)
+    ++end;
+  return end;
+}
+
+}  // namespace
+
+Status Rasteriser::render(const std::vector<uint32_t>& indices, const std::vector<RasterMesh>& meshes,
+                          const std::vector<RasterDraw>& draws, const std::array<float, 3>& background,
+                          std::vector<uint8_t>* rgba) {
+  Impl& m = *impl_;
+  Impl::Buffers buffers{*m.context};
+  VkDeviceSize vertex_bytes = 0;
+  if (Status s = m.checkDraws(indices, meshes, draws, &buffers.offsets, &vertex_bytes); !s) return s;
+  if (Status s = m.context->createHostBuffer(vertex_bytes, &buffers.vertices); !s) return s;
+  if (Status s = m.context->createHostBuffer(indices.size() * 4, &buffers.indices); !s) return s;
+  buffers.index_count = uint32_t(indices.size());
+  buffers.indexed = !indices.empty();
+  uploadMeshes(indices, meshes, buffers.offsets, &buffers.vertices, &buffers.indices);
+  m.clearReadback(background);
   const Status submitted = m.context->submitAndWait([&](VkCommandBuffer cmd) {
     VkClearValue clears[3]{};
     clears[0].color = {{background[0], background[1], background[2], 0.0f}};
     clears[1].depthStencil = {1.0f, 0};
-    // One render pass per run of draws with the same rectangle, drawn at the
-    // attachments' origin and copied into place: the same draws give the same
-    // pixels wherever their rectangle lies (a float viewport offset would
-    // round the vertices differently from one place to another).
     for (size_t first = 0; first < draws.size();) {
-      const RasterDraw& head = draws[first];
-      size_t end = first + 1;
-      while (end < draws.size() && draws[end].x == head.x && draws[end].y == head.y &&
-             draws[end].width == head.width && draws[end].height == head.height)
-        ++end;
-      const VkExtent2D extent{uint32_t(head.width), uint32_t(head.height)};
-      VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-      rb.renderPass = m.render_pass;
-      rb.framebuffer = m.framebuffer;
-      rb.renderArea = {{0, 0}, extent};
-      rb.clearValueCount = 2;
-      rb.pClearValues = clears;
-      vkCmdBeginRenderPass(cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.pipeline);
-      if (!indices.empty()) vkCmdBindIndexBuffer(cmd, index_buffer.buffer, 0, VK_INDEX_TYPE_UINT32);
-      const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-      const VkRect2D scissor{{0, 0}, extent};
-      vkCmdSetViewport(cmd, 0, 1, &viewport);
-      vkCmdSetScissor(cmd, 0, 1, &scissor);
-      for (size_t i = first; i < end; ++i) {
-        const RasterDraw& d = draws[i];
-        if (d.clear_depth && i > first) {  // the pass starts with depth cleared
-          VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
-          clear.clearValue.depthStencil = {1.0f, 0};
-          const VkClearRect rect{scissor, 0, 1};
-          vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
-        }
-        if (indices.empty()) continue;
-        RasterPush push{};
-        std::memcpy(push.view_proj, &d.view_proj[0][0], sizeof push.view_proj);
-        std::memcpy(push.colour, d.colour.data(), sizeof push.colour);
-        push.light[0] = d.light.x, push.light[1] = d.light.y, push.light[2] = d.light.z, push.light[3] = d.ambient;
-        vkCmdPushConstants(cmd, m.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push,
-                           &push);
-        const VkDeviceSize offset = offsets[d.mesh];
-        vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &offset);
-        vkCmdDrawIndexed(cmd, uint32_t(indices.size()), 1, 0, 0, 0);
-      }
-      vkCmdEndRenderPass(cmd);
-      VkBufferImageCopy copy{};
-      copy.bufferOffset = (VkDeviceSize(head.y) * m.width + head.x) * 4;
-      copy.bufferRowLength = uint32_t(m.width);
-      copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      copy.imageExtent = {extent.width, extent.height, 1};
-      vkCmdCopyImageToBuffer(cmd, m.samples != VK_SAMPLE_COUNT_1_BIT ? m.resolve.image : m.colour.image,
-                             VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m.readback.buffer, 1, &copy);
-      // Copies into the same buffer, one after the other (their rows interleave).
-      VkMemoryBarrier after_copy{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-      after_copy.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-      after_copy.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_READ_BIT;
-      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT,
-                           0, 1, &after_copy, 0, nullptr, 0, nullptr);
+      const size_t end = runEnd(draws, first);
+      m.recordRun(cmd, draws, first, end, buffers, clears);
       first = end;
     }
   });
@@ -442,6 +394,101 @@ Status Rasteriser::render(const std::vector<uint32_t>& indices, const std::vecto
   rgba->resize(bytes);
   std::memcpy(rgba->data(), m.readback.mapped, bytes);
   return Status::success();
+}
+
+/// render()'s checks of its arguments; the offset of each mesh in the vertex
+/// buffer and its size.
+Status Rasteriser::Impl::checkDraws(const std::vector<uint32_t>& indices, const std::vector<RasterMesh>& meshes,
+                                    const std::vector<RasterDraw>& draws, std::vector<VkDeviceSize>* offsets,
+                                    VkDeviceSize* vertex_bytes) const {
+  if (indices.size() % 3 != 0) return Status::failure("raster: the index count is not a multiple of 3");
+  uint32_t max_index = 0;
+  for (uint32_t i : indices) max_index = std::max(max_index, i);
+  offsets->assign(meshes.size(), 0);
+  *vertex_bytes = 0;
+  for (size_t k = 0; k < meshes.size(); ++k) {
+    const RasterMesh& mesh = meshes[k];
+    if (mesh.normals.size() != mesh.positions.size())
+      return Status::failure("raster: mesh " + std::to_string(k) + " has " + std::to_string(mesh.positions.size()) +
+                             " positions but " + std::to_string(mesh.normals.size()) + " normals");
+    if (!indices.empty() && max_index >= mesh.positions.size())
+      return Status::failure("raster: index " + std::to_string(max_index) + " is beyond mesh " + std::to_string(k) +
+                             "'s " + std::to_string(mesh.positions.size()) + " vertices");
+    (*offsets)[k] = *vertex_bytes;
+    *vertex_bytes += VkDeviceSize(mesh.positions.size()) * MORPH_RASTER_VERTEX_STRIDE;
+  }
+  for (const RasterDraw& d : draws) {
+    if (d.mesh >= meshes.size()) return Status::failure("raster: a draw names mesh " + std::to_string(d.mesh));
+    if (d.width < 1 || d.height < 1 || d.x < 0 || d.y < 0 || d.x + d.width > width || d.y + d.height > height)
+      return Status::failure("raster: a viewport lies outside the image");
+  }
+  return Status::success();
+}
+
+/// Pixels outside every viewport stay background, alpha 0; the GPU copies
+/// each pass into its rectangle of the readback buffer.
+void Rasteriser::Impl::clearReadback(const std::array<float, 3>& background) {
+  uint8_t bg[4];
+  for (int c = 0; c < 3; ++c) bg[c] = uint8_t(std::lround(std::clamp(background[c], 0.0f, 1.0f) * 255.0f));
+  bg[3] = 0;
+  uint8_t* p = static_cast<uint8_t*>(readback.mapped);
+  for (size_t i = 0; i < size_t(width) * height; ++i) std::memcpy(p + 4 * i, bg, 4);
+}
+
+/// One render pass per run of draws [first, end) with the same rectangle,
+/// drawn at the attachments' origin and copied into place: the same draws
+/// give the same pixels wherever their rectangle lies (a float viewport
+/// offset would round the vertices differently from one place to another).
+void Rasteriser::Impl::recordRun(VkCommandBuffer cmd, const std::vector<RasterDraw>& draws, size_t first, size_t end,
+                                 const Buffers& buffers, const VkClearValue* clears) const {
+  const RasterDraw& head = draws[first];
+  const bool indexed = buffers.indexed;
+  const VkExtent2D extent{uint32_t(head.width), uint32_t(head.height)};
+  VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rb.renderPass = render_pass;
+  rb.framebuffer = framebuffer;
+  rb.renderArea = {{0, 0}, extent};
+  rb.clearValueCount = 2;
+  rb.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  if (indexed) vkCmdBindIndexBuffer(cmd, buffers.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  for (size_t i = first; i < end; ++i) {
+    const RasterDraw& d = draws[i];
+    if (d.clear_depth && i > first) {  // the pass starts with depth cleared
+      VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
+      clear.clearValue.depthStencil = {1.0f, 0};
+      const VkClearRect rect{scissor, 0, 1};
+      vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
+    }
+    if (!indexed) continue;
+    RasterPush push{};
+    std::memcpy(push.view_proj, &d.view_proj[0][0], sizeof push.view_proj);
+    std::memcpy(push.colour, d.colour.data(), sizeof push.colour);
+    push.light[0] = d.light.x, push.light[1] = d.light.y, push.light[2] = d.light.z, push.light[3] = d.ambient;
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+    const VkDeviceSize offset = buffers.offsets[d.mesh];
+    vkCmdBindVertexBuffers(cmd, 0, 1, &buffers.vertices.buffer, &offset);
+    vkCmdDrawIndexed(cmd, buffers.index_count, 1, 0, 0, 0);
+  }
+  vkCmdEndRenderPass(cmd);
+  VkBufferImageCopy copy{};
+  copy.bufferOffset = (VkDeviceSize(head.y) * width + head.x) * 4;
+  copy.bufferRowLength = uint32_t(width);
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {extent.width, extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, samples != VK_SAMPLE_COUNT_1_BIT ? resolve.image : colour.image,
+                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &copy);
+  // Copies into the same buffer, one after the other (their rows interleave).
+  VkMemoryBarrier after_copy{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  after_copy.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  after_copy.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT,
+                       0, 1, &after_copy, 0, nullptr, 0, nullptr);
 }
 
 }  // namespace morph::tools
