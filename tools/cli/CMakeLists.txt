@@ -6,5 +6,4 @@ add_executable(morph morph.cpp run.cpp morph_pair.cpp run_report.cpp demo.cpp ou
 target_link_libraries(morph PRIVATE morph_pictures morph_shapes morph_io morph_engine morph_vk_util
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(morph PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-missing-field-initializers>)
-target_compile_definitions(morph PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases")
 set_target_properties(morph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)  # build/tools/morph, as the docs say

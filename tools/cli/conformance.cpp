@@ -2,8 +2,6 @@
 // (morph/vk/conformance.h) against any installed Vulkan driver.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -26,18 +24,6 @@ struct ConformanceCli {
   bool validation = false;
 };
 
-// --cases, else the source tree's tests/cases (compiled in) while it exists,
-// else $MORPH_CASES.
-std::string casesDir(const ConformanceCli& o) {
-  if (!o.cases.empty()) return o.cases;
-#ifdef MORPH_CASES_DIR
-  std::error_code ec;
-  if (std::filesystem::is_directory(MORPH_CASES_DIR, ec)) return MORPH_CASES_DIR;
-#endif
-  if (const char* env = std::getenv("MORPH_CASES")) return env;
-  return {};
-}
-
 // JSON numbers cannot be inf or NaN: such values are written as strings.
 nlohmann::json number(double v) {
   if (std::isfinite(v)) return v;
@@ -55,11 +41,11 @@ int run(const ConformanceCli& o) {
     return 2;
   }
   vk::ConformanceOptions conf;
-  conf.cases_dir = casesDir(o);
+  conf.cases_dir = o.cases;  // none: the generated records only
   conf.random_records = o.records;
   conf.seed = o.seed;
   if (conf.cases_dir.empty())
-    std::fprintf(stderr, "morph conformance: no case directory (--cases DIR or MORPH_CASES): random records only\n");
+    std::fprintf(stderr, "morph conformance: no --cases DIR: generated records only (random records, invocations)\n");
   std::vector<vk::CaseResult> results;
   if (Status s = vk::runConformance(*context, conf, &results); !s) {
     std::fprintf(stderr, "morph conformance: %s\n", s.message.c_str());
@@ -129,13 +115,14 @@ void registerConformance(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<ConformanceCli>();
   CLI::App* cmd = app.add_subcommand(
       "conformance",
-      "check the GPU kernel against the CPU reference on the edge corpus and random records: per case the "
-      "max error against the bound of morph/vk/tolerance.h, bit-exact endpoints, sentinels, repeat runs, "
-      "invocation counts");
+      "check the GPU kernel against the CPU reference on random records and, with --cases DIR, the edge "
+      "corpus: per case the max error against the bound of morph/vk/tolerance.h, bit-exact endpoints, "
+      "sentinels, repeat runs, invocation counts");
   cmd->add_option("--device", o->device,
                   "Vulkan device: 0-based index or name substring (default: $MORPH_DEVICE, else lavapipe, else 0)");
   cmd->add_option("--cases", o->cases,
-                  "directory of *.json edge cases (default: the source tree's tests/cases, else $MORPH_CASES)");
+                  "directory of *.json edge cases (the source tree's tests/cases); without it only the generated "
+                  "cases run: the random records of each method and the invocation counts");
   cmd->add_option("--json", o->json, "also write the results, device and driver to this JSON file");
   cmd->add_option("--records", o->records, "random plan records per method")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random records")->capture_default_str();
