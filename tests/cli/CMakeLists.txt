@@ -48,3 +48,8 @@ set_tests_properties(cli.render PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RET
 # `morph rig`: frames from a weights CSV, exact neutral and single targets, bad input, GPU against CPU.
 add_test(NAME cli.rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.rig PROPERTIES LABELS "cpu;gpu;cli" TIMEOUT 300)
+# tools/ calls the engine through its public headers only: any #include of an
+# engine/src/ header (or a link to morph_engine_internal) under tools/ fails,
+# naming the file and line.
+add_test(NAME cli.no_internal_headers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_internal_headers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.no_internal_headers PROPERTIES LABELS "cpu;cli" TIMEOUT 60)
