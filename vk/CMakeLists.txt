@@ -53,7 +53,7 @@ foreach(file arc.comp lerp.comp copy.comp normals.comp rig.comp rig_linear.comp 
   list(APPEND MORPH_SPIRV_FILES ${spv})
 endforeach()
 add_custom_target(morph_shaders DEPENDS ${MORPH_SHADER_HEADERS})
-# The surface shaders of `morph render` (tools/raster.cpp): an interface
+# The surface shaders of `morph render` (tools/pictures/raster.cpp): an interface
 # target giving their generated headers and shaders/raster_interface.h.
 add_custom_target(morph_graphics_shader_headers DEPENDS ${MORPH_GRAPHICS_SHADER_HEADERS})
 add_library(morph_graphics_shaders INTERFACE)

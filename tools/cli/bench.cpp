@@ -1,4 +1,4 @@
-// tools/bench.cpp — `morph bench`: GPU kernel timings against each other and the CPU.
+// tools/cli/bench.cpp — `morph bench`: GPU kernel timings against each other and the CPU.
 //
 // For each mesh size, one run times, on the same device:
 //   - the arc kernel (methods uniform and paper), the linear-lerp kernel and a

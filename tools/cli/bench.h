@@ -1,4 +1,4 @@
-// tools/bench.h — what the files of `morph bench` share: the options, the
+// tools/cli/bench.h — what the files of `morph bench` share: the options, the
 // results, and the functions of each step.
 //
 //   bench.cpp         the command line and the order of the steps

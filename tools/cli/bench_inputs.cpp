@@ -1,4 +1,4 @@
-// tools/bench_inputs.cpp — `morph bench`: the meshes and rigs it times.
+// tools/cli/bench_inputs.cpp — `morph bench`: the meshes and rigs it times.
 //
 // Meshes: closed capsules (morph::capsuleMesh) bent by 90° (morph::bent),
 // sized to the requested vertex count within 1 %; the ICT face rig (neutral →

@@ -1,4 +1,4 @@
-// tools/bench_plans.cpp — `morph bench` (without --rig): the plan kernels'
+// tools/cli/bench_plans.cpp — `morph bench` (without --rig): the plan kernels'
 // runs. For each mesh, frame by frame, the arc kernel (methods uniform and
 // paper), the lerp and the copy kernel, each timed by a timestamp pair around
 // its cmdEvaluate with one submit and wait per frame, then the CPU reference

@@ -1,4 +1,4 @@
-// tools/bench_report.cpp — `morph bench`: what it reports. The table on
+// tools/cli/bench_report.cpp — `morph bench`: what it reports. The table on
 // stdout, everything with every sample to --json, one row per (mesh, kernel)
 // to --csv; and the same for `morph bench --rig` (table and JSON).
 #include <cstdio>

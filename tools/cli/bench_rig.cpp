@@ -1,4 +1,4 @@
-// tools/bench_rig.cpp — `morph bench --rig`: the rig kernels' runs.
+// tools/cli/bench_rig.cpp — `morph bench --rig`: the rig kernels' runs.
 //
 // The rig kernels of morph/vk/rig.h, arc (uniform) against linear (classic
 // blend shapes over the same sparse entries), and the CPU reference

@@ -1,4 +1,4 @@
-// tools/bench_timing.cpp — `morph bench`: one frame timed on the device (a
+// tools/cli/bench_timing.cpp — `morph bench`: one frame timed on the device (a
 // timestamp pair around it, the output buffer it writes) and the statistics
 // of the samples.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// tools/commands.h — each subcommand registers its options on the CLI11 app
+// tools/cli/commands.h — each subcommand registers its options on the CLI11 app
 // and runs when parsed; main() only wires them together.
 #pragma once
 

@@ -1,4 +1,4 @@
-// tools/conformance.cpp — `morph conformance`: the GPU conformance suite
+// tools/cli/conformance.cpp — `morph conformance`: the GPU conformance suite
 // (morph/vk/conformance.h) against any installed Vulkan driver.
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// tools/gpu_frames.h — evaluating frames on a Vulkan device for `morph run
+// tools/cli/gpu_frames.h — evaluating frames on a Vulkan device for `morph run
 // --device gpu`: the standalone context plays the host of the embeddable
 // evaluator, and each frame is read back.
 #pragma once

@@ -1,4 +1,4 @@
-// tools/interrupt.h — SIGINT and SIGTERM during commands that write files.
+// tools/cli/interrupt.h — SIGINT and SIGTERM during commands that write files.
 //
 // While an InterruptScope is alive, the first SIGINT or SIGTERM only records
 // the signal (the handler is async-signal-safe: it stores a number); the

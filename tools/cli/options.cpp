@@ -1,4 +1,4 @@
-// tools/options.cpp — option values shared by the subcommands.
+// tools/cli/options.cpp — option values shared by the subcommands.
 #include "options.h"
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-// tools/options.h — options shared by the subcommands that take a mesh pair
+// tools/cli/options.h — options shared by the subcommands that take a mesh pair
 // (`morph plot`, `morph render`): the inputs, the plan options and picture
 // sizes.
 #pragma once

@@ -1,4 +1,4 @@
-// tools/output.h — writing a run's results: staged frame directories and the
+// tools/cli/output.h — writing a run's results: staged frame directories and the
 // report. Nothing appears under the destination until everything is written.
 #pragma once
 

@@ -1,4 +1,4 @@
-// tools/progress.h — progress of long work on stderr, for a person watching.
+// tools/cli/progress.h — progress of long work on stderr, for a person watching.
 //
 // Shown only when stderr is a terminal and the command was not given -q:
 // a single line rewritten in place ("\r…", at most ten times a second) and

@@ -1,4 +1,4 @@
-// tools/render.cpp — `morph render`: the morph rasterised into a PNG on a
+// tools/cli/render.cpp — `morph render`: the morph rasterised into a PNG on a
 // Vulkan device (tools/filmstrip.h), one row per method.
 #include <cstdio>
 #include <memory>

@@ -1,4 +1,4 @@
-// tools/rig.cpp — `morph rig NEUTRAL TARGETS… --weights FILE.csv -o DIR` (or
+// tools/cli/rig.cpp — `morph rig NEUTRAL TARGETS… --weights FILE.csv -o DIR` (or
 // `morph rig FILE.gltf --weights …`): a face rig's frames (morph/rig.h), one
 // per row of the weights CSV (morph/rig_io.h), on the CPU reference or the GPU
 // rig kernel.

@@ -1,4 +1,4 @@
-// tools/run.h — `morph run` and the pipeline it shares with `morph demo`:
+// tools/cli/run.h — `morph run` and the pipeline it shares with `morph demo`:
 // mesh pair → plan → frames + report.
 #pragma once
 

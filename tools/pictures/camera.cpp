@@ -1,4 +1,4 @@
-// tools/camera.cpp — the orthographic framing camera of `morph render`.
+// tools/pictures/camera.cpp — the orthographic framing camera of `morph render`.
 #include "camera.h"
 
 #include <algorithm>

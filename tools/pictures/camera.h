@@ -1,4 +1,4 @@
-// tools/camera.h — the camera of `morph render`: an orthographic view along
+// tools/pictures/camera.h — the camera of `morph render`: an orthographic view along
 // one of four fixed directions that frames a bounding box.
 //
 // World axes as in OBJ files: y up. The views look

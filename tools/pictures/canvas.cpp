@@ -1,4 +1,4 @@
-// tools/canvas.cpp — the tools' RGB picture: rectangles, strokes, bitmap
+// tools/pictures/canvas.cpp — the tools' RGB picture: rectangles, strokes, bitmap
 // text and PNG encoding.
 #include "canvas.h"
 

@@ -1,4 +1,4 @@
-// tools/canvas.h — an RGB picture in memory for the tools' PNGs (`morph plot`,
+// tools/pictures/canvas.h — an RGB picture in memory for the tools' PNGs (`morph plot`,
 // `morph render`): anti-aliased rectangles and strokes, bitmap text from
 // stb_easy_font, PNG encoding by stb_image_write (both from Debian's
 // libstb-dev).

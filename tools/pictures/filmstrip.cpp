@@ -1,4 +1,4 @@
-// tools/filmstrip.cpp — rows of methods, frames across, and the superimposed
+// tools/pictures/filmstrip.cpp — rows of methods, frames across, and the superimposed
 // cell: evaluation on the CPU, surfaces on the GPU, outlines and text here.
 #include "filmstrip.h"
 

@@ -1,4 +1,4 @@
-// tools/filmstrip.h — the picture of `morph render` and `morph demo`: a morph
+// tools/pictures/filmstrip.h — the picture of `morph render` and `morph demo`: a morph
 // rasterised as one row per method (linear and the circular methods), N
 // frames across, and a last cell per row with all its frames superimposed,
 // like the third rows of the paper's Figs 5–7.

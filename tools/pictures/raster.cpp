@@ -1,4 +1,4 @@
-// tools/raster.cpp — the offscreen surface renderer of `morph render`.
+// tools/pictures/raster.cpp — the offscreen surface renderer of `morph render`.
 #include "raster.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// tools/raster.h — headless rasterisation of shaded triangle meshes into an
+// tools/pictures/raster.h — headless rasterisation of shaded triangle meshes into an
 // offscreen image on a Vulkan device (the standalone context of
 // morph/vk/context.h; lavapipe by default), read back as RGBA8 pixels.
 //
