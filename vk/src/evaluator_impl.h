@@ -1,4 +1,4 @@
-// host/src/evaluator_impl.h — the embeddable evaluator's private state: the
+// vk/src/evaluator_impl.h — the embeddable evaluator's private state: the
 // function table loaded from the host, the pipelines, and the helpers that
 // record barriers, push descriptors and split dispatches. Shared by embed.cpp
 // (the Evaluator) and rig.cpp (its sibling, the RigEvaluator); not installed.

@@ -2,7 +2,7 @@
 // alike: the memory-type search, buffers with their own memory, mapping, and
 // timestamp queries.
 //
-// One implementation (host/src/resources.cpp, compiled into morph_vk) for two
+// One implementation (vk/src/resources.cpp, compiled into morph_vk) for two
 // kinds of caller: the embeddable library, which calls Vulkan only through its
 // private function table (it defines no global vk* symbol), and the standalone
 // context and the tools, which use volk's globals. So the helpers call only the
@@ -10,7 +10,7 @@
 // loader: morph_vk from vkGetDeviceProcAddr (embed.cpp), morph_vk_util and
 // the tools from volk (Context::resources(), morph/vk/context.h).
 //
-// Project-internal: not installed with morph::vk (host/CMakeLists.txt).
+// Project-internal: not installed with morph::vk (vk/CMakeLists.txt).
 #pragma once
 
 // Vulkan's types only: the helpers call no vk* prototype. A caller using volk
