@@ -1,21 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test file per engine file: tests/<name>_test.cpp.
-file(GLOB MORPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The tests mirror the source: engine/, io/ and shapes/ (the CPU libraries,
+# one NAME_test.cpp per source file, all in morph_tests, label cpu), vk/ (the
+# Vulkan backend and its util library), pictures/ (tools/pictures), cli/ (the
+# morph executable), consumer/ (label install, below); support/ holds what
+# they share. Data: bad_input/ (the bad-input corpus), cases/ (the
+# conformance edge cases), sanitizers/ (the sanitizer build's options).
+add_subdirectory(support)
+
+file(GLOB MORPH_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/shapes/*_test.cpp)
 add_executable(morph_tests ${MORPH_TEST_SOURCES})
-target_include_directories(morph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(morph_tests PRIVATE morph_engine_internal morph_shapes morph_io GTest::gtest_main)
-target_compile_definitions(morph_tests PRIVATE
-  MORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  MORPH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(morph_tests PRIVATE morph_test_support morph_engine_internal morph_shapes morph_io
+                      GTest::gtest_main)
 gtest_discover_tests(morph_tests PROPERTIES LABELS "cpu" DISCOVERY_TIMEOUT 60)
 
 if(TARGET morph)
   add_subdirectory(cli)
-  add_subdirectory(tools)
+  add_subdirectory(pictures)
 endif()
-add_subdirectory(gpu)
+add_subdirectory(vk)
 
 # Label "install": a consumer project (tests/consumer) built against this tree
 # both ways — the installed package (`cmake --install` of this build into

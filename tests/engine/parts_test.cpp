@@ -9,11 +9,12 @@
 #include "morph/morph.h"
 #include "morph/plan.h"
 #include "morph/shapes.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 Mesh moved(Mesh m, const glm::vec3& by) {
   for (glm::vec3& p : m.positions) p += by;

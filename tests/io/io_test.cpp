@@ -2,6 +2,8 @@
 // Inputs are written into a temporary directory by the tests themselves.
 #include "morph/io.h"
 #include "morph/rig_io.h"
+#include "support/common.h"
+#include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -25,30 +27,14 @@ namespace {
 namespace fs = std::filesystem;
 
 // Each test gets an empty directory of its own, removed afterwards.
-class IoTest : public ::testing::Test {
+class IoTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::path(::testing::TempDir()) / "morph_io_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  IoTest() : TempDirTest("morph_io_") {}
 
   std::string write(const std::string& name, const std::string& contents) const {
     const std::string p = path(name);
     std::ofstream(p, std::ios::binary) << contents;
     return p;
-  }
-
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-    return names;
   }
 
   // A file to write, and the message reading it must give after its path.
@@ -66,8 +52,6 @@ class IoTest : public ::testing::Test {
       EXPECT_EQ(reader(p, &mesh).message, p + c.message) << c.name;
     }
   }
-
-  fs::path dir_;
 };
 
 std::vector<Triangle> tris(std::initializer_list<Triangle> list) { return list; }
@@ -701,7 +685,7 @@ TEST_F(IoTest, GltfErrorsNameTheFileAndThePlace) {
 // ---------------------------------------------------------------- shared data
 
 std::string sharedData(const std::string& relative) {
-  return (fs::path(MORPH_SHARED_DATA_DIR) / relative).string();
+  return (fs::path(test::sharedDataDir()) / relative).string();
 }
 
 TEST(IoSharedData, KhronosSimpleMorphTargets) {

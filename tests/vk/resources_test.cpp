@@ -1,4 +1,4 @@
-// tests/gpu/resources_test.cpp — morph/vk/resources.h: the memory-type search
+// tests/vk/resources_test.cpp — morph/vk/resources.h: the memory-type search
 // and the tick arithmetic (pure, no device), then buffers, mapping and
 // timestamps on the validated device (no validation message allowed).
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 
 #include "morph/vk/context.h"
 #include "morph/vk/resources.h"
-#include "gpu_support.h"
+#include "support/gpu_support.h"
 
 namespace morph {
 namespace {

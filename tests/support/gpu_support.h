@@ -1,4 +1,4 @@
-// tests/gpu/gpu_support.h — what the GPU tests share: random arc records and
+// tests/support/gpu_support.h — what the GPU tests share: random arc records and
 // an output buffer guarded by sentinel words, the validated test fixture.
 #pragma once
 
@@ -19,7 +19,8 @@
 #include "stages/pack.h"
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
-#include "validated_context.h"
+#include "support/common.h"
+#include "support/validated_context.h"
 
 namespace morph::test {
 
@@ -49,7 +50,6 @@ class ValidatedGpuTest : public ::testing::Test {
 /// and returns its end, P'.
 inline glm::vec3 randomArc(std::mt19937& rng, const glm::vec3& p, double scale, gpu::MorphArcRecord* record,
                            uint32_t* axis_word) {
-  constexpr double kPi = 3.14159265358979323846;
   std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
   Arc arc;
   const double pick = u01(rng);

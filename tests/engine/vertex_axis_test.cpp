@@ -10,7 +10,7 @@
 #include "morph/shapes.h"
 #include "axis/vertex_axis.h"
 #include "stages/volume.h"
-#include "rigid_turn.h"
+#include "support/rigid_turn.h"
 
 namespace morph {
 namespace {

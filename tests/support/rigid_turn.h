@@ -1,5 +1,5 @@
-// tests/rigid_turn.h — rigid turns as exact references for the tests of the
-// methods that must follow them (vertex axes, ARAP, midpoint arcs).
+// tests/support/rigid_turn.h — rigid turns as exact references for the tests
+// of the methods that must follow them (vertex axes, ARAP, midpoint arcs).
 #pragma once
 
 #include <algorithm>
@@ -11,17 +11,9 @@
 
 #include "morph/evaluate.h"
 #include "morph/shapes.h"
+#include "support/common.h"
 
 namespace morph::test {
-
-constexpr double kPi = 3.14159265358979323846;
-
-/// The validated pair (a failure is a test failure).
-inline MeshPair pairOf(const Mesh& a, const Mesh& b) {
-  MeshPair pair;
-  EXPECT_TRUE(validatePair(a, b, &pair).ok());
-  return pair;
-}
 
 /// A turn by `degrees` about `axis` (any length), as a test parameter.
 struct Turn {

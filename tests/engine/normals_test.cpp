@@ -10,25 +10,14 @@
 
 #include "stages/normals.h"
 #include "morph/shapes.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-MeshPair pairOf(const Mesh& a, const Mesh& b) {
-  MeshPair pair;
-  Status s = validatePair(a, b, &pair);
-  EXPECT_TRUE(s.ok()) << s.message;
-  return pair;
-}
-
-void expectVecNear(const glm::dvec3& got, const glm::dvec3& want, double tol,
-                   const std::string& what = "") {
-  EXPECT_NEAR(got.x, want.x, tol) << what;
-  EXPECT_NEAR(got.y, want.y, tol) << what;
-  EXPECT_NEAR(got.z, want.z, tol) << what;
-}
+using test::expectVecNear;
+using test::kPi;
+using test::pairOf;
 
 uint32_t findVertex(const Mesh& m, glm::vec3 where) {
   for (size_t i = 0; i < m.positions.size(); ++i)

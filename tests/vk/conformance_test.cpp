@@ -12,7 +12,7 @@
 #include "morph/vk/context.h"
 
 #ifndef MORPH_CASES_DIR
-#error "MORPH_CASES_DIR must name tests/cases (tests/gpu/CMakeLists.txt defines it)"
+#error "MORPH_CASES_DIR must name tests/cases (tests/vk/CMakeLists.txt defines it)"
 #endif
 
 namespace morph {

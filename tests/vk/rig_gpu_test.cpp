@@ -17,7 +17,7 @@
 #include "morph/vk/context.h"
 #include "morph/vk/rig.h"
 #include "morph/vk/rig_tolerance.h"
-#include "gpu_support.h"
+#include "support/gpu_support.h"
 
 namespace morph {
 namespace {
@@ -301,8 +301,7 @@ TEST_F(GpuRigTest, RecordsPastMaxStorageBufferRangeAreBoundInChunks) {
 }
 
 TEST_F(GpuRigTest, FaceRigMatchesTheCpuReference) {
-  const char* env = std::getenv("MORPH_SHARED_DATA");
-  const std::string dir = std::string(env ? env : MORPH_SHARED_DATA_DIR) + "/ict-facekit";
+  const std::string dir = test::sharedDataDir() + "/ict-facekit";
   if (!std::filesystem::exists(dir + "/generic_neutral_mesh.obj")) GTEST_SKIP() << "shared data not found (" << dir << ")";
   std::vector<std::string> paths;
   for (const auto& entry : std::filesystem::directory_iterator(dir))

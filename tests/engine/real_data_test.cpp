@@ -15,20 +15,18 @@
 #include "morph/plan.h"
 #include "morph/rig_io.h"
 #include "stages/volume.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-std::string sharedData() {
-  if (const char* env = std::getenv("MORPH_SHARED_DATA")) return env;
-  return MORPH_SHARED_DATA_DIR;
-}
+using test::sharedDataDir;
 
 // Loads FROM and TO under the shared data folder, or skips the test.
 #define LOAD_PAIR_OR_SKIP(from_rel, to_rel, pair)                                                 \
   do {                                                                                            \
-    const std::string from_path = sharedData() + "/" + (from_rel);                                \
-    const std::string to_path = sharedData() + "/" + (to_rel);                                    \
+    const std::string from_path = sharedDataDir() + "/" + (from_rel);                                \
+    const std::string to_path = sharedDataDir() + "/" + (to_rel);                                    \
     if (!std::filesystem::exists(from_path) || !std::filesystem::exists(to_path))                 \
       GTEST_SKIP() << "shared data not found (" << from_path << "); set MORPH_SHARED_DATA";       \
     Mesh a, b;                                                                                    \
@@ -99,7 +97,7 @@ TEST(RealData, BendingRodKeepsVolumeBetterThanLinear) {
 TEST(RealData, FaceRigOfAllShapes) {
   // The ICT face kit as a rig: the neutral mesh and every expression shape
   // beside it (57 files: the 55 ARKit-style shapes and more).
-  const std::string dir = sharedData() + "/ict-facekit";
+  const std::string dir = sharedDataDir() + "/ict-facekit";
   const std::string neutral_path = dir + "/generic_neutral_mesh.obj";
   if (!std::filesystem::exists(neutral_path)) GTEST_SKIP() << "shared data not found (" << neutral_path << ")";
   std::vector<std::string> paths;
@@ -139,7 +137,7 @@ TEST(RealData, FaceRigOfAllShapes) {
 TEST(RealData, GltfRigOfTheRobotsFace) {
   // RobotExpressive.glb's face: three morph targets (Angry, Surprised, Sad) as
   // a rig; each at weight 1 alone is what readGltfPair reads for it.
-  const std::string path = sharedData() + "/robot-expressive/RobotExpressive.glb";
+  const std::string path = sharedDataDir() + "/robot-expressive/RobotExpressive.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data not found (" << path << ")";
   Mesh neutral;
   std::vector<NamedMesh> targets;

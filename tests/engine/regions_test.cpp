@@ -18,11 +18,13 @@
 #include "morph/shapes.h"
 #include "stages/topology.h"
 #include "stages/volume.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
+using test::pairOf;
 
 // Rodrigues: v turned by |w| about w/|w|.
 glm::dvec3 turn(const glm::dvec3& w, const glm::dvec3& v) {
@@ -50,12 +52,6 @@ Mesh twoTurns(const Mesh& tube, double angle, double band = 0.25) {
     p = glm::vec3(centre + turn(w, glm::dvec3(p) - centre));
   }
   return out;
-}
-
-MeshPair pairOf(const Mesh& from, const Mesh& to) {
-  MeshPair pair;
-  EXPECT_TRUE(validatePair(from, to, &pair).ok());
-  return pair;
 }
 
 QualityMeasures measure(const MeshPair& pair, const Plan& plan) {

@@ -11,19 +11,15 @@
 
 #include "morph/shapes.h"
 #include "stages/volume.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::expectVecNear;
+using test::kPi;
 
 using V = glm::dvec3;
-
-void expectVecNear(const V& got, const V& want, double tol, const std::string& what = "") {
-  EXPECT_NEAR(got.x, want.x, tol) << what;
-  EXPECT_NEAR(got.y, want.y, tol) << what;
-  EXPECT_NEAR(got.z, want.z, tol) << what;
-}
 
 bool valid(const Mesh& m) { return validateMesh(m).ok(); }
 

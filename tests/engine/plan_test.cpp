@@ -12,27 +12,14 @@
 #include "morph/plan.h"
 #include "morph/shapes.h"
 #include "stages/volume.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-MeshPair pairOf(const Mesh& a, const Mesh& b) {
-  MeshPair pair;
-  Status s = validatePair(a, b, &pair);
-  EXPECT_TRUE(s.ok()) << s.message;
-  return pair;
-}
-
-Plan planOf(const MeshPair& pair, int planes = 3) {
-  PlanOptions options;
-  options.planes = candidatePlanes(planes);
-  Plan plan;
-  Status s = buildPlan(pair, options, &plan);
-  EXPECT_TRUE(s.ok()) << s.message;
-  return plan;
-}
+using test::kPi;
+using test::pairOf;
+using test::planOf;
 
 // Largest distance between the plan's positions at t and the initial cube
 // turned by t·angle about z.

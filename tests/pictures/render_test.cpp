@@ -35,7 +35,8 @@
 #include "morph/shapes.h"
 #include "morph/vk/context.h"
 #include "raster.h"
-#include "validated_context.h"
+#include "support/validated_context.h"
+#include "support/common.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -51,7 +52,7 @@
 namespace morph::tools {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 class RenderPicture : public ::testing::Test {
  protected:

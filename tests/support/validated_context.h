@@ -1,7 +1,7 @@
-// The GPU tests' device: the default Vulkan device (lavapipe, or
-// MORPH_DEVICE) with the Khronos validation layer and synchronisation
-// validation on. Without a device the calling test skips, unless
-// MORPH_REQUIRE_GPU is set (CI sets it): then it fails.
+// tests/support/validated_context.h — the GPU tests' device: the default
+// Vulkan device (lavapipe, or MORPH_DEVICE) with the Khronos validation layer
+// and synchronisation validation on. Without a device the calling test skips,
+// unless MORPH_REQUIRE_GPU is set (CI sets it): then it fails.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -12,11 +12,12 @@
 #include "morph/evaluate.h"
 #include "morph/rig.h"
 #include "morph/shapes.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 bool sameBits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -32,8 +33,7 @@ Mesh turnSome(const Mesh& cube, double angle, Pick pick) {
 }
 
 Plan planOf(const Mesh& a, const Mesh& b, const PlanOptions& options = PlanOptions{}) {
-  MeshPair pair;
-  EXPECT_TRUE(validatePair(a, b, &pair).ok());
+  const MeshPair pair = test::pairOf(a, b);
   Plan plan;
   EXPECT_TRUE(buildPlan(pair, options, &plan).ok());
   return plan;
@@ -147,7 +147,7 @@ TEST(Rig, OverlappingTurnsAddTheirDisplacements) {
   // method each target's arc at w is the exact rotation by w·angle (to float
   // rounding), so the frame must be R(wa·α)P + R(wb·β)P − P, computed here in
   // double. Each arc is within 1e-5 of the diagonal of the exact rotation (the
-  // bound tests/plan_test.cpp holds uniform to): 2e-5 for the two.
+  // bound tests/engine/plan_test.cpp holds uniform to): 2e-5 for the two.
   const Mesh cube = cubeMesh(3);
   const double alpha = 0.9, beta = -0.6;
   const Mesh a = rotated(cube, {0, 0, 1}, alpha), b = rotated(cube, {0, 0, 1}, beta);

@@ -14,11 +14,12 @@
 #include "morph/plan.h"
 #include "stages/pack.h"
 #include "morph/shapes.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 // The t the batch path is checked at: just above 0, small, ordinary, the
 // paper's q = 0 point (0.5) and its neighbours, just below 1.

@@ -28,49 +28,21 @@
 #include "morph/plan.h"
 #include "stages/pack.h"
 #include "morph/shapes.h"
+#include "support/common.h"
+#include "support/temp_dir.h"
 
 namespace morph {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
+using test::pairOf;
+using test::planOf;
 
-class GltfExportTest : public ::testing::Test {
+class GltfExportTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::path(::testing::TempDir()) / "morph_gltf_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path dir_;
+  GltfExportTest() : TempDirTest("morph_gltf_") {}
 };
-
-MeshPair pairOf(const Mesh& a, const Mesh& b) {
-  MeshPair pair;
-  Status s = validatePair(a, b, &pair);
-  EXPECT_TRUE(s.ok()) << s.message;
-  return pair;
-}
-
-Plan planOf(const MeshPair& pair) {
-  PlanOptions options;
-  options.planes = candidatePlanes(3);
-  Plan plan;
-  Status s = buildPlan(pair, options, &plan);
-  EXPECT_TRUE(s.ok()) << s.message;
-  return plan;
-}
 
 // The paper's rod (76 triangles) twisted by 90°: not a rigid motion.
 MeshPair twistedRod() {

@@ -7,17 +7,13 @@
 
 #include "morph/quality.h"
 #include "morph/shapes.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-MeshPair pairOf(const Mesh& a, const Mesh& b) {
-  MeshPair p;
-  EXPECT_TRUE(validatePair(a, b, &p).ok());
-  return p;
-}
+using test::kPi;
+using test::pairOf;
 
 // x(t) = M(t)·p with M(t) = (1 − t)·I + t·R, R a turn by `angle` about z: the
 // straight-line morph of a rigid turn, analytically.

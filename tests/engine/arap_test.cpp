@@ -14,7 +14,7 @@
 #include "arap/midpoint.h"
 #include "morph/shapes.h"
 #include "stages/volume.h"
-#include "rigid_turn.h"
+#include "support/rigid_turn.h"
 
 namespace morph {
 namespace {

@@ -11,19 +11,14 @@
 #include "arap/midpoint.h"
 #include "morph/shapes.h"
 #include "stages/volume.h"
-#include "rigid_turn.h"
+#include "support/rigid_turn.h"
 
 namespace morph {
 namespace {
 
 using test::kPi;
 using test::pairOf;
-
-void expectNear(const glm::dvec3& a, const glm::dvec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
+using test::expectVecNear;
 
 // A known circle: the unit circle about (1, 2, 3) in a plane turned about x,
 // P at angle 0, P' at 100°, M at 50° (the arc's midpoint) moved by 0.1 along
@@ -40,12 +35,12 @@ TEST(MidpointArc, RecoversTheCircleAndTheResidual) {
   EXPECT_FALSE(clamped);
   EXPECT_NEAR(residual, 0.1, 1e-12);
   EXPECT_NEAR(arc.theta, 100 * kPi / 180, 1e-12);
-  expectNear(arc.centre, c, 1e-12);
-  expectNear(arc.axis, glm::cross(ex, ey), 1e-12);
+  expectVecNear(arc.centre, c, 1e-12);
+  expectVecNear(arc.axis, glm::cross(ex, ey), 1e-12);
   EXPECT_EQ(arc.axial, 0.0);
-  expectNear(arcPointUniform(arc, p, q, 0.5), on(50), 1e-12);
-  expectNear(arcPointUniform(arc, p, q, 0.25), on(25), 1e-12);
-  expectNear(arcPointUniform(arc, p, q, 1.0), q, 1e-12);
+  expectVecNear(arcPointUniform(arc, p, q, 0.5), on(50), 1e-12);
+  expectVecNear(arcPointUniform(arc, p, q, 0.25), on(25), 1e-12);
+  expectVecNear(arcPointUniform(arc, p, q, 1.0), q, 1e-12);
 }
 
 TEST(MidpointArc, DegenerateCasesAreLines) {
@@ -72,7 +67,7 @@ TEST(MidpointArc, SagittaBeyondTheHalfTurnIsClamped) {
   EXPECT_EQ(arc.theta, kMidpointMaxAngle);
   const double sag = std::tan(0.25 * kMidpointMaxAngle);  // 1, the half chord (to rounding)
   EXPECT_NEAR(residual, 3.0 - sag, 1e-12);
-  expectNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, sag, 0}, 1e-12);
+  expectVecNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, sag, 0}, 1e-12);
 }
 
 // A sagitta just beyond the half chord is the rounding of a half turn: the
@@ -88,8 +83,8 @@ TEST(MidpointArc, HalfTurnRoundingIsNotClamped) {
     EXPECT_EQ(arc.theta, kPi);
     EXPECT_EQ(clamped, extra > kMidpointClampSlack) << "extra " << extra;
     EXPECT_NEAR(residual, sag - 1.0, 1e-12);
-    expectNear(arc.centre, {0, 0, 0}, 1e-12);
-    expectNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, 1, 0}, 1e-12);
+    expectVecNear(arc.centre, {0, 0, 0}, 1e-12);
+    expectVecNear(arcPointUniform(arc, {-1, 0, 0}, {1, 0, 0}, 0.5), {0, 1, 0}, 1e-12);
   }
 }
 

@@ -18,12 +18,12 @@
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
 #include "morph/vk/tolerance.h"
-#include "gpu_support.h"
+#include "support/gpu_support.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 using test::kSentinel;
 
 class Gpu : public test::ValidatedGpuTest {

@@ -10,21 +10,17 @@
 #include <glm/geometric.hpp>
 
 #include "stages/circle.h"
+#include "support/common.h"
 
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::expectVecNear;
+using test::kPi;
 constexpr double kTiny = 1e-12;
 const double kR2 = std::sqrt(2.0);
 
 using V = glm::dvec3;
-
-void expectVecNear(const V& got, const V& want, double tol, const std::string& what = "") {
-  EXPECT_NEAR(got.x, want.x, tol) << what;
-  EXPECT_NEAR(got.y, want.y, tol) << what;
-  EXPECT_NEAR(got.z, want.z, tol) << what;
-}
 
 // Rodrigues: v turned by angle a about the unit axis k.
 V turn(const V& v, const V& k, double a) {

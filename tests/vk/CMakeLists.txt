@@ -1,10 +1,11 @@
-# GPU tests (label gpu): lavapipe by default, validation layers on.
+# The Vulkan backend (vk/, morph_vk) and its util library (vk/util,
+# morph_vk_util: context, conformance suite, tolerances). Label gpu: lavapipe
+# by default, validation layers on.
 add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp device_fault_test.cpp rig_gpu_test.cpp
   resources_test.cpp)
-target_include_directories(morph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(morph_gpu_tests PRIVATE morph_vk_util morph_engine_internal morph_shapes morph_io GTest::gtest_main)
-target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases"
-  MORPH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(morph_gpu_tests PRIVATE morph_test_support morph_vk_util morph_engine_internal morph_shapes
+                      morph_io GTest::gtest_main)
+target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases")
 gtest_discover_tests(morph_gpu_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
 
 # Every SPIR-V module passes spirv-val.
@@ -19,10 +20,3 @@ endforeach()
 add_test(NAME morph_vk.no_global_vk_symbols
          COMMAND sh -c "! nm -C $<TARGET_FILE:morph_vk> | grep -E ' [TUDBW] vk[A-Z]'")
 set_tests_properties(morph_vk.no_global_vk_symbols PROPERTIES LABELS "gpu")
-
-# `morph render`'s picture and rasteriser (tools/filmstrip.h, tools/raster.h).
-if(TARGET morph_pictures)
-  add_executable(morph_render_tests render_test.cpp)
-  target_link_libraries(morph_render_tests PRIVATE morph_pictures morph_shapes morph_io GTest::gtest_main)
-  gtest_discover_tests(morph_render_tests PROPERTIES LABELS "gpu" DISCOVERY_TIMEOUT 60)
-endif()
