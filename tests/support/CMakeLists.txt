@@ -1,7 +1,7 @@
 # What the tests share (morph_test_support): common.h (π, pairOf, planOf,
 # expectVecNear, the shared data folder), temp_dir.h (a fixture with a
-# directory of its own), and the header-only rigid_turn.h, gpu_support.h and
-# validated_context.h. Included as "support/NAME.h".
+# directory of its own), and the header-only io_fixture.h, rigid_turn.h,
+# gpu_support.h and validated_context.h. Included as "support/NAME.h".
 add_library(morph_test_support STATIC common.cpp temp_dir.cpp)
 target_include_directories(morph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(morph_test_support PUBLIC morph_engine GTest::gtest)
