@@ -26,7 +26,7 @@ check "nothing else written" '[ "$(ls -A | sort | tr "\n" " ")" = "a.obj b.obj s
 
 # --method: one polyline per method asked for (plus lerp), in the legend, and
 # on stdout in that order. The cube turns rigidly, which midpoint and arap
-# follow exactly (morph/midpoint.h, morph/arap.h): no volume lost.
+# follow exactly (engine/src/arap/midpoint.h, arap.h): no volume lost.
 check "--method all six" '"$morph" plot a.obj b.obj -o all.png --svg all.svg -n 11 --method linear,paper,uniform,axis,midpoint,arap >all.out 2>all.err && [ ! -s all.err ]'
 check "--method all six: 6 + 1 polylines" '[ "$(grep -c "<polyline" all.svg)" -eq 7 ]'
 check "--method all six: every method in the legend" '(for m in linear paper uniform axis midpoint arap; do grep -q ">$m<" all.svg || exit 1; done)'

@@ -4,7 +4,7 @@
 # bad input gives one line on stderr naming the file or option, a non-zero
 # exit and no picture. Exit 77 (skip) when there is no Vulkan device, unless
 # MORPH_REQUIRE_GPU is set. The picture's content is checked in
-# tests/gpu/render_test.cpp.
+# tests/pictures/render_test.cpp.
 set -u
 morph=$1
 subcommand=render

@@ -3,7 +3,7 @@
 //
 // Runs through the public Evaluator API (morph/vk/embed.h) on a standalone
 // Context (morph/vk/context.h), so it is compiled into morph_vk_util and
-// used by `morph conformance` and tests/gpu/conformance_test.cpp.
+// used by `morph conformance` and tests/vk/conformance_test.cpp.
 //
 // ## The cases
 // - "random": `random_records` random plan records (positions of magnitude
