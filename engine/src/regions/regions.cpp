@@ -118,88 +118,89 @@ std::vector<uint32_t> mergeSmall(const Adjacency& adj, const MeshParts& parts, c
   return root;
 }
 
-}  // namespace
-
-MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const RegionOptions& options,
-                        unsigned threads) {
+// Step 4: neutral vertices join their nearest grown vertex's region; a part
+// that none reaches becomes one region (seeded by its first vertex, appended
+// to `seeds`).
+void labelNeutral(const MeshPair& pair, const Adjacency& adjacency, const MeshParts& parts,
+                  const std::vector<uint8_t>& was_grown, std::vector<uint32_t>* seeds, std::vector<uint32_t>* label) {
   const size_t n = pair.vertexCount();
-  MeshRegions out;
-  out.parts = findParts(n, pair.triangles);
-  const std::vector<VertexRotation> rot = vertexRotations(pair, adjacency, threads);
-  std::vector<uint32_t> label;
-  std::vector<uint32_t> seeds = growRegions(pair, adjacency, out.parts, rot, options, &label);
-  const size_t grown = seeds.size();
-
-  // Step 4: neutral vertices join their nearest grown vertex's region; a part
-  // that none reaches becomes one region (seeded by its first vertex).
-  std::vector<uint8_t> was_grown(n);
-  for (size_t v = 0; v < n; ++v) was_grown[v] = label[v] != kNone;
-  {
-    const NearestSource nearest = nearestSources(adjacency, was_grown, &pair.from);
-    std::vector<uint32_t> part_region(out.parts.parts.size(), kNone);
-    for (uint32_t v = 0; v < n; ++v) {
-      if (label[v] != kNone) continue;
-      if (nearest.source[v] != NearestSource::kNoSource) {
-        label[v] = label[nearest.source[v]];
-        continue;
-      }
-      uint32_t& r = part_region[out.parts.part_of[v]];
-      if (r == kNone) {
-        r = uint32_t(seeds.size());
-        seeds.push_back(v);
-      }
-      label[v] = r;
+  const NearestSource nearest = nearestSources(adjacency, was_grown, &pair.from);
+  std::vector<uint32_t> part_region(parts.parts.size(), kNone);
+  for (uint32_t v = 0; v < n; ++v) {
+    if ((*label)[v] != kNone) continue;
+    if (nearest.source[v] != NearestSource::kNoSource) {
+      (*label)[v] = (*label)[nearest.source[v]];
+      continue;
     }
+    uint32_t& r = part_region[parts.part_of[v]];
+    if (r == kNone) {
+      r = uint32_t(seeds->size());
+      seeds->push_back(v);
+    }
+    (*label)[v] = r;
   }
-  const std::vector<uint32_t> root = mergeSmall(adjacency, out.parts, label, seeds.size(), options.min_fraction);
+}
 
-  // Number the survivors by their smallest vertex.
+// Numbers the surviving regions (root[label[v]]) by their smallest vertex:
+// fills out->regions (part, vertices, the seed's axis for a grown region, the
+// first `grown` labels) and out->region_of.
+void numberRegions(const std::vector<uint32_t>& label, const std::vector<uint32_t>& root,
+                   const std::vector<uint32_t>& seeds, size_t grown, const std::vector<VertexRotation>& rot,
+                   MeshRegions* out) {
+  const size_t n = label.size();
   std::vector<uint32_t> final_id(seeds.size(), kNone);
-  out.region_of.assign(n, 0);
+  out->region_of.assign(n, 0);
   for (uint32_t v = 0; v < n; ++v) {
     const uint32_t r = root[label[v]];
     if (final_id[r] == kNone) {
-      final_id[r] = uint32_t(out.regions.size());
+      final_id[r] = uint32_t(out->regions.size());
       MeshRegion region;
-      region.part = out.parts.part_of[v];
+      region.part = out->parts.part_of[v];
       if (r < grown) region.axis = rot[seeds[r]].axis;  // the sense the mean follows
-      out.regions.push_back(std::move(region));
+      out->regions.push_back(std::move(region));
     }
-    out.region_of[v] = final_id[r];
-    out.regions[final_id[r]].vertices.push_back(v);
+    out->region_of[v] = final_id[r];
+    out->regions[final_id[r]].vertices.push_back(v);
   }
-  // Each region's angle-weighted mean axis line (each axis turned to the
-  // sense of the region's seed) and mean turn over its grown vertices, summed
-  // in ascending vertex order.
-  std::vector<glm::dvec3> sum(out.regions.size(), glm::dvec3(0.0));
-  std::vector<size_t> turning(out.regions.size(), 0);
+}
+
+// Each region's angle-weighted mean axis line (each axis turned to the sense
+// of the region's seed) and mean turn over its grown vertices, summed in
+// ascending vertex order.
+void averageTurns(const std::vector<uint8_t>& was_grown, const std::vector<VertexRotation>& rot, MeshRegions* out) {
+  const size_t n = was_grown.size();
+  std::vector<glm::dvec3> sum(out->regions.size(), glm::dvec3(0.0));
+  std::vector<size_t> turning(out->regions.size(), 0);
   for (uint32_t v = 0; v < n; ++v) {
     if (!was_grown[v]) continue;
-    MeshRegion& region = out.regions[out.region_of[v]];
+    MeshRegion& region = out->regions[out->region_of[v]];
     const glm::dvec3& w = rot[v].axis;
-    sum[out.region_of[v]] += rot[v].angle * (glm::dot(w, region.axis) < 0.0 ? -w : w);
+    sum[out->region_of[v]] += rot[v].angle * (glm::dot(w, region.axis) < 0.0 ? -w : w);
     region.angle += rot[v].angle;
-    ++turning[out.region_of[v]];
+    ++turning[out->region_of[v]];
   }
-  for (size_t r = 0; r < out.regions.size(); ++r) {
-    MeshRegion& region = out.regions[r];
+  for (size_t r = 0; r < out->regions.size(); ++r) {
+    MeshRegion& region = out->regions[r];
     const double len = glm::length(sum[r]);
     region.axis = len > 0.0 ? sum[r] / len : glm::dvec3(0.0);
     region.angle = turning[r] ? region.angle / double(turning[r]) : 0.0;
   }
+}
 
-  // Triangles: the region of the majority of their corners, else of the
-  // smallest-index corner; each region's patch over the corners it uses, in
-  // ascending order without sorting (the regions owning triangles at each
-  // vertex, vertex by vertex).
-  const size_t regions = out.regions.size();
+// Triangles: the region of the majority of their corners, else of the
+// smallest-index corner; each region's patch over the corners it uses, in
+// ascending order without sorting (the regions owning triangles at each
+// vertex, vertex by vertex).
+void buildPatches(const MeshPair& pair, MeshRegions* out) {
+  const size_t n = pair.vertexCount();
+  const size_t regions = out->regions.size();
   std::vector<uint32_t> owner(pair.triangles.size());
   std::vector<uint32_t> at_offsets(n + 1, 0), at(3 * pair.triangles.size());
   std::vector<std::vector<Triangle>> owned(regions);
   for (size_t i = 0; i < pair.triangles.size(); ++i) {
     const Triangle& t = pair.triangles[i];
-    const uint32_t a = out.region_of[t[0]], b = out.region_of[t[1]], c = out.region_of[t[2]];
-    owner[i] = a == b || a == c ? a : b == c ? b : out.region_of[std::min({t[0], t[1], t[2]})];
+    const uint32_t a = out->region_of[t[0]], b = out->region_of[t[1]], c = out->region_of[t[2]];
+    owner[i] = a == b || a == c ? a : b == c ? b : out->region_of[std::min({t[0], t[1], t[2]})];
     owned[owner[i]].push_back(t);
     for (uint32_t k : t) ++at_offsets[k + 1];
   }
@@ -212,17 +213,17 @@ MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const 
   std::vector<uint32_t> stamp(regions, kNone);
   for (uint32_t v = 0; v < n; ++v) {
     for (uint32_t i = at_offsets[v]; i < at_offsets[v + 1]; ++i) {
-      MeshRegion& region = out.regions[at[i]];
-      if (stamp[at[i]] == v || region.vertices.size() == out.parts.parts[region.part].vertices.size()) continue;
+      MeshRegion& region = out->regions[at[i]];
+      if (stamp[at[i]] == v || region.vertices.size() == out->parts.parts[region.part].vertices.size()) continue;
       stamp[at[i]] = v;
       region.patch.vertices.push_back(v);
     }
   }
   std::vector<uint32_t> local(n, kNone);
   for (size_t r = 0; r < regions; ++r) {
-    MeshPart& patch = out.regions[r].patch;
-    const MeshPart& part = out.parts.parts[out.regions[r].part];
-    if (out.regions[r].vertices.size() == part.vertices.size()) {
+    MeshPart& patch = out->regions[r].patch;
+    const MeshPart& part = out->parts.parts[out->regions[r].part];
+    if (out->regions[r].vertices.size() == part.vertices.size()) {
       patch = part;  // the whole part: the same vertices, triangles (in order) and boundary
       continue;
     }
@@ -230,6 +231,26 @@ MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const 
     for (const Triangle& t : owned[r]) patch.triangles.push_back({local[t[0]], local[t[1]], local[t[2]]});
     patch.boundary = findBoundary(buildAdjacency(patch.vertices.size(), patch.triangles), patch.triangles);
   }
+}
+
+}  // namespace
+
+MeshRegions findRegions(const MeshPair& pair, const Adjacency& adjacency, const RegionOptions& options,
+                        unsigned threads) {
+  const size_t n = pair.vertexCount();
+  MeshRegions out;
+  out.parts = findParts(n, pair.triangles);
+  const std::vector<VertexRotation> rot = vertexRotations(pair, adjacency, threads);
+  std::vector<uint32_t> label;
+  std::vector<uint32_t> seeds = growRegions(pair, adjacency, out.parts, rot, options, &label);
+  const size_t grown = seeds.size();
+  std::vector<uint8_t> was_grown(n);
+  for (size_t v = 0; v < n; ++v) was_grown[v] = label[v] != kNone;
+  labelNeutral(pair, adjacency, out.parts, was_grown, &seeds, &label);
+  const std::vector<uint32_t> root = mergeSmall(adjacency, out.parts, label, seeds.size(), options.min_fraction);
+  numberRegions(label, root, seeds, grown, rot, &out);
+  averageTurns(was_grown, rot, &out);
+  buildPatches(pair, &out);
   return out;
 }
 
