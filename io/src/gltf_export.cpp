@@ -1,5 +1,6 @@
 // Exporting a plan as a glTF 2.0 asset (morph/gltf_export.h) with tinygltf's
-// writer, and reading the plan back from the `_MORPH_*` attributes.
+// writer, and reading the plan back from the `_MORPH_*` attributes. How many
+// targets it needs is chosen in gltf_targets.cpp.
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -13,12 +14,10 @@
 #include <string>
 #include <vector>
 
-#include <glm/geometric.hpp>
-
-#include "morph/evaluate.h"
 #include "morph/gltf_export.h"
 #include "morph/io.h"
 #include "detail.h"
+#include "gltf_targets.h"
 
 namespace morph {
 namespace {
@@ -27,89 +26,10 @@ constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 
-// The needed K is searched up to here (beyond any max_targets).
-constexpr int kNeededLimit = 1 << 24;
-
 const char* const kOriginAngle = "_MORPH_ORIGIN_ANGLE";
 const char* const kRadiusAxial = "_MORPH_RADIUS_AXIAL";
 const char* const kAxis = "_MORPH_AXIS";
 const char* const kTarget = "_MORPH_TARGET";
-
-double diagonalOf(const Plan& plan) {
-  if (plan.records.empty()) return 0.0;
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
-  for (size_t i = 0; i < plan.vertexCount(); ++i) {
-    const glm::dvec3 p(plan.records[i].origin_angle), q(plan.targets[i]);
-    lo = glm::min(lo, glm::min(p, q));
-    hi = glm::max(hi, glm::max(p, q));
-  }
-  return glm::length(hi - lo);
-}
-
-// Sagitta of one of K equal steps of a constant-speed arc: r(1 − cos(θ/2K)),
-// written as 2r·sin²(θ/4K), which keeps its precision for small angles.
-double sagitta(double r, double theta, int k) {
-  const double s = std::sin(theta / (4.0 * k));
-  return 2.0 * r * s * s;
-}
-
-// max over the arcs of the sagitta at K steps (lines contribute 0).
-double boundAt(const Plan& plan, int k) {
-  double worst = 0.0;
-  for (const gpu::MorphArcRecord& rec : plan.records) {
-    const double theta = rec.origin_angle.w;
-    if (!(theta > 0.0)) continue;
-    worst = std::max(worst, sagitta(glm::length(glm::dvec3(rec.radius_axial)), theta, k));
-  }
-  return worst;
-}
-
-// The smallest K in [1, kNeededLimit] with boundAt(K) ≤ eps (boundAt decreases
-// with K), or kNeededLimit when none is.
-int neededForBound(const Plan& plan, double eps) {
-  if (boundAt(plan, 1) <= eps) return 1;
-  if (boundAt(plan, kNeededLimit) > eps) return kNeededLimit;
-  int lo = 1, hi = kNeededLimit;  // bound(lo) > eps, bound(hi) ≤ eps
-  while (hi - lo > 1) {
-    const int mid = lo + (hi - lo) / 2;
-    (boundAt(plan, mid) <= eps ? hi : lo) = mid;
-  }
-  return hi;
-}
-
-float sampleTime(int k, int count) { return float(k) / float(count); }
-
-// The shapes' deltas from the base at t_k = k/K, k = 1..K, in float, as written.
-void targetDeltas(const Plan& plan, int k, int count, Method method, std::vector<glm::vec3>* delta) {
-  const size_t n = plan.vertexCount();
-  delta->resize(n);
-  evaluate(plan, sampleTime(k, count), method, delta->data());
-  for (size_t i = 0; i < n; ++i) (*delta)[i] -= glm::vec3(plan.records[i].origin_angle);
-}
-
-// What a viewer shows against the engine: max |base + (1 − s)·D_{k−1} + s·D_k −
-// evaluate(t_{k−1} + s/K)| over the step's sample points.
-double measuredError(const Plan& plan, int count, Method method) {
-  const size_t n = plan.vertexCount();
-  const std::vector<float> fractions =
-      method == Method::Paper ? std::vector<float>{0.25f, 0.5f, 0.75f} : std::vector<float>{0.5f};
-  std::vector<glm::vec3> previous(n, glm::vec3(0.0f)), current, exact(n);
-  double worst = 0.0;
-  for (int k = 1; k <= count; ++k) {
-    targetDeltas(plan, k, count, method, &current);
-    for (float s : fractions) {
-      const float t = float((double(k - 1) + double(s)) / double(count));
-      evaluate(plan, t, method, exact.data());
-      for (size_t i = 0; i < n; ++i) {
-        const glm::vec3 blend =
-            glm::vec3(plan.records[i].origin_angle) + (1.0f - s) * previous[i] + s * current[i];
-        worst = std::max(worst, glm::length(glm::dvec3(blend) - glm::dvec3(exact[i])));
-      }
-    }
-    previous.swap(current);
-  }
-  return worst;
-}
 
 // ---- writing -------------------------------------------------------------
 
@@ -167,16 +87,219 @@ std::string targetName(int k, int count) {
 
 tinygltf::Value number(double x) { return tinygltf::Value(x); }
 
-Status checkOptions(const GltfExportOptions& o) {
-  if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance))
-    return Status::failure("the glTF tolerance must be a positive number (got " + std::to_string(o.tolerance) + ")");
-  if (o.max_targets < 1 || o.max_targets > kGltfMaxTargets)
-    return Status::failure("the glTF target count must be 1 to " + std::to_string(kGltfMaxTargets) + " (got " +
-                           std::to_string(o.max_targets) + ")");
-  if (!(o.seconds > 0.0f) || !std::isfinite(o.seconds))
-    return Status::failure("the glTF animation length must be positive (got " + std::to_string(o.seconds) + ")");
+// The checks exportGltf makes before choosing K: the extension, a consistent
+// non-empty plan, triangles with indices in range.
+Status checkExport(const Plan& plan, const std::vector<Triangle>& triangles, const std::string& path,
+                   const std::string& extension) {
+  if (extension != ".gltf" && extension != ".glb")
+    return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
+  const size_t n = plan.vertexCount();
+  if (n == 0 || plan.targets.size() != n || plan.axes.size() != n)
+    return Status::failure(path + ": cannot export an empty or inconsistent plan");
+  if (triangles.empty()) return Status::failure(path + ": cannot export a mesh without triangles");
+  if (n > UINT32_MAX) return Status::failure(path + ": too many vertices for glTF");
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    for (uint32_t index : triangles[i]) {
+      if (index >= n)
+        return Status::failure(path + ": cannot write triangle " + std::to_string(i) + ": index " +
+                               std::to_string(index) + " is out of range (" + std::to_string(n) + " vertices)");
+    }
+  }
   return Status::success();
 }
+
+// The triangles as 16-bit indices below 65535 vertices, else 32-bit.
+void writeIndices(const std::vector<Triangle>& triangles, size_t n, Builder* b, tinygltf::Primitive* primitive) {
+  if (n < 65535) {  // 65535 is the primitive-restart value: keep it out of 16-bit indices
+    std::vector<uint16_t> indices;
+    indices.reserve(triangles.size() * 3);
+    for (const Triangle& t : triangles)
+      for (uint32_t i : t) indices.push_back(uint16_t(i));
+    const int v = b->view(indices.data(), indices.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive->indices = b->accessor(v, kUnsignedShort, indices.size(), TINYGLTF_TYPE_SCALAR);
+  } else {
+    std::vector<uint32_t> indices;
+    indices.reserve(triangles.size() * 3);
+    for (const Triangle& t : triangles)
+      for (uint32_t i : t) indices.push_back(i);
+    const int v = b->view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive->indices = b->accessor(v, kUnsignedInt, indices.size(), TINYGLTF_TYPE_SCALAR);
+  }
+}
+
+// The `_MORPH_*` attributes: the plan itself, for importGltfPlan.
+void writePlanAttributes(const Plan& plan, Builder* b, tinygltf::Primitive* primitive) {
+  const size_t n = plan.vertexCount();
+  std::vector<glm::vec4> origin(n), radius(n);
+  std::vector<uint16_t> axis(2 * n);
+  for (size_t i = 0; i < n; ++i) {
+    origin[i] = plan.records[i].origin_angle;
+    radius[i] = plan.records[i].radius_axial;
+    axis[2 * i] = uint16_t(plan.axes[i] & 0xffffu);
+    axis[2 * i + 1] = uint16_t(plan.axes[i] >> 16);
+  }
+  int v = b->view(origin.data(), n * sizeof(glm::vec4), TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive->attributes[kOriginAngle] = b->accessor(v, kFloat, n, TINYGLTF_TYPE_VEC4);
+  v = b->view(radius.data(), n * sizeof(glm::vec4), TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive->attributes[kRadiusAxial] = b->accessor(v, kFloat, n, TINYGLTF_TYPE_VEC4);
+  v = b->view(axis.data(), axis.size() * 2, TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive->attributes[kAxis] = b->accessor(v, kUnsignedShort, n, TINYGLTF_TYPE_VEC2);
+  v = b->view(plan.targets.data(), n * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
+  primitive->attributes[kTarget] = b->accessor(v, kFloat, n, TINYGLTF_TYPE_VEC3);
+}
+
+// The K morph targets (the deltas at t = k/K) and their names; fails on a
+// non-finite position.
+Status writeTargets(const Plan& plan, int count, Method method, const std::string& path, Builder* b,
+                    tinygltf::Primitive* primitive, tinygltf::Value::Array* names) {
+  const size_t n = plan.vertexCount();
+  std::vector<glm::vec3> delta;
+  for (int k = 1; k <= count; ++k) {
+    io_detail::gltfTargetDeltas(plan, k, count, method, &delta);
+    for (size_t i = 0; i < n; ++i) {
+      const glm::vec3& d = delta[i];
+      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z))
+        return Status::failure(path + ": vertex " + std::to_string(i) + " has a non-finite position at " +
+                               targetName(k, count));
+    }
+    primitive->targets.push_back({{"POSITION", b->positions(delta)}});
+    names->push_back(tinygltf::Value(targetName(k, count)));
+  }
+  return Status::success();
+}
+
+// The mesh's extras.morph: how it was made, for readers and importGltfPlan.
+tinygltf::Value::Object morphInfo(const Plan& plan, const GltfExportOptions& options, int count,
+                                  const GltfExportReport& r) {
+  tinygltf::Value::Object info;
+  info["method"] = tinygltf::Value(std::string(toString(options.method)));
+  info["targets"] = tinygltf::Value(count);
+  info["tolerance"] = number(options.tolerance);
+  info["chord_error_bound"] = number(r.bound_error);
+  info["volume_initial"] = number(plan.report.volume_initial);
+  info["volume_target"] = number(plan.report.volume_target);
+  info["missing_normals"] = number(double(plan.report.missing_normals));
+  if (!plan.report.trials.empty() && plan.report.chosen < plan.report.trials.size()) {
+    const Plane& plane = plan.report.chosenTrial().plane;
+    info["plane"] = tinygltf::Value(plane.name);
+    info["plane_normal"] = tinygltf::Value(
+        tinygltf::Value::Array{number(plane.normal.x), number(plane.normal.y), number(plane.normal.z)});
+  }
+  return info;
+}
+
+// The mesh "morph" (the primitive, zero weights, the extras), its node and the
+// scene showing it.
+void addMeshAndScene(tinygltf::Primitive primitive, int count, tinygltf::Value::Array names,
+                     tinygltf::Value::Object info, tinygltf::Model* m) {
+  tinygltf::Mesh mesh;
+  mesh.name = "morph";
+  mesh.primitives.push_back(primitive);
+  mesh.weights.assign(size_t(count), 0.0);
+  tinygltf::Value::Object extras;
+  extras["targetNames"] = tinygltf::Value(names);
+  extras["morph"] = tinygltf::Value(info);
+  mesh.extras = tinygltf::Value(extras);
+  m->meshes.push_back(mesh);
+
+  tinygltf::Node node;
+  node.name = "morph";
+  node.mesh = 0;
+  m->nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+  m->scenes.push_back(scene);
+  m->defaultScene = 0;
+}
+
+// The animation: keyframe j at seconds·j/K with weight 1 on target j alone.
+void addAnimation(int count, float seconds, Builder* b) {
+  std::vector<float> times(size_t(count) + 1), weights(size_t(count + 1) * size_t(count), 0.0f);
+  for (int j = 0; j <= count; ++j) {
+    times[size_t(j)] = j == count ? seconds : float(double(seconds) * j / count);
+    if (j > 0) weights[size_t(j) * size_t(count) + size_t(j - 1)] = 1.0f;
+  }
+  const int input_view = b->view(times.data(), times.size() * 4, 0);
+  const int input = b->accessor(input_view, kFloat, times.size(), TINYGLTF_TYPE_SCALAR, {0.0}, {double(seconds)});
+  const int output_view = b->view(weights.data(), weights.size() * 4, 0);
+  const int output = b->accessor(output_view, kFloat, weights.size(), TINYGLTF_TYPE_SCALAR);
+  tinygltf::Animation animation;
+  animation.name = "morph";
+  tinygltf::AnimationSampler sampler;
+  sampler.input = input;
+  sampler.output = output;
+  sampler.interpolation = "LINEAR";
+  animation.samplers.push_back(sampler);
+  tinygltf::AnimationChannel channel;
+  channel.sampler = 0;
+  channel.target_node = 0;
+  channel.target_path = "weights";
+  animation.channels.push_back(channel);
+  b->model.animations.push_back(animation);
+}
+
+// The model as .gltf (pretty JSON) or .glb text, into *contents.
+Status encode(tinygltf::Model* m, const std::string& extension, const std::string& path, std::string* contents) {
+  std::ostringstream stream;
+  tinygltf::TinyGLTF writer;
+  bool written = false;
+  try {
+    written = writer.WriteGltfSceneToStream(m, stream, /*prettyPrint=*/extension == ".gltf",
+                                            /*writeBinary=*/extension == ".glb");
+  } catch (const std::exception& e) {
+    return Status::failure(path + ": cannot encode glTF (" + std::string(e.what()) + ")");
+  }
+  if (!written || !stream) return Status::failure(path + ": cannot encode glTF");
+  *contents = stream.str();
+  return Status::success();
+}
+
+}  // namespace
+
+Status exportGltf(const Plan& plan, const std::vector<Triangle>& triangles, const GltfExportOptions& options,
+                  const std::string& path, GltfExportReport* report) {
+  const std::string extension = io_detail::lowerExtension(path);
+  if (Status s = checkExport(plan, triangles, path, extension); !s) return s;
+  const size_t n = plan.vertexCount();
+  GltfExportReport r;
+  if (Status s = chooseGltfTargetCount(plan, options, &r); !s) return Status::failure(path + ": " + s.message);
+  const int count = r.targets;
+  // A GLB's length is 32-bit; stay well inside it.
+  const double estimate = double(n) * 12.0 * (count + 1) + double(triangles.size()) * 12.0 +
+                          (options.plan_attributes ? double(n) * 48.0 : 0.0) + double(count + 1) * (count + 1) * 4.0;
+  if (estimate > double(1u << 31))
+    return Status::failure(path + ": too large for one glTF buffer (" + std::to_string(count) +
+                           " targets of " + std::to_string(n) + " vertices)");
+
+  Builder b;
+  tinygltf::Model& m = b.model;
+  m.asset.version = "2.0";
+  m.asset.generator = "morph (circular-arc mesh morphing)";
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  writeIndices(triangles, n, &b, &primitive);
+  std::vector<glm::vec3> base(n);
+  for (size_t i = 0; i < n; ++i) base[i] = glm::vec3(plan.records[i].origin_angle);
+  primitive.attributes["POSITION"] = b.positions(base);
+  if (options.plan_attributes) writePlanAttributes(plan, &b, &primitive);
+  tinygltf::Value::Array names;
+  if (Status s = writeTargets(plan, count, options.method, path, &b, &primitive, &names); !s) return s;
+  addMeshAndScene(std::move(primitive), count, std::move(names), morphInfo(plan, options, count, r), &m);
+  addAnimation(count, options.seconds, &b);
+  while (b.bytes.size() % 4 != 0) b.bytes.push_back(0);
+  tinygltf::Buffer buffer;
+  buffer.data = std::move(b.bytes);
+  m.buffers.push_back(std::move(buffer));
+
+  std::string contents;
+  if (Status s = encode(&m, extension, path, &contents); !s) return s;
+  if (Status s = writeFileAtomic(path, contents); !s) return s;
+  r.bytes = contents.size();
+  if (report != nullptr) *report = r;
+  return Status::success();
+}
+
+namespace {
 
 // ---- reading the plan back -------------------------------------------------
 
@@ -214,209 +337,6 @@ Status denseAccessor(const std::string& path, const tinygltf::Model& model, int 
 }
 
 }  // namespace
-
-Status chooseGltfTargetCount(const Plan& plan, const GltfExportOptions& options, GltfExportReport* report) {
-  if (Status s = checkOptions(options); !s) return s;
-  GltfExportReport r;
-  r.diagonal = diagonalOf(plan);
-  r.tolerance_abs = options.tolerance * r.diagonal;
-  const double eps = r.tolerance_abs;
-  if (options.method == Method::Linear) {
-    r.targets_needed = 1;  // straight lines: the blend is exact
-  } else {
-    r.targets_needed = neededForBound(plan, eps);
-  }
-  r.targets = std::min(r.targets_needed, options.max_targets);
-  if (options.method == Method::Paper) {
-    // The sagitta of equal steps is only where the search starts: the paper's
-    // timing is not uniform, so raise K until the measured error meets eps.
-    r.measured_error = measuredError(plan, r.targets, options.method);
-    for (int tries = 0; tries < 16 && r.measured_error > eps && r.targets < kNeededLimit; ++tries) {
-      // The blend's error falls roughly as 1/K².
-      const double grow = std::sqrt(r.measured_error / std::max(eps, 1e-300)) * 1.05;
-      const double next = std::ceil(std::min(double(r.targets) * grow, double(kNeededLimit)));
-      r.targets_needed = std::max(r.targets + 1, int(next));
-      if (r.targets >= options.max_targets) break;
-      r.targets = std::min(r.targets_needed, options.max_targets);
-      r.measured_error = measuredError(plan, r.targets, options.method);
-    }
-    if (r.measured_error <= eps) r.targets_needed = r.targets;
-    r.bound_error = r.measured_error;
-  } else {
-    r.bound_error = options.method == Method::Linear ? 0.0 : boundAt(plan, r.targets);
-    r.measured_error = measuredError(plan, r.targets, options.method);
-  }
-  r.capped = r.targets_needed > r.targets;
-  *report = r;
-  return Status::success();
-}
-
-Status exportGltf(const Plan& plan, const std::vector<Triangle>& triangles, const GltfExportOptions& options,
-                  const std::string& path, GltfExportReport* report) {
-  const std::string extension = io_detail::lowerExtension(path);
-  if (extension != ".gltf" && extension != ".glb")
-    return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
-  const size_t n = plan.vertexCount();
-  if (n == 0 || plan.targets.size() != n || plan.axes.size() != n)
-    return Status::failure(path + ": cannot export an empty or inconsistent plan");
-  if (triangles.empty()) return Status::failure(path + ": cannot export a mesh without triangles");
-  if (n > UINT32_MAX) return Status::failure(path + ": too many vertices for glTF");
-  for (size_t i = 0; i < triangles.size(); ++i) {
-    for (uint32_t index : triangles[i]) {
-      if (index >= n)
-        return Status::failure(path + ": cannot write triangle " + std::to_string(i) + ": index " +
-                               std::to_string(index) + " is out of range (" + std::to_string(n) + " vertices)");
-    }
-  }
-  GltfExportReport r;
-  if (Status s = chooseGltfTargetCount(plan, options, &r); !s) return Status::failure(path + ": " + s.message);
-  const int count = r.targets;
-  // A GLB's length is 32-bit; stay well inside it.
-  const double estimate = double(n) * 12.0 * (count + 1) + double(triangles.size()) * 12.0 +
-                          (options.plan_attributes ? double(n) * 48.0 : 0.0) + double(count + 1) * (count + 1) * 4.0;
-  if (estimate > double(1u << 31))
-    return Status::failure(path + ": too large for one glTF buffer (" + std::to_string(count) +
-                           " targets of " + std::to_string(n) + " vertices)");
-
-  Builder b;
-  tinygltf::Model& m = b.model;
-  m.asset.version = "2.0";
-  m.asset.generator = "morph (circular-arc mesh morphing)";
-
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  if (n < 65535) {  // 65535 is the primitive-restart value: keep it out of 16-bit indices
-    std::vector<uint16_t> indices;
-    indices.reserve(triangles.size() * 3);
-    for (const Triangle& t : triangles)
-      for (uint32_t i : t) indices.push_back(uint16_t(i));
-    const int v = b.view(indices.data(), indices.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    primitive.indices = b.accessor(v, kUnsignedShort, indices.size(), TINYGLTF_TYPE_SCALAR);
-  } else {
-    std::vector<uint32_t> indices;
-    indices.reserve(triangles.size() * 3);
-    for (const Triangle& t : triangles)
-      for (uint32_t i : t) indices.push_back(i);
-    const int v = b.view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    primitive.indices = b.accessor(v, kUnsignedInt, indices.size(), TINYGLTF_TYPE_SCALAR);
-  }
-
-  std::vector<glm::vec3> base(n);
-  for (size_t i = 0; i < n; ++i) base[i] = glm::vec3(plan.records[i].origin_angle);
-  primitive.attributes["POSITION"] = b.positions(base);
-
-  if (options.plan_attributes) {
-    std::vector<glm::vec4> origin(n), radius(n);
-    std::vector<uint16_t> axis(2 * n);
-    for (size_t i = 0; i < n; ++i) {
-      origin[i] = plan.records[i].origin_angle;
-      radius[i] = plan.records[i].radius_axial;
-      axis[2 * i] = uint16_t(plan.axes[i] & 0xffffu);
-      axis[2 * i + 1] = uint16_t(plan.axes[i] >> 16);
-    }
-    int v = b.view(origin.data(), n * sizeof(glm::vec4), TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes[kOriginAngle] = b.accessor(v, kFloat, n, TINYGLTF_TYPE_VEC4);
-    v = b.view(radius.data(), n * sizeof(glm::vec4), TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes[kRadiusAxial] = b.accessor(v, kFloat, n, TINYGLTF_TYPE_VEC4);
-    v = b.view(axis.data(), axis.size() * 2, TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes[kAxis] = b.accessor(v, kUnsignedShort, n, TINYGLTF_TYPE_VEC2);
-    v = b.view(plan.targets.data(), n * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes[kTarget] = b.accessor(v, kFloat, n, TINYGLTF_TYPE_VEC3);
-  }
-
-  tinygltf::Value::Array names;
-  std::vector<glm::vec3> delta;
-  for (int k = 1; k <= count; ++k) {
-    targetDeltas(plan, k, count, options.method, &delta);
-    for (size_t i = 0; i < n; ++i) {
-      const glm::vec3& d = delta[i];
-      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z))
-        return Status::failure(path + ": vertex " + std::to_string(i) + " has a non-finite position at " +
-                               targetName(k, count));
-    }
-    primitive.targets.push_back({{"POSITION", b.positions(delta)}});
-    names.push_back(tinygltf::Value(targetName(k, count)));
-  }
-
-  tinygltf::Mesh mesh;
-  mesh.name = "morph";
-  mesh.primitives.push_back(primitive);
-  mesh.weights.assign(size_t(count), 0.0);
-  tinygltf::Value::Object extras;
-  extras["targetNames"] = tinygltf::Value(names);
-  tinygltf::Value::Object info;
-  info["method"] = tinygltf::Value(std::string(toString(options.method)));
-  info["targets"] = tinygltf::Value(count);
-  info["tolerance"] = number(options.tolerance);
-  info["chord_error_bound"] = number(r.bound_error);
-  info["volume_initial"] = number(plan.report.volume_initial);
-  info["volume_target"] = number(plan.report.volume_target);
-  info["missing_normals"] = number(double(plan.report.missing_normals));
-  if (!plan.report.trials.empty() && plan.report.chosen < plan.report.trials.size()) {
-    const Plane& plane = plan.report.chosenTrial().plane;
-    info["plane"] = tinygltf::Value(plane.name);
-    info["plane_normal"] = tinygltf::Value(
-        tinygltf::Value::Array{number(plane.normal.x), number(plane.normal.y), number(plane.normal.z)});
-  }
-  extras["morph"] = tinygltf::Value(info);
-  mesh.extras = tinygltf::Value(extras);
-  m.meshes.push_back(mesh);
-
-  tinygltf::Node node;
-  node.name = "morph";
-  node.mesh = 0;
-  m.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes.push_back(0);
-  m.scenes.push_back(scene);
-  m.defaultScene = 0;
-
-  // The animation: keyframe j at seconds·j/K with weight 1 on target j alone.
-  std::vector<float> times(size_t(count) + 1), weights(size_t(count + 1) * size_t(count), 0.0f);
-  for (int j = 0; j <= count; ++j) {
-    times[size_t(j)] = j == count ? options.seconds : float(double(options.seconds) * j / count);
-    if (j > 0) weights[size_t(j) * size_t(count) + size_t(j - 1)] = 1.0f;
-  }
-  const int input_view = b.view(times.data(), times.size() * 4, 0);
-  const int input = b.accessor(input_view, kFloat, times.size(), TINYGLTF_TYPE_SCALAR, {0.0},
-                               {double(options.seconds)});
-  const int output_view = b.view(weights.data(), weights.size() * 4, 0);
-  const int output = b.accessor(output_view, kFloat, weights.size(), TINYGLTF_TYPE_SCALAR);
-  tinygltf::Animation animation;
-  animation.name = "morph";
-  tinygltf::AnimationSampler sampler;
-  sampler.input = input;
-  sampler.output = output;
-  sampler.interpolation = "LINEAR";
-  animation.samplers.push_back(sampler);
-  tinygltf::AnimationChannel channel;
-  channel.sampler = 0;
-  channel.target_node = 0;
-  channel.target_path = "weights";
-  animation.channels.push_back(channel);
-  m.animations.push_back(animation);
-
-  while (b.bytes.size() % 4 != 0) b.bytes.push_back(0);
-  tinygltf::Buffer buffer;
-  buffer.data = std::move(b.bytes);
-  m.buffers.push_back(std::move(buffer));
-
-  std::ostringstream stream;
-  tinygltf::TinyGLTF writer;
-  bool written = false;
-  try {
-    written = writer.WriteGltfSceneToStream(&m, stream, /*prettyPrint=*/extension == ".gltf",
-                                            /*writeBinary=*/extension == ".glb");
-  } catch (const std::exception& e) {
-    return Status::failure(path + ": cannot encode glTF (" + std::string(e.what()) + ")");
-  }
-  if (!written || !stream) return Status::failure(path + ": cannot encode glTF");
-  const std::string contents = stream.str();
-  if (Status s = writeFileAtomic(path, contents); !s) return s;
-  r.bytes = contents.size();
-  if (report != nullptr) *report = r;
-  return Status::success();
-}
 
 Status importGltfPlan(const std::string& path, Plan* out) {
   tinygltf::Model model;
