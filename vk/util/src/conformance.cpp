@@ -1,4 +1,5 @@
-// The GPU conformance suite (morph/vk/conformance.h).
+// The GPU conformance suite (morph/vk/conformance.h): random records and the
+// case files (read by case_file.cpp) on the device against the CPU reference.
 // volk first: it declares the vk* entry points this file calls (the context
 // loads them), and must come before any other include of vulkan.h.
 #include <volk.h>
@@ -6,17 +7,12 @@
 #include "morph/vk/conformance.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include "stages/circle.h"
 #include "stages/pack.h"
@@ -87,194 +83,7 @@ Plan randomPlan(size_t n, uint32_t seed) {
   return plan;
 }
 
-// ---- Case files -----------------------------------------------------------
-
-// "pi - 1e-6", "pi/2", "0.5*pi", "(pi - 1e-3)/2": numbers, pi, + - * / ( ).
-class Expression {
- public:
-  explicit Expression(const std::string& s) : s_(s) {}
-  bool parse(double* out) {
-    pos_ = 0;
-    ok_ = true;
-    const double v = sum();
-    skip();
-    if (!ok_ || pos_ != s_.size()) return false;
-    *out = v;
-    return true;
-  }
-
- private:
-  void skip() {
-    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
-  }
-  bool eat(char c) {
-    skip();
-    if (pos_ < s_.size() && s_[pos_] == c) {
-      ++pos_;
-      return true;
-    }
-    return false;
-  }
-  double sum() {
-    double v = product();
-    for (;;) {
-      if (eat('+')) v += product();
-      else if (eat('-')) v -= product();
-      else return v;
-    }
-  }
-  double product() {
-    double v = factor();
-    for (;;) {
-      if (eat('*')) v *= factor();
-      else if (eat('/')) v /= factor();
-      else return v;
-    }
-  }
-  double factor() {
-    skip();
-    if (eat('-')) return -factor();
-    if (eat('(')) {
-      const double v = sum();
-      if (!eat(')')) ok_ = false;
-      return v;
-    }
-    if (s_.compare(pos_, 2, "pi") == 0) {
-      pos_ += 2;
-      return kPi;
-    }
-    const char* begin = s_.c_str() + pos_;
-    char* end = nullptr;
-    const double v = std::strtod(begin, &end);
-    if (end == begin) {
-      ok_ = false;
-      return 0.0;
-    }
-    pos_ += size_t(end - begin);
-    return v;
-  }
-  const std::string& s_;
-  size_t pos_ = 0;
-  bool ok_ = true;
-};
-
-using nlohmann::json;
-
-bool readNumber(const json& j, double* out) {
-  if (j.is_number()) {
-    *out = j.get<double>();
-    return true;
-  }
-  if (j.is_string()) return Expression(j.get<std::string>()).parse(out);
-  return false;
-}
-
-bool readVec(const json& j, glm::dvec3* out) {
-  if (!j.is_array() || j.size() != 3) return false;
-  for (int i = 0; i < 3; ++i)
-    if (!readNumber(j[i], &(*out)[i])) return false;
-  return true;
-}
-
-std::string baseName(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) name.resize(name.size() - 5);
-  return name;
-}
-
-}  // namespace
-
-Status loadCaseFile(const std::string& path, CaseFile* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::failure(path + ": cannot read the case file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  json doc = json::parse(buffer.str(), nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
-  if (doc.is_discarded() || !doc.is_object()) return Status::failure(path + ": not a JSON object");
-  CaseFile c;
-  c.family = doc.value("family", baseName(path));
-  c.description = doc.value("description", std::string());
-  const json& ts = doc.contains("t") ? doc["t"] : json::array({0.25, 0.5, 0.75});
-  if (!ts.is_array() || ts.empty()) return Status::failure(path + ": \"t\" must be a non-empty list of times");
-  for (const json& tj : ts) {
-    double t = 0.0;
-    if (!readNumber(tj, &t) || !(t > 0.0 && t < 1.0) || !(float(t) > 0.0f && float(t) < 1.0f))
-      return Status::failure(path + ": every \"t\" must lie strictly between 0 and 1 (in float)");
-    c.t.push_back(float(t));
-  }
-  if (!doc.contains("records") || !doc["records"].is_array() || doc["records"].empty())
-    return Status::failure(path + ": \"records\" must be a non-empty list");
-  for (const json& rj : doc["records"]) {
-    const size_t index = c.plan.records.size();
-    const std::string where = path + ": record " + std::to_string(index);
-    if (!rj.is_object()) return Status::failure(where + " is not an object");
-    glm::dvec3 pd(0.0);
-    if (!rj.contains("P") || !readVec(rj["P"], &pd)) return Status::failure(where + ": \"P\" must be [x, y, z]");
-    const glm::vec3 p(pd);
-    double theta = 0.0;
-    if (rj.contains("theta") && !readNumber(rj["theta"], &theta))
-      return Status::failure(where + ": \"theta\" must be a number or an expression such as \"pi - 1e-6\"");
-    if (!(theta >= 0.0 && theta <= kPi)) return Status::failure(where + ": \"theta\" must be in [0, pi]");
-    Arc arc;
-    glm::dvec3 target(0.0);
-    const bool has_target = rj.contains("target");
-    if (has_target && !readVec(rj["target"], &target)) return Status::failure(where + ": \"target\" must be [x, y, z]");
-    uint32_t kind = gpu::MORPH_KIND_OWN;
-    if (rj.contains("kind")) {
-      const std::string k = rj["kind"].is_string() ? rj["kind"].get<std::string>() : std::string();
-      if (k == "own") kind = gpu::MORPH_KIND_OWN;
-      else if (k == "plane") kind = gpu::MORPH_KIND_PLANE;
-      else if (k == "fallback") kind = gpu::MORPH_KIND_FALLBACK;
-      else return Status::failure(where + ": \"kind\" must be own, plane or fallback");
-    }
-    if (theta > 0.0) {
-      glm::dvec3 axis(0.0);
-      glm::dvec3 e1(0.0);
-      if (rj.contains("centre") == rj.contains("e1"))
-        return Status::failure(where + ": an arc needs one of \"centre\" and \"e1\"");
-      if (rj.contains("centre") && !readVec(rj["centre"], &arc.centre))
-        return Status::failure(where + ": \"centre\" must be [x, y, z]");
-      if (rj.contains("e1")) {
-        if (!readVec(rj["e1"], &e1)) return Status::failure(where + ": \"e1\" must be [x, y, z]");
-        arc.centre = glm::dvec3(p) - e1;  // from P as rounded to float
-      }
-      if (!rj.contains("axis") || !readVec(rj["axis"], &axis) || !(glm::length(axis) > 0.0))
-        return Status::failure(where + ": an arc needs a non-zero \"axis\": [x, y, z]");
-      arc.axis = glm::normalize(axis);
-      arc.theta = theta;
-      // The record stores the axis as an angle about e1: it must be
-      // perpendicular to P − C (to float's rounding of P).
-      const glm::dvec3 radial = glm::dvec3(p) - arc.centre;
-      if (std::abs(glm::dot(arc.axis, radial)) > 1e-6 * glm::length(radial))
-        return Status::failure(where + ": \"axis\" must be perpendicular to P - centre");
-      if (rj.contains("axial") && !readNumber(rj["axial"], &arc.axial))
-        return Status::failure(where + ": \"axial\" must be a number");
-      if (!has_target) target = arcPointUniform(arc, glm::dvec3(p), glm::dvec3(p), 1.0);
-    } else {
-      if (!has_target) return Status::failure(where + ": a straight line (theta 0) needs \"target\"");
-      arc.linear = LinearReason::ZeroAngle;
-    }
-    bool expect_nonfinite = false;
-    if (rj.contains("expect")) {
-      if (rj["expect"] != "nonfinite") return Status::failure(where + ": \"expect\" can only be \"nonfinite\"");
-      expect_nonfinite = true;
-    }
-    const glm::vec3 q(target);
-    gpu::MorphArcRecord record;
-    uint32_t axis_word = 0;
-    packArc(arc, p, q, arc.isArc() ? kind : gpu::MORPH_KIND_LINE, &record, &axis_word);
-    c.plan.records.push_back(record);
-    c.plan.axes.push_back(axis_word);
-    c.plan.targets.push_back(q);
-    c.notes.push_back(rj.value("note", std::string()));
-    c.expect_nonfinite.push_back(expect_nonfinite ? 1 : 0);
-  }
-  *out = std::move(c);
-  return Status::success();
-}
-
-namespace {
+// ---- Running ---------------------------------------------------------------
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -282,6 +91,91 @@ std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
+}
+
+// The problems one method's run of a case found: the first kMaxDetails, and
+// how many in all.
+struct Problems {
+  std::vector<std::string> shown;
+  size_t count = 0;
+  void operator()(const std::string& what) {
+    if (shown.size() < kMaxDetails) shown.push_back(what);
+    ++count;
+  }
+};
+
+// One case: its name, plan and interior times, and per record its note and
+// whether it expects a non-finite CPU reference (either may be null).
+struct Case {
+  const std::string& name;
+  const Plan& plan;
+  const std::vector<float>& ts;
+  const std::vector<std::string>* notes;
+  const std::vector<uint8_t>* expect_nonfinite;
+
+  // "vertex i", with the record's note when it has one.
+  std::string label(size_t i) const {
+    std::string s = "vertex " + std::to_string(i);
+    if (notes && !(*notes)[i].empty()) s += " (" + (*notes)[i] + ")";
+    return s;
+  }
+};
+
+// The GPU's vertices at an interior t (`first`, n vec4) against the CPU
+// reference with method m: records expected non-finite, non-finite
+// references, errors over the bound; r's worst vertex where `compared`.
+void compareWithReference(const Case& c, const std::vector<float>& first, float t, Method m, const std::string& at,
+                          bool* compared, CaseResult* r, Problems* problem) {
+  const Plan& plan = c.plan;
+  const size_t n = plan.vertexCount();
+  const std::vector<glm::vec3> want = evaluate(plan, t, m);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec3 got(first[4 * i], first[4 * i + 1], first[4 * i + 2]);
+    const bool expected_nonfinite = c.expect_nonfinite && (*c.expect_nonfinite)[i] && m != Method::Linear &&
+                                    plan.records[i].origin_angle.w > 0.0f;
+    if (expected_nonfinite) {
+      if (t == c.ts.front()) ++r->expected_nonfinite;
+      if (finite(want[i]))
+        (*problem)(c.label(i) + at + ": the CPU reference is finite, but the case expects inf/NaN "
+                   "(the engine's range grew? drop \"expect\")");
+      continue;
+    }
+    if (!finite(want[i])) {
+      (*problem)(c.label(i) + at + ": the CPU reference is not finite");
+      continue;
+    }
+    const double err = glm::length(glm::dvec3(got) - glm::dvec3(want[i]));
+    const double bound = gpuTolerance(plan.records[i], plan.targets[i], m, t);
+    const double ratio = std::isfinite(err) ? err / bound : std::numeric_limits<double>::infinity();
+    if (!*compared || ratio > r->max_ratio) {
+      r->max_ratio = ratio;
+      r->bound_at_max = bound;
+      r->worst_vertex = i;
+      r->worst_t = t;
+      *compared = true;
+    }
+    r->max_error = std::max(r->max_error, std::isfinite(err) ? err : std::numeric_limits<double>::infinity());
+    if (!(err <= bound))
+      (*problem)(c.label(i) + at + ": error " + fmt(err) + " > bound " + fmt(bound) + " (GPU " + fmt(got.x) + ", " +
+                 fmt(got.y) + ", " + fmt(got.z) + "; CPU " + fmt(want[i].x) + ", " + fmt(want[i].y) + ", " +
+                 fmt(want[i].z) + ")");
+  }
+}
+
+// The result's detail: the problems shown (and how many more), or what was
+// checked when there were none.
+std::string summary(const Problems& problem, size_t interior, const CaseResult& r) {
+  std::string detail;
+  for (const std::string& p : problem.shown) detail += (detail.empty() ? "" : "; ") + p;
+  if (problem.count > problem.shown.size())
+    detail += "; and " + std::to_string(problem.count - problem.shown.size()) + " more";
+  if (r.passed) {
+    detail = std::to_string(interior) + " interior t, endpoints, sentinels, repeat runs checked";
+    if (r.expected_nonfinite)
+      detail += "; " + std::to_string(r.expected_nonfinite) +
+                " records outside float's range for the arc: CPU reference inf/NaN as expected, GPU not compared";
+  }
+  return detail;
 }
 
 class Runner {
@@ -297,96 +191,10 @@ class Runner {
     const size_t n = plan.vertexCount();
     HostBuffer buf;
     if (Status s = ctx_.createHostBuffer((n + 2 * kPad) * 16, &buf); !s) return s;
+    const Case c{name, plan, ts, notes, expect_nonfinite};
     Status status;
-    for (Method m : kMethods) {
-      const uint32_t messages_before = ctx_.validationMessages();
-      CaseResult r;
-      r.name = name;
-      r.method = toString(m);
-      r.vertices = n;
-      std::vector<std::string> problems;
-      size_t problem_count = 0;
-      auto problem = [&](const std::string& what) {
-        if (problems.size() < kMaxDetails) problems.push_back(what);
-        ++problem_count;
-      };
-      auto label = [&](size_t i) {
-        std::string s = "vertex " + std::to_string(i);
-        if (notes && !(*notes)[i].empty()) s += " (" + (*notes)[i] + ")";
-        return s;
-      };
-      std::vector<float> first, second;
-      bool compared = false;
-      std::vector<float> times = {0.0f, 1.0f};
-      times.insert(times.end(), ts.begin(), ts.end());
-      for (float t : times) {
-        const std::string at = " at t=" + fmt(t);
-        if (status = evaluateOnce(*gp, n, t, m, buf, &first, problem, at); !status) break;
-        if (status = evaluateOnce(*gp, n, t, m, buf, &second, problem, at); !status) break;
-        if (first.size() != second.size() || std::memcmp(first.data(), second.data(), first.size() * 4) != 0) {
-          size_t i = 0;
-          while (i + 1 < first.size() / 4 && std::memcmp(&first[4 * i], &second[4 * i], 16) == 0) ++i;
-          problem("two runs differ" + at + " (first at " + label(i) + ")");
-        }
-        if (t == 0.0f || t == 1.0f) {
-          for (size_t i = 0; i < n; ++i) {
-            const void* want = t == 0.0f ? static_cast<const void*>(&plan.records[i].origin_angle)
-                                         : static_cast<const void*>(&plan.targets[i]);
-            if (std::memcmp(&first[4 * i], want, 12) != 0)
-              problem(label(i) + at + " is not " + (t == 0.0f ? "P" : "P'") + " bit for bit");
-          }
-          continue;
-        }
-        const std::vector<glm::vec3> want = evaluate(plan, t, m);
-        for (size_t i = 0; i < n; ++i) {
-          const glm::vec3 got(first[4 * i], first[4 * i + 1], first[4 * i + 2]);
-          const bool expected_nonfinite = expect_nonfinite && (*expect_nonfinite)[i] && m != Method::Linear &&
-                                          plan.records[i].origin_angle.w > 0.0f;
-          if (expected_nonfinite) {
-            if (t == ts.front()) ++r.expected_nonfinite;
-            if (finite(want[i]))
-              problem(label(i) + at + ": the CPU reference is finite, but the case expects inf/NaN "
-                      "(the engine's range grew? drop \"expect\")");
-            continue;
-          }
-          if (!finite(want[i])) {
-            problem(label(i) + at + ": the CPU reference is not finite");
-            continue;
-          }
-          const double err = glm::length(glm::dvec3(got) - glm::dvec3(want[i]));
-          const double bound = gpuTolerance(plan.records[i], plan.targets[i], m, t);
-          const double ratio = std::isfinite(err) ? err / bound : std::numeric_limits<double>::infinity();
-          if (!compared || ratio > r.max_ratio) {
-            r.max_ratio = ratio;
-            r.bound_at_max = bound;
-            r.worst_vertex = i;
-            r.worst_t = t;
-            compared = true;
-          }
-          r.max_error = std::max(r.max_error, std::isfinite(err) ? err : std::numeric_limits<double>::infinity());
-          if (!(err <= bound))
-            problem(label(i) + at + ": error " + fmt(err) + " > bound " + fmt(bound) + " (GPU " + fmt(got.x) + ", " +
-                    fmt(got.y) + ", " + fmt(got.z) + "; CPU " + fmt(want[i].x) + ", " + fmt(want[i].y) + ", " +
-                    fmt(want[i].z) + ")");
-        }
-      }
-      if (!status) break;
-      const uint32_t new_messages = ctx_.validationMessages() - messages_before;
-      if (new_messages) problem(std::to_string(new_messages) + " validation messages (printed on stderr)");
-      r.passed = problem_count == 0;
-      std::string detail;
-      for (const std::string& p : problems) detail += (detail.empty() ? "" : "; ") + p;
-      if (problem_count > problems.size())
-        detail += "; and " + std::to_string(problem_count - problems.size()) + " more";
-      if (r.passed) {
-        detail = std::to_string(ts.size()) + " interior t, endpoints, sentinels, repeat runs checked";
-        if (r.expected_nonfinite)
-          detail += "; " + std::to_string(r.expected_nonfinite) +
-                    " records outside float's range for the arc: CPU reference inf/NaN as expected, GPU not compared";
-      }
-      r.detail = detail;
-      out->push_back(r);
-    }
+    for (Method m : kMethods)
+      if (status = runMethod(c, m, *gp, buf, out); !status) break;
     ctx_.destroyHostBuffer(&buf);
     return status;
   }
@@ -457,6 +265,50 @@ class Runner {
   }
 
  private:
+  // One case with method m: at t = 0, 1 and every interior t, two runs that
+  // must agree bit for bit, the endpoints P and P' bit for bit, the interior
+  // against the CPU reference; appends the result (none when a run fails).
+  Status runMethod(const Case& c, Method m, const GpuPlan& gp, const HostBuffer& buf, std::vector<CaseResult>* out) {
+    const Plan& plan = c.plan;
+    const size_t n = plan.vertexCount();
+    const uint32_t messages_before = ctx_.validationMessages();
+    CaseResult r;
+    r.name = c.name;
+    r.method = toString(m);
+    r.vertices = n;
+    Problems problem;
+    std::vector<float> first, second;
+    bool compared = false;
+    std::vector<float> times = {0.0f, 1.0f};
+    times.insert(times.end(), c.ts.begin(), c.ts.end());
+    for (float t : times) {
+      const std::string at = " at t=" + fmt(t);
+      if (Status s = evaluateOnce(gp, n, t, m, buf, &first, problem, at); !s) return s;
+      if (Status s = evaluateOnce(gp, n, t, m, buf, &second, problem, at); !s) return s;
+      if (first.size() != second.size() || std::memcmp(first.data(), second.data(), first.size() * 4) != 0) {
+        size_t i = 0;
+        while (i + 1 < first.size() / 4 && std::memcmp(&first[4 * i], &second[4 * i], 16) == 0) ++i;
+        problem("two runs differ" + at + " (first at " + c.label(i) + ")");
+      }
+      if (t == 0.0f || t == 1.0f) {
+        for (size_t i = 0; i < n; ++i) {
+          const void* want = t == 0.0f ? static_cast<const void*>(&plan.records[i].origin_angle)
+                                       : static_cast<const void*>(&plan.targets[i]);
+          if (std::memcmp(&first[4 * i], want, 12) != 0)
+            problem(c.label(i) + at + " is not " + (t == 0.0f ? "P" : "P'") + " bit for bit");
+        }
+        continue;
+      }
+      compareWithReference(c, first, t, m, at, &compared, &r, &problem);
+    }
+    const uint32_t new_messages = ctx_.validationMessages() - messages_before;
+    if (new_messages) problem(std::to_string(new_messages) + " validation messages (printed on stderr)");
+    r.passed = problem.count == 0;
+    r.detail = summary(problem, c.ts.size(), r);
+    out->push_back(r);
+    return Status::success();
+  }
+
   // Fills the buffer with sentinels, evaluates into its middle, checks the
   // sentinels and w, and copies the n vec4 out.
   template <typename Problem>
