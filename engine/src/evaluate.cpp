@@ -36,7 +36,7 @@ namespace {
 // lane values (NaN or Inf for a line whose e1 is 0, say) are dropped. The
 // rare paper lanes whose chord point is the centre (q = 0) are redone by the
 // shared function itself, and so are the last n mod kLanes vertices. The test
-// Evaluate.BatchIsBitIdenticalToTheReference (tests/evaluate_test.cpp) checks
+// Evaluate.BatchIsBitIdenticalToTheReference (tests/engine/evaluate_test.cpp) checks
 // it; a change to the shared functions that is not copied here fails it.
 constexpr size_t kLanes = 8;
 

@@ -1,4 +1,4 @@
-// engine/src/io/detail.h — helpers the readers share (private; defined in obj.cpp).
+// io/src/detail.h — helpers the readers share (private; defined in obj.cpp).
 #pragma once
 
 #include <string>

@@ -45,7 +45,7 @@
 // not — turns every triangle and the centroid one way: by +π (right-hand rule)
 // about the axis directed from the centroid's perpendicular plane towards the
 // first vertex off it, and the in-between shapes are the mesh turned by t·π
-// that way (tests/arap_test.cpp ArapHalfTurn). Either sense is as short as the
+// that way (tests/engine/arap_test.cpp ArapHalfTurn). Either sense is as short as the
 // other; this one is a rule of the input (its positions and vertex order),
 // not of rounding: (a) and (b) choose the same for both meshes moved, turned
 // or scaled together ((c), for a flat sheet whose faces cancel, is tied to

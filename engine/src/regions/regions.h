@@ -43,7 +43,7 @@
 // than 2·axis_angle apart never share a region (no seed is within
 // axis_angle of both), and with joints smaller than min_fraction of the part
 // each piece is one region, the joints' vertices split between them (the
-// tube of tests/regions_test.cpp). The result depends only on the pair and
+// tube of tests/engine/regions_test.cpp). The result depends only on the pair and
 // the vertex numbering (seeds in index order), not on threads. Cost:
 // O(Σ |2-ring|) for the rotations (a 3 × 3 SVD each), O(V + E) for growing,
 // joining and merging (merging scans a region's neighbour lists at its own

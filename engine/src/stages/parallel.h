@@ -1,4 +1,4 @@
-// engine/src/parallel.h — fork/join helpers for preprocessing (private).
+// engine/src/stages/parallel.h — fork/join helpers for preprocessing (private).
 //
 // Results never depend on the number of threads: work is split only where
 // every index is computed independently (each writes its own slots), and

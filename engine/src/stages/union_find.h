@@ -1,4 +1,4 @@
-// engine/src/union_find.h — the root of v in a union–find forest (private;
+// engine/src/stages/union_find.h — the root of v in a union–find forest (private;
 // shared by the boundary grouping, the mesh parts and ARAP's components).
 #pragma once
 
