@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   using namespace morph;
   const int builds = argc > 1 ? std::atoi(argv[1]) : 3;
   const Mesh from = capsuleMesh(35, 112, 10, 0.3, 4.0);  // 2·35·130 = 9,100 triangles
-  const Mesh to = bent(from, 3.14159265358979 / 2, 1.0, 4.0);
+  const Mesh to = bent(from, kPi / 2, 1.0, 4.0);
   MeshPair pair;
   if (Status s = validatePair(from, to, &pair); !s) {
     std::fprintf(stderr, "morph_first_builds: %s\n", s.message.c_str());

@@ -104,7 +104,7 @@ MeshPair makePair1M() {
   // 2·sides·(2·cap + rings − 2) = 2,000,000 triangles and
   // sides·(2·cap + rings − 3) + 2 = 999,002 vertices.
   const Mesh from = capsuleMesh(1000, 902, 50, 0.3, 4.0);
-  const Mesh to = bent(from, 3.14159265358979 / 2, 1.0, 4.0);
+  const Mesh to = bent(from, kPi / 2, 1.0, 4.0);
   MeshPair p;
   if (!validatePair(from, to, &p)) std::abort();
   return p;
@@ -127,7 +127,7 @@ void BM_MemoryMeshPair(benchmark::State& state) {
       state,
       [&] {
         from = std::make_unique<Mesh>(capsuleMesh(1000, 902, 50, 0.3, 4.0));
-        to = std::make_unique<Mesh>(bent(*from, 3.14159265358979 / 2, 1.0, 4.0));
+        to = std::make_unique<Mesh>(bent(*from, kPi / 2, 1.0, 4.0));
         return from->positions.size();
       },
       [&] { return bool(validatePair(*from, *to, &pair)); });

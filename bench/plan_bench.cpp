@@ -35,7 +35,7 @@ const MeshPair& bentCapsule(int triangles) {
   if (triangles == 9100) { sides = 35; cap = 10; rings = 112; }         // 2·35·130
   else { sides = 500; cap = 50; rings = 902; }                           // 2·500·1000
   const Mesh from = capsuleMesh(sides, rings, cap, 0.3, 4.0);
-  const Mesh to = bent(from, 3.14159265358979 / 2, 1.0, 4.0);
+  const Mesh to = bent(from, kPi / 2, 1.0, 4.0);
   MeshPair pair;
   if (!validatePair(from, to, &pair)) std::abort();
   return cache.emplace(triangles, std::move(pair)).first->second;
@@ -154,7 +154,7 @@ const MeshPair& bentCapsuleVertices(int vertices) {
   if (vertices == 10002) { sides = 50; cap = 20; rings = 162; }   // 50·200 + 2
   else { sides = 200; cap = 50; rings = 402; }                     // 200·500 + 2
   const Mesh from = capsuleMesh(sides, rings, cap, 0.3, 4.0);
-  const Mesh to = bent(from, 3.14159265358979 / 2, 1.0, 4.0);
+  const Mesh to = bent(from, kPi / 2, 1.0, 4.0);
   MeshPair pair;
   if (!validatePair(from, to, &pair) || pair.vertexCount() != size_t(vertices)) std::abort();
   return cache.emplace(vertices, std::move(pair)).first->second;

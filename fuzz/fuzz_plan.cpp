@@ -92,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (turned) {
     const uint8_t byte = in.take<uint8_t>();
-    const double angle = (byte >> 2) * (2.0 * 3.14159265358979323846 / 64.0);
+    const double angle = (byte >> 2) * (2.0 * kPi / 64.0);
     const double c = std::cos(angle), s = std::sin(angle);
     const unsigned axis = byte & 3u;  // x, y, z, or (1, 1, 1)/√3
     for (const glm::vec3& p : from.positions) {

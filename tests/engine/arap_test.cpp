@@ -19,7 +19,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::pairOf;
 
 ArapInterpolation interpolationOf(const MeshPair& pair) {

@@ -16,7 +16,6 @@ namespace morph {
 namespace {
 
 using test::expectVecNear;
-using test::kPi;
 constexpr double kTiny = 1e-12;
 const double kR2 = std::sqrt(2.0);
 

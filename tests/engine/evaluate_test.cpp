@@ -19,7 +19,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 
 // The t the batch path is checked at: just above 0, small, ordinary, the
 // paper's q = 0 point (0.5) and its neighbours, just below 1.

@@ -16,7 +16,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::pairOf;
 using test::expectVecNear;
 

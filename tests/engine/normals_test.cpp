@@ -16,7 +16,6 @@ namespace morph {
 namespace {
 
 using test::expectVecNear;
-using test::kPi;
 using test::pairOf;
 
 uint32_t findVertex(const Mesh& m, glm::vec3 where) {

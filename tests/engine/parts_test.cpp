@@ -14,7 +14,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 
 Mesh moved(Mesh m, const glm::vec3& by) {
   for (glm::vec3& p : m.positions) p += by;

@@ -17,7 +17,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::pairOf;
 using test::planOf;
 

@@ -12,7 +12,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::pairOf;
 
 // x(t) = M(t)·p with M(t) = (1 − t)·I + t·R, R a turn by `angle` about z: the

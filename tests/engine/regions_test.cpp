@@ -23,7 +23,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::pairOf;
 
 // Rodrigues: v turned by |w| about w/|w|.

@@ -17,7 +17,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 
 bool sameBits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

@@ -15,7 +15,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::pairOf;
 
 using test::Turn;

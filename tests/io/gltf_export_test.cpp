@@ -35,7 +35,6 @@ namespace morph {
 namespace {
 
 namespace fs = std::filesystem;
-using test::kPi;
 using test::pairOf;
 using test::planOf;
 

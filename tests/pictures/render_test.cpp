@@ -52,7 +52,6 @@
 namespace morph::tools {
 namespace {
 
-using test::kPi;
 
 class RenderPicture : public ::testing::Test {
  protected:

@@ -17,7 +17,6 @@ namespace morph {
 namespace {
 
 using test::expectVecNear;
-using test::kPi;
 
 using V = glm::dvec3;
 

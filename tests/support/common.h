@@ -11,7 +11,6 @@
 
 namespace morph::test {
 
-inline constexpr double kPi = 3.14159265358979323846;
 
 /// The validated pair of `a` and `b`; a validation failure is a test failure
 /// (with the validation's message).

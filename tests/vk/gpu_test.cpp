@@ -23,7 +23,6 @@
 namespace morph {
 namespace {
 
-using test::kPi;
 using test::kSentinel;
 
 class Gpu : public test::ValidatedGpuTest {

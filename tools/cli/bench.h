@@ -28,7 +28,6 @@
 
 namespace morph::tools::bench {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr uint32_t kRecordBytes = uint32_t(sizeof(gpu::MorphArcRecord));
 constexpr uint32_t kAxisBytes = uint32_t(sizeof(uint32_t));
 static_assert(kRecordBytes + kAxisBytes == vk::GpuPlan::kArcBytesPerVertex,

@@ -14,7 +14,6 @@
 namespace morph::tools {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kPlotFrames = 61;  // odd, so that t = 0.5 is one of them
 
 struct DemoCase {

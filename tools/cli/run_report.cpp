@@ -9,7 +9,7 @@ namespace morph::tools {
 namespace {
 
 // radians * 180 / π, multiplied then divided as report.json always has.
-double degrees(double radians) { return radians * 180.0 / 3.14159265358979323846; }
+double degrees(double radians) { return radians * 180.0 / kPi; }
 
 nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 

@@ -8,7 +8,6 @@
 
 namespace morph {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // A closed surface of revolution about z: profile (ρ, z) points strictly
 // between two poles, each ring `sides` vertices; poles closed by fans.

@@ -15,6 +15,9 @@
 
 namespace morph {
 
+/// π in double precision: the one definition of the project.
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// Three vertex indices, counter-clockwise seen from outside for a closed mesh.
 using Triangle = std::array<uint32_t, 3>;
 

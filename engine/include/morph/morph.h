@@ -67,7 +67,7 @@ bool parsePlane(const std::string& text, Plane* out, std::string* error);
 /// described in engine/src/regions/regions.h).
 struct RegionOptions {
   /// Axis lines within this angle of the seed's join its region (30°).
-  double axis_angle = 30.0 * 3.14159265358979323846 / 180.0;
+  double axis_angle = 30.0 * kPi / 180.0;
   /// A vertex turning by less than this fraction of its part's largest turn
   /// is neutral.
   double neutral_fraction = 0.1;
@@ -111,7 +111,7 @@ struct PlanOptions {
   std::vector<Plane> planes = candidatePlanes(12);
   /// A vertex is a directory vertex when its normal is within this angle of
   /// the plane (the paper: π/180).
-  double directory_angle = 3.14159265358979323846 / 180.0;
+  double directory_angle = kPi / 180.0;
   /// Threads for preprocessing; 0: one per core. The candidate planes are
   /// tried in parallel (each thread takes every threads-th plane, at most one
   /// thread per plane), and so are the per-vertex stages (own circles,

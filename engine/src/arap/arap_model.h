@@ -32,7 +32,6 @@ using Mat3 = Eigen::Matrix3d;
 /// A float position as a double vector.
 inline Vec3 eig(const glm::vec3& v) { return Vec3(double(v.x), double(v.y), double(v.z)); }
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// One weighted triangle, prepared once.
 struct Face {

@@ -51,7 +51,7 @@
 namespace morph {
 
 /// The largest turn a midpoint arc is given: π, a half circle.
-constexpr double kMidpointMaxAngle = 3.14159265358979323846;
+constexpr double kMidpointMaxAngle = kPi;
 
 /// How far beyond kMidpointMaxAngle the arc through M must turn before its
 /// shortened sagitta counts as clamped (radians): less is the rounding of a

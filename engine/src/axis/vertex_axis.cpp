@@ -16,7 +16,6 @@
 namespace morph {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Axis and angle of a rotation matrix; near π the antisymmetric part vanishes
 // and the axis comes from the symmetric part R + Rᵀ = 2cosθ·I + 2(1 − cosθ)·wwᵀ.

@@ -1,5 +1,7 @@
 #include "stages/circle.h"
 
+#include "morph/mesh.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -84,7 +86,7 @@ Arc planeCircle(const glm::dvec3& p, const glm::dvec3& p_target, const glm::dvec
   const glm::dvec3 dpp = d - along * u;  // P'' − P, in the plane
   const double chord = glm::length(dpp);
   if (!(chord > tiny)) return linear(LinearReason::OnAxis);
-  theta = std::min(theta, 3.14159265358979323846);
+  theta = std::min(theta, kPi);
   const glm::dvec3 mid = p + 0.5 * dpp;
   // Candidate C+ = M + |CM|·(u × d'')^ turns P onto P'' counter-clockwise
   // about u; C− = M − |CM|·(u × d'')^ clockwise.

@@ -7,7 +7,6 @@
 
 namespace morph {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 bool parseNormalWeighting(const std::string& name, NormalWeighting* out) {

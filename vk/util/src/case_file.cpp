@@ -17,7 +17,6 @@
 namespace morph::vk {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // "pi - 1e-6", "pi/2", "0.5*pi", "(pi - 1e-3)/2": numbers, pi, + - * / ( ).
 class Expression {

@@ -24,7 +24,6 @@
 namespace morph::vk {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // A NaN pattern no evaluation writes, before and after every output range.
 constexpr uint32_t kSentinel = 0x7fbadbadu;
 // Sentinel vec4s on each side: 256 bytes, so the output's offset meets any
