@@ -152,7 +152,7 @@ void BM_MemoryEvaluateCpu(benchmark::State& state) {
       state, [&] { plan = makePlan(makePair1M()); return plan.vertexCount(); },
       [&] {
         out.resize(plan.vertexCount());
-        evaluate(plan, 0.37f, Method::Uniform, out.data());
+        evaluate(plan, 0.37f, Evaluation::Uniform, out.data());
         return true;
       });
 }
@@ -180,7 +180,7 @@ void BM_MemoryGpu(benchmark::State& state) {
         if (s) s = context->createHostBuffer(plan.vertexCount() * 16, &output);
         if (s) {
           s = context->submitAndWait([&](VkCommandBuffer cmd) {
-            evaluator->cmdEvaluate(cmd, *gpu_plan, 0.37f, Method::Uniform, output.buffer, 0);
+            evaluator->cmdEvaluate(cmd, *gpu_plan, 0.37f, Evaluation::Uniform, output.buffer, 0);
           });
         }
         return bool(s);

@@ -128,7 +128,7 @@ void BM_Evaluate(benchmark::State& state) {
     options.planes = candidatePlanes(3);
     buildPlan(pair, options, &plan);
   }
-  const Method method = Method(state.range(1));
+  const Evaluation method = Evaluation(state.range(1));
   std::vector<glm::vec3> out(plan.vertexCount());
   float t = 0.37f;
   for (auto _ : state) {
@@ -205,7 +205,7 @@ void BM_MidpointFrame(benchmark::State& state) {
   std::vector<glm::vec3> out(pair.vertexCount());
   for (auto _ : state) {
     if (solve) arap.shape(0.37, out.data());
-    else evaluate(plan, 0.37f, Method::Uniform, out.data());
+    else evaluate(plan, 0.37f, Evaluation::Uniform, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }

@@ -167,7 +167,7 @@ inline void checkPlan(const MeshPair& pair, const PlanOptions& options) {
   MORPH_FUZZ_CHECK(plan.report.chosen < plan.report.trials.size());
   const size_t bytes = n * sizeof(glm::vec3);
   const bool finiteExpected = moderate(pair.from) && moderate(pair.to);
-  for (Method method : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation method : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     MORPH_FUZZ_CHECK(sameBits(evaluate(plan, 0.0f, method).data(), pair.from.data(), bytes));
     MORPH_FUZZ_CHECK(sameBits(evaluate(plan, 1.0f, method).data(), pair.to.data(), bytes));
     const std::vector<glm::vec3> half = evaluate(plan, 0.5f, method);

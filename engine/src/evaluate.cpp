@@ -5,14 +5,14 @@
 
 namespace morph {
 
-glm::vec3 evaluateVertex(const Plan& plan, size_t i, float t, Method method) {
+glm::vec3 evaluateVertex(const Plan& plan, size_t i, float t, Evaluation method) {
   const gpu::MorphArcRecord& r = plan.records[i];
   if (!(t > 0.0f)) return glm::vec3(r.origin_angle);
   if (!(t < 1.0f)) return plan.targets[i];
   switch (method) {
-    case Method::Paper: return gpu::morphArcPaper(r, plan.axes[i], t);
-    case Method::Uniform: return gpu::morphArcUniform(r, plan.axes[i], t);
-    case Method::Linear: break;
+    case Evaluation::Projection: return gpu::morphArcPaper(r, plan.axes[i], t);
+    case Evaluation::Uniform: return gpu::morphArcUniform(r, plan.axes[i], t);
+    case Evaluation::Linear: break;
   }
   return (1.0f - t) * glm::vec3(r.origin_angle) + t * plan.targets[i];
 }
@@ -77,11 +77,11 @@ void store(const Lanes& b, glm::vec3* out) {
   for (size_t l = 0; l < kLanes; ++l) out[l] = glm::vec3(b.ox[l], b.oy[l], b.oz[l]);
 }
 
-// The shared arc function of kMethod (Paper or Uniform) on every lane, but for
+// The shared arc function of kEvaluation (Projection or Uniform) on every lane, but for
 // morphArcPaper's q = 0 return (the arc's midpoint): such a lane gets its
 // `centre` flag set instead, and its output is left to the caller. Returns
 // whether any lane has the flag.
-template <Method kMethod>
+template <Evaluation kEvaluation>
 bool arcLanes(float t, Lanes* b) {
   int32_t any_centre = 0;
   for (size_t l = 0; l < kLanes; ++l) {
@@ -92,7 +92,7 @@ bool arcLanes(float t, Lanes* b) {
     const gpu::MorphFrame f = gpu::morphFrame(e1, b->word[l]);
     glm::vec3 arc;
     int32_t at_centre = 0;
-    if constexpr (kMethod == Method::Uniform) {
+    if constexpr (kEvaluation == Evaluation::Uniform) {
       // morphArcUniform, line for line.
       const glm::vec2 sc = gpu::morphSinCos(0.5f * t * theta);
       arc = p + (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1) + (t * b->h[l]) * f.w;
@@ -120,14 +120,14 @@ bool arcLanes(float t, Lanes* b) {
   return any_centre != 0;
 }
 
-template <Method kMethod>
+template <Evaluation kEvaluation>
 void evaluateArcs(const gpu::MorphArcRecord* rec, const uint32_t* axes, size_t n, float t,
                   glm::vec3* out) {
   Lanes b;
   size_t i = 0;
   for (; kBatches && i + kLanes <= n; i += kLanes) {
     load(rec + i, axes + i, &b);
-    const bool any_centre = arcLanes<kMethod>(t, &b);
+    const bool any_centre = arcLanes<kEvaluation>(t, &b);
     store(b, out + i);
     if (any_centre)
       for (size_t l = 0; l < kLanes; ++l)
@@ -135,32 +135,32 @@ void evaluateArcs(const gpu::MorphArcRecord* rec, const uint32_t* axes, size_t n
   }
   // The last n mod kLanes vertices: the shared functions themselves.
   for (; i < n; ++i)
-    out[i] = kMethod == Method::Paper ? gpu::morphArcPaper(rec[i], axes[i], t)
+    out[i] = kEvaluation == Evaluation::Projection ? gpu::morphArcPaper(rec[i], axes[i], t)
                                       : gpu::morphArcUniform(rec[i], axes[i], t);
 }
 
 }  // namespace
 
-void evaluate(const Plan& plan, float t, Method method, glm::vec3* out) {
+void evaluate(const Plan& plan, float t, Evaluation method, glm::vec3* out) {
   const size_t n = plan.vertexCount();
   const gpu::MorphArcRecord* rec = plan.records.data();
   const uint32_t* axes = plan.axes.data();
-  // Method and endpoints are decided once per call, not per vertex.
+  // Evaluation and endpoints are decided once per call, not per vertex.
   if (!(t > 0.0f)) {
     for (size_t i = 0; i < n; ++i) out[i] = glm::vec3(rec[i].origin_angle);
   } else if (!(t < 1.0f)) {
     for (size_t i = 0; i < n; ++i) out[i] = plan.targets[i];
-  } else if (method == Method::Paper) {
-    evaluateArcs<Method::Paper>(rec, axes, n, t, out);
-  } else if (method == Method::Uniform) {
-    evaluateArcs<Method::Uniform>(rec, axes, n, t, out);
+  } else if (method == Evaluation::Projection) {
+    evaluateArcs<Evaluation::Projection>(rec, axes, n, t, out);
+  } else if (method == Evaluation::Uniform) {
+    evaluateArcs<Evaluation::Uniform>(rec, axes, n, t, out);
   } else {
     const float s = 1.0f - t;
     for (size_t i = 0; i < n; ++i) out[i] = s * glm::vec3(rec[i].origin_angle) + t * plan.targets[i];
   }
 }
 
-std::vector<glm::vec3> evaluate(const Plan& plan, float t, Method method) {
+std::vector<glm::vec3> evaluate(const Plan& plan, float t, Evaluation method) {
   std::vector<glm::vec3> out(plan.vertexCount());
   evaluate(plan, t, method, out.data());
   return out;

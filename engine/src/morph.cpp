@@ -17,29 +17,29 @@ namespace {
 struct MethodInfo {
   MethodId id;
   const char* name;
-  Method kernel;
+  Evaluation evaluation;
   Centres centres;
 };
 
 // The one table of the methods: their names and what each means.
 constexpr std::array<MethodInfo, 6> kMethods = {{
-    {MethodId::Linear, "linear", Method::Linear, Centres::Paper},
-    {MethodId::Paper, "paper", Method::Paper, Centres::Paper},
-    {MethodId::Uniform, "uniform", Method::Uniform, Centres::Paper},
-    {MethodId::Axis, "axis", Method::Uniform, Centres::VertexAxis},
-    {MethodId::Midpoint, "midpoint", Method::Uniform, Centres::ArapMidpoint},
-    {MethodId::Arap, "arap", Method::Uniform, Centres::ArapMidpoint},
+    {MethodId::Linear, "linear", Evaluation::Linear, Centres::Planes},
+    {MethodId::Paper, "paper", Evaluation::Projection, Centres::Planes},
+    {MethodId::Uniform, "uniform", Evaluation::Uniform, Centres::Planes},
+    {MethodId::Axis, "axis", Evaluation::Uniform, Centres::VertexAxis},
+    {MethodId::Midpoint, "midpoint", Evaluation::Uniform, Centres::ArapMidpoint},
+    {MethodId::Arap, "arap", Evaluation::Uniform, Centres::ArapMidpoint},
 }};
 
 const MethodInfo& info(MethodId id) { return kMethods[size_t(id)]; }
 
 }  // namespace
 
-const char* toString(Method method) {
+const char* toString(Evaluation method) {
   switch (method) {
-    case Method::Paper: return "paper";
-    case Method::Uniform: return "uniform";
-    case Method::Linear: return "linear";
+    case Evaluation::Projection: return "paper";
+    case Evaluation::Uniform: return "uniform";
+    case Evaluation::Linear: return "linear";
   }
   return "?";
 }
@@ -50,7 +50,7 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   switch (options.centres) {
     case Centres::VertexAxis: return buildVertexAxisPlan(pair, out);
     case Centres::ArapMidpoint: return buildMidpointPlan(pair, out);
-    case Centres::Paper: break;
+    case Centres::Planes: break;
   }
   return paper::buildPaperPlan(pair, options, out);
 }
@@ -62,9 +62,9 @@ Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const
 }
 
 const char* MethodSpec::name() const { return info(id).name; }
-Method MethodSpec::kernel() const { return info(id).kernel; }
+Evaluation MethodSpec::evaluation() const { return info(id).evaluation; }
 Centres MethodSpec::centres() const { return info(id).centres; }
-bool MethodSpec::usesPlanes() const { return centres() == Centres::Paper; }
+bool MethodSpec::usesPlanes() const { return centres() == Centres::Planes; }
 bool MethodSpec::hasGpuPlan() const { return id != MethodId::Arap; }
 bool MethodSpec::solvesArap() const { return id == MethodId::Midpoint || id == MethodId::Arap; }
 
@@ -150,7 +150,7 @@ const Plan& Morph::plan() const { return impl_->plan; }
 
 void Morph::frame(float t, glm::vec3* out) const {
   if (impl_->method.id == MethodId::Arap) impl_->arap.shape(double(t), out);
-  else evaluate(impl_->plan, t, impl_->method.kernel(), out);
+  else evaluate(impl_->plan, t, impl_->method.evaluation(), out);
 }
 
 std::vector<glm::vec3> Morph::frame(float t) const {

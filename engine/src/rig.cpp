@@ -27,7 +27,7 @@ RigTarget sparseTarget(const std::string& name, const Plan& plan, const std::vec
 }
 
 Status buildRig(const Mesh& neutral, const std::vector<NamedMesh>& targets, const PlanOptions& options,
-                Method method, Rig* out) {
+                Evaluation method, Rig* out) {
   if (Status s = validateMesh(neutral); !s) return Status::failure("neutral mesh: " + s.message);
   Rig rig;
   rig.neutral = neutral.positions;

@@ -150,7 +150,7 @@ void writePlanAttributes(const Plan& plan, Builder* b, tinygltf::Primitive* prim
 
 // The K morph targets (the deltas at t = k/K) and their names; fails on a
 // non-finite position.
-Status writeTargets(const Plan& plan, int count, Method method, const std::string& path, Builder* b,
+Status writeTargets(const Plan& plan, int count, Evaluation method, const std::string& path, Builder* b,
                     tinygltf::Primitive* primitive, tinygltf::Value::Array* names) {
   const size_t n = plan.vertexCount();
   std::vector<glm::vec3> delta;

@@ -64,7 +64,7 @@ float sampleTime(int k, int count) { return float(k) / float(count); }
 
 }  // namespace
 
-void io_detail::gltfTargetDeltas(const Plan& plan, int k, int count, Method method, std::vector<glm::vec3>* delta) {
+void io_detail::gltfTargetDeltas(const Plan& plan, int k, int count, Evaluation method, std::vector<glm::vec3>* delta) {
   const size_t n = plan.vertexCount();
   delta->resize(n);
   evaluate(plan, sampleTime(k, count), method, delta->data());
@@ -75,10 +75,10 @@ namespace {
 
 // What a viewer shows against the engine: max |base + (1 − s)·D_{k−1} + s·D_k −
 // evaluate(t_{k−1} + s/K)| over the step's sample points.
-double measuredError(const Plan& plan, int count, Method method) {
+double measuredError(const Plan& plan, int count, Evaluation method) {
   const size_t n = plan.vertexCount();
   const std::vector<float> fractions =
-      method == Method::Paper ? std::vector<float>{0.25f, 0.5f, 0.75f} : std::vector<float>{0.5f};
+      method == Evaluation::Projection ? std::vector<float>{0.25f, 0.5f, 0.75f} : std::vector<float>{0.5f};
   std::vector<glm::vec3> previous(n, glm::vec3(0.0f)), current, exact(n);
   double worst = 0.0;
   for (int k = 1; k <= count; ++k) {
@@ -116,13 +116,13 @@ Status chooseGltfTargetCount(const Plan& plan, const GltfExportOptions& options,
   r.diagonal = diagonalOf(plan);
   r.tolerance_abs = options.tolerance * r.diagonal;
   const double eps = r.tolerance_abs;
-  if (options.method == Method::Linear) {
+  if (options.method == Evaluation::Linear) {
     r.targets_needed = 1;  // straight lines: the blend is exact
   } else {
     r.targets_needed = neededForBound(plan, eps);
   }
   r.targets = std::min(r.targets_needed, options.max_targets);
-  if (options.method == Method::Paper) {
+  if (options.method == Evaluation::Projection) {
     // The sagitta of equal steps is only where the search starts: the paper's
     // timing is not uniform, so raise K until the measured error meets eps.
     r.measured_error = measuredError(plan, r.targets, options.method);
@@ -138,7 +138,7 @@ Status chooseGltfTargetCount(const Plan& plan, const GltfExportOptions& options,
     if (r.measured_error <= eps) r.targets_needed = r.targets;
     r.bound_error = r.measured_error;
   } else {
-    r.bound_error = options.method == Method::Linear ? 0.0 : boundAt(plan, r.targets);
+    r.bound_error = options.method == Evaluation::Linear ? 0.0 : boundAt(plan, r.targets);
     r.measured_error = measuredError(plan, r.targets, options.method);
   }
   r.capped = r.targets_needed > r.targets;

@@ -14,6 +14,6 @@ namespace morph::io_detail {
 /// The shape's deltas from the base (the records' P) at t_k = k/count, in
 /// float, as the exporter writes them: delta->size() becomes the plan's
 /// vertex count.
-void gltfTargetDeltas(const Plan& plan, int k, int count, Method method, std::vector<glm::vec3>* delta);
+void gltfTargetDeltas(const Plan& plan, int k, int count, Evaluation method, std::vector<glm::vec3>* delta);
 
 }  // namespace morph::io_detail

@@ -208,7 +208,7 @@ int createOutput(Host* h, VkDeviceSize size) {
 }
 
 struct Case {
-  morph::Method method;
+  morph::Evaluation method;
   float t;
 };
 
@@ -280,9 +280,9 @@ int main() {
   const size_t n = plan.vertexCount();
 
   const std::vector<Case> cases = {
-      {morph::Method::Uniform, 0.0f}, {morph::Method::Uniform, 0.5f}, {morph::Method::Uniform, 1.0f},
-      {morph::Method::Paper, 0.0f},   {morph::Method::Paper, 0.5f},   {morph::Method::Paper, 1.0f},
-      {morph::Method::Linear, 0.0f},  {morph::Method::Linear, 0.5f},  {morph::Method::Linear, 1.0f},
+      {morph::Evaluation::Uniform, 0.0f}, {morph::Evaluation::Uniform, 0.5f}, {morph::Evaluation::Uniform, 1.0f},
+      {morph::Evaluation::Projection, 0.0f},   {morph::Evaluation::Projection, 0.5f},   {morph::Evaluation::Projection, 1.0f},
+      {morph::Evaluation::Linear, 0.0f},  {morph::Evaluation::Linear, 0.5f},  {morph::Evaluation::Linear, 1.0f},
   };
 
   // The host side. `host` outlives the evaluator, which outlives the plan.

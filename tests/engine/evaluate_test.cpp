@@ -103,7 +103,7 @@ bool finite(const glm::vec3& v) {
 }
 
 // evaluate(plan, t, method) into `out` equals evaluateVertex for every vertex, bit for bit.
-void expectBitIdentical(const Plan& plan, float t, Method method, const glm::vec3* out,
+void expectBitIdentical(const Plan& plan, float t, Evaluation method, const glm::vec3* out,
                         const char* what) {
   size_t mismatches = 0;
   for (size_t i = 0; i < plan.vertexCount(); ++i) {
@@ -122,13 +122,13 @@ TEST(Evaluate, BatchIsBitIdenticalToTheReference) {
   const Plan plan = randomPlan(110003, 11);  // not a multiple of the batch width
   size_t lines = 0, centres = 0, nonfinite = 0;
   for (size_t i = 0; i < plan.vertexCount(); ++i) lines += plan.records[i].origin_angle.w == 0.0f;
-  for (Method method : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation method : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     for (float t : kTimes) {
       const std::vector<glm::vec3> got = evaluate(plan, t, method);
       expectBitIdentical(plan, t, method, got.data(), "random records");
       for (size_t i = 0; i < got.size(); ++i) {
         nonfinite += !finite(got[i]);
-        if (method == Method::Paper) centres += chordPointAtCentre(plan, i, t);
+        if (method == Evaluation::Projection) centres += chordPointAtCentre(plan, i, t);
       }
     }
   }
@@ -142,7 +142,7 @@ TEST(Evaluate, BatchIsBitIdenticalToTheReference) {
 
 TEST(Evaluate, EndpointsAreTheStoredPositions) {
   const Plan plan = randomPlan(1000, 12);
-  for (Method method : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation method : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     const std::vector<glm::vec3> a = evaluate(plan, 0.0f, method), b = evaluate(plan, 1.0f, method);
     for (size_t i = 0; i < plan.vertexCount(); ++i) {
       ASSERT_EQ(std::memcmp(&a[i], &plan.records[i].origin_angle, sizeof a[i]), 0) << i;
@@ -167,7 +167,7 @@ TEST(Evaluate, EveryCountAndOutputAlignment) {
     for (size_t offset = 0; offset < 4; ++offset) {
       std::vector<float> buffer(3 * n + offset + 8, kSentinel);
       glm::vec3* out = reinterpret_cast<glm::vec3*>(buffer.data() + offset);
-      for (Method method : {Method::Paper, Method::Uniform}) {
+      for (Evaluation method : {Evaluation::Projection, Evaluation::Uniform}) {
         for (float t : {0.37f, 0.5f}) {
           // An exact-size output too, where AddressSanitizer sees any overrun.
           expectBitIdentical(plan, t, method, evaluate(plan, t, method).data(), "exact size");
@@ -194,7 +194,7 @@ TEST(Evaluate, RealPlansAndPerturbedOnes) {
   Plan plan;
   ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
   ASSERT_GT(plan.vertexCount(), 1000u);
-  for (Method method : {Method::Paper, Method::Uniform})
+  for (Evaluation method : {Evaluation::Projection, Evaluation::Uniform})
     for (float t : kTimes) expectBitIdentical(plan, t, method, evaluate(plan, t, method).data(), "real plan");
 
   std::mt19937 rng(14);
@@ -208,7 +208,7 @@ TEST(Evaluate, RealPlansAndPerturbedOnes) {
     rec.radius_axial.w = (unit(rng) - 0.5f) * 4.0f;
   }
   ASSERT_GT(arcs, 100u);
-  for (Method method : {Method::Paper, Method::Uniform})
+  for (Evaluation method : {Evaluation::Projection, Evaluation::Uniform})
     for (float t : kTimes)
       expectBitIdentical(plan, t, method, evaluate(plan, t, method).data(), "perturbed plan");
 }

@@ -140,7 +140,7 @@ TEST_P(MidpointHalfTurn, FollowsTheTurnOneWay) {
     const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
     const double v0 = cappedVolume(pair.from, pair.triangles, boundary);
     for (float t : {0.25f, 0.5f, 0.75f}) {
-      const std::vector<glm::vec3> got = evaluate(plan, t, Method::Uniform);
+      const std::vector<glm::vec3> got = evaluate(plan, t, Evaluation::Uniform);
       const Mesh want = rotated(mesh, axis, sense * double(t) * angle, turn.origin);
       double worst = 0.0;
       for (size_t i = 0; i < got.size(); ++i)
@@ -153,7 +153,7 @@ TEST_P(MidpointHalfTurn, FollowsTheTurnOneWay) {
 
 INSTANTIATE_TEST_SUITE_P(Turns, MidpointHalfTurn, ::testing::ValuesIn(test::halfTurnCases()));
 
-double maxVolumeDeviation(const MeshPair& pair, const Plan& plan, Method method) {
+double maxVolumeDeviation(const MeshPair& pair, const Plan& plan, Evaluation method) {
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
   const double v0 = cappedVolume(pair.from, pair.triangles, boundary), v1 = cappedVolume(pair.to, pair.triangles, boundary);
   double worst = 0.0;
@@ -175,15 +175,15 @@ TEST(MidpointPlan, BentRodBeatsLinearAndMeetsTheMidpoint) {
   ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
   Plan plan;
   ASSERT_TRUE(buildMidpointPlan(pair, arap, &plan).ok());
-  const double linear = maxVolumeDeviation(pair, plan, Method::Linear);
-  const double arcs = maxVolumeDeviation(pair, plan, Method::Uniform);
+  const double linear = maxVolumeDeviation(pair, plan, Evaluation::Linear);
+  const double arcs = maxVolumeDeviation(pair, plan, Evaluation::Uniform);
   EXPECT_GT(linear, 0.05);
   EXPECT_LT(arcs, 0.5 * linear);
 
   std::vector<glm::dvec3> m(pair.vertexCount());
   arap.shape(0.5, m.data());
   fitMidpointTranslation(pair, arap, &m);
-  const std::vector<glm::vec3> half = evaluate(plan, 0.5f, Method::Uniform);
+  const std::vector<glm::vec3> half = evaluate(plan, 0.5f, Evaluation::Uniform);
   const double diagonal = boundingDiagonal(pair);
   double worst_excess = 0.0, sum = 0.0;
   for (size_t i = 0; i < m.size(); ++i) {
@@ -261,7 +261,7 @@ TEST(MidpointPlan, EquivariantUnderSimilarity) {
   ASSERT_TRUE(buildMidpointPlan(pair, &plan).ok());
   ASSERT_TRUE(buildMidpointPlan(pair2, &plan2).ok());
   for (float t : {0.3f, 0.5f}) {
-    const std::vector<glm::vec3> x = evaluate(plan, t, Method::Uniform), y = evaluate(plan2, t, Method::Uniform);
+    const std::vector<glm::vec3> x = evaluate(plan, t, Evaluation::Uniform), y = evaluate(plan2, t, Evaluation::Uniform);
     double worst = 0.0;
     for (size_t i = 0; i < x.size(); ++i) worst = std::max(worst, glm::length(glm::dvec3(y[i]) - similar(glm::dvec3(x[i]))));
     EXPECT_LE(worst / boundingDiagonal(pair2), 1e-5) << "t = " << t;
@@ -281,7 +281,7 @@ TEST(MidpointPlan, BuildPlanDispatchesAndEndpointsAreExact) {
   EXPECT_EQ(a.axes, b.axes);
   EXPECT_EQ(a.report.chosenTrial().plane.name, "ARAP midpoint arcs");
   EXPECT_EQ(a.report.chosenTrial().counts.own + a.report.chosenTrial().counts.linear, pair.vertexCount());
-  const std::vector<glm::vec3> start = evaluate(a, 0.0f, Method::Uniform), end = evaluate(a, 1.0f, Method::Uniform);
+  const std::vector<glm::vec3> start = evaluate(a, 0.0f, Evaluation::Uniform), end = evaluate(a, 1.0f, Evaluation::Uniform);
   EXPECT_EQ(0, std::memcmp(start.data(), pair.from.data(), start.size() * sizeof(glm::vec3)));
   EXPECT_EQ(0, std::memcmp(end.data(), pair.to.data(), end.size() * sizeof(glm::vec3)));
 }

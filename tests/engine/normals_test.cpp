@@ -153,7 +153,7 @@ TEST(Normals, PaperUnchangedMeshHasNoNormals) {
   // Identical shapes: no face turns, every weight arccos(1)/π = 0, so every
   // vertex has no paper normal.
   const Mesh cube = cubeMesh(2);
-  const VertexNormals n = vertexNormals(pairOf(cube, cube), NormalWeighting::Paper);
+  const VertexNormals n = vertexNormals(pairOf(cube, cube), NormalWeighting::AreaTurn);
   EXPECT_EQ(n.missing, cube.positions.size());
   for (size_t i = 0; i < n.initial.size(); ++i) {
     EXPECT_EQ(glm::length(n.initial[i]), 0.0);
@@ -162,7 +162,7 @@ TEST(Normals, PaperUnchangedMeshHasNoNormals) {
   // A pure translation turns no face either.
   Mesh moved = cube;
   for (auto& p : moved.positions) p += glm::vec3(3, -2, 1);
-  EXPECT_EQ(vertexNormals(pairOf(cube, moved), NormalWeighting::Paper).missing,
+  EXPECT_EQ(vertexNormals(pairOf(cube, moved), NormalWeighting::AreaTurn).missing,
             cube.positions.size());
 }
 
@@ -179,7 +179,7 @@ void checkFigure1(float sx) {
   const Mesh turned = rotated(box, {0, 0, 1}, kPi / 2);
   const uint32_t v = findVertex(box, {sx, 1, 1});
   const MeshPair pair = pairOf(box, turned);
-  const VertexNormals n = vertexNormals(pair, NormalWeighting::Paper);
+  const VertexNormals n = vertexNormals(pair, NormalWeighting::AreaTurn);
 
   for (int shape = 0; shape < 2; ++shape) {
     const std::vector<glm::vec3>& pos = shape == 0 ? box.positions : turned.positions;
@@ -221,7 +221,7 @@ TEST(Normals, PaperFaceCentresOfTopAndBottomHaveNoNormal) {
   for (int n : {2, 3}) {
     const Mesh cube = cubeMesh(n);
     const Mesh turned = rotated(cube, {0, 0, 1}, kPi / 2);
-    const VertexNormals vn = vertexNormals(pairOf(cube, turned), NormalWeighting::Paper);
+    const VertexNormals vn = vertexNormals(pairOf(cube, turned), NormalWeighting::AreaTurn);
     EXPECT_EQ(vn.missing, size_t(2 * (n - 1) * (n - 1))) << "n=" << n;
     if (n == 2) {
       const uint32_t top = findVertex(cube, {0, 0, 1});
@@ -254,7 +254,7 @@ TEST(Normals, PaperWeightsByAreaRatioAndTurnAngle) {
   Mesh b = a;
   b.positions[1] = {1, 0, 1};
   b.positions[3] = {-1, 0, float(std::sqrt(3.0))};
-  const VertexNormals n = vertexNormals(pairOf(a, b), NormalWeighting::Paper);
+  const VertexNormals n = vertexNormals(pairOf(a, b), NormalWeighting::AreaTurn);
   expectVecNear(n.initial[0], {0, 0, 1}, 1e-7);
   const glm::dvec3 want = glm::normalize(
       (std::sqrt(2.0) / 2 / 4) * glm::dvec3(-1, 0, 1) / std::sqrt(2.0) +
@@ -281,7 +281,7 @@ TEST(Normals, PaperRigidTurnEqualsAreaWeighting) {
   ASSERT_EQ(tube.triangles.size(), size_t(2 * 6 * 4));  // 2·sides·(rings − 1)
   const Mesh turned = rotated(tube, {0, 0, 1}, 0.7);
   const MeshPair pair = pairOf(tube, turned);
-  const VertexNormals paper = vertexNormals(pair, NormalWeighting::Paper);
+  const VertexNormals paper = vertexNormals(pair, NormalWeighting::AreaTurn);
   const VertexNormals area = vertexNormals(pair, NormalWeighting::Area);
   EXPECT_EQ(paper.missing, 0u);
   for (size_t i = 0; i < tube.positions.size(); ++i) {
@@ -297,7 +297,7 @@ TEST(Normals, PaperWeightsFromTheFormulaOnATurnedRod) {
   // face normals on both shapes.
   const Mesh rod = rodMesh(6, 5, 1.0, 4.0);
   const Mesh turned = rotated(rod, {1, 2, 3}, 0.7, {0.5, 0, 1});
-  const VertexNormals n = vertexNormals(pairOf(rod, turned), NormalWeighting::Paper);
+  const VertexNormals n = vertexNormals(pairOf(rod, turned), NormalWeighting::AreaTurn);
   EXPECT_EQ(n.missing, 0u);
   for (uint32_t v = 0; v < rod.positions.size(); ++v) {
     double amax = 0.0;
@@ -322,7 +322,7 @@ TEST(Normals, UnitOrZero) {
   const Mesh rod = rodMesh(5, 4, 1.0, 3.0);
   const Mesh twist = twisted(rod, 1.0, 3.0);
   const MeshPair pair = pairOf(rod, twist);
-  for (NormalWeighting w : {NormalWeighting::Paper, NormalWeighting::Gouraud,
+  for (NormalWeighting w : {NormalWeighting::AreaTurn, NormalWeighting::Gouraud,
                             NormalWeighting::Angle, NormalWeighting::Area}) {
     const VertexNormals n = vertexNormals(pair, w);
     ASSERT_EQ(n.initial.size(), rod.positions.size());
@@ -370,7 +370,7 @@ TEST(Normals, CancellingFacesGiveNoNormal) {
 TEST(Normals, ParseNormalWeighting) {
   NormalWeighting w = NormalWeighting::Gouraud;
   ASSERT_TRUE(parseNormalWeighting("paper", &w));
-  EXPECT_EQ(w, NormalWeighting::Paper);
+  EXPECT_EQ(w, NormalWeighting::AreaTurn);
   ASSERT_TRUE(parseNormalWeighting("gouraud", &w));
   EXPECT_EQ(w, NormalWeighting::Gouraud);
   ASSERT_TRUE(parseNormalWeighting("angle", &w));
@@ -380,7 +380,7 @@ TEST(Normals, ParseNormalWeighting) {
   for (const char* bad : {"", "foo", "areas", "paper ", " angle", "gouraud2"})
     EXPECT_FALSE(parseNormalWeighting(bad, &w)) << "'" << bad << "'";
   // Round trip through toString.
-  for (NormalWeighting x : {NormalWeighting::Paper, NormalWeighting::Gouraud,
+  for (NormalWeighting x : {NormalWeighting::AreaTurn, NormalWeighting::Gouraud,
                             NormalWeighting::Angle, NormalWeighting::Area}) {
     NormalWeighting y;
     ASSERT_TRUE(parseNormalWeighting(toString(x), &y)) << toString(x);

@@ -90,8 +90,8 @@ TEST(Parts, EachRodGetsItsOwnBendPlane) {
   double worst_part = 0.0, worst_global = 0.0;
   for (size_t p = 0; p < 2; ++p) {
     const double ref = 0.5 * (partVolume(parts.parts[p], pair.from) + partVolume(parts.parts[p], pair.to));
-    worst_part = std::max(worst_part, std::abs(partVolume(parts.parts[p], evaluate(plan, 0.5f, Method::Uniform)) - ref) / ref);
-    worst_global = std::max(worst_global, std::abs(partVolume(parts.parts[p], evaluate(best, 0.5f, Method::Uniform)) - ref) / ref);
+    worst_part = std::max(worst_part, std::abs(partVolume(parts.parts[p], evaluate(plan, 0.5f, Evaluation::Uniform)) - ref) / ref);
+    worst_global = std::max(worst_global, std::abs(partVolume(parts.parts[p], evaluate(best, 0.5f, Evaluation::Uniform)) - ref) / ref);
   }
   EXPECT_LT(worst_part, 0.5 * worst_global) << "per part " << worst_part << ", one plane " << worst_global;
 }

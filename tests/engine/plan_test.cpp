@@ -22,7 +22,7 @@ using test::planOf;
 
 // Largest distance between the plan's positions at t and the initial cube
 // turned by t·angle about z.
-double pathError(const Plan& plan, const Mesh& cube, double angle, float t, Method m) {
+double pathError(const Plan& plan, const Mesh& cube, double angle, float t, Evaluation m) {
   const std::vector<glm::vec3> got = evaluate(plan, t, m);
   const Mesh want = rotated(cube, {0, 0, 1}, double(t) * angle);
   double worst = 0.0;
@@ -44,8 +44,8 @@ TEST_P(CubeTurn, UniformFollowsTheExactRotation) {
   EXPECT_NEAR(v0, 8.0, 1e-9);
   for (int k = 0; k <= 20; ++k) {
     const float t = float(k) / 20.0f;
-    EXPECT_LE(pathError(plan, cube, angle, t, Method::Uniform), 1e-5 * diag) << "t = " << t;
-    const std::vector<glm::vec3> shape = evaluate(plan, t, Method::Uniform);
+    EXPECT_LE(pathError(plan, cube, angle, t, Evaluation::Uniform), 1e-5 * diag) << "t = " << t;
+    const std::vector<glm::vec3> shape = evaluate(plan, t, Evaluation::Uniform);
     EXPECT_NEAR(signedVolume(shape, pair.triangles), 8.0, 8.0 * 1e-6) << "t = " << t;
   }
 }
@@ -59,7 +59,7 @@ TEST_P(CubeTurn, LinearLosesTheKnownVolume) {
   for (float t : {0.25f, 0.5f, 0.75f}) {
     const double c = 1.0 - t + t * std::cos(angle), s = t * std::sin(angle);
     const double want = 8.0 * (c * c + s * s);
-    EXPECT_NEAR(signedVolume(evaluate(plan, t, Method::Linear), pair.triangles), want, 1e-5);
+    EXPECT_NEAR(signedVolume(evaluate(plan, t, Evaluation::Linear), pair.triangles), want, 1e-5);
   }
 }
 
@@ -69,7 +69,7 @@ TEST(CubeTurn, LinearLosesHalfTheVolumeAt90Degrees) {
   const Mesh cube = cubeMesh(3);
   const MeshPair pair = pairOf(cube, rotated(cube, {0, 0, 1}, kPi / 2));
   const Plan plan = planOf(pair);
-  EXPECT_NEAR(signedVolume(evaluate(plan, 0.5f, Method::Linear), pair.triangles), 4.0, 1e-5);
+  EXPECT_NEAR(signedVolume(evaluate(plan, 0.5f, Evaluation::Linear), pair.triangles), 4.0, 1e-5);
 }
 
 TEST(CubeTurn, PaperKeepsTheVolumeButNotTheTimingAt170Degrees) {
@@ -81,22 +81,22 @@ TEST(CubeTurn, PaperKeepsTheVolumeButNotTheTimingAt170Degrees) {
   double worst_path = 0.0;
   for (int k = 0; k <= 20; ++k) {
     const float t = float(k) / 20.0f;
-    EXPECT_NEAR(signedVolume(evaluate(plan, t, Method::Paper), pair.triangles), 8.0, 8e-6);
-    worst_path = std::max(worst_path, pathError(plan, cube, angle, t, Method::Paper));
+    EXPECT_NEAR(signedVolume(evaluate(plan, t, Evaluation::Projection), pair.triangles), 8.0, 8e-6);
+    worst_path = std::max(worst_path, pathError(plan, cube, angle, t, Evaluation::Projection));
   }
   // Central projection runs at angle atan2(t sin θ, 1 − t(1 − cos θ)): at
   // t = 0.25 that is 69.9° instead of 42.5°, a gap of 2 sin(13.7°) ≈ 0.47 of
   // the radius; the corners (radius √2) are off by ≈ 0.67.
   EXPECT_GT(worst_path, 0.1 * diag);
   // …and at t = 0.5 central projection and constant speed agree.
-  EXPECT_LE(pathError(plan, cube, angle, 0.5f, Method::Paper), 1e-5 * diag);
+  EXPECT_LE(pathError(plan, cube, angle, 0.5f, Evaluation::Projection), 1e-5 * diag);
 }
 
 TEST(Plan, EndpointsAreBitExactForEveryMethod) {
   const Mesh rod = rodMesh(8, 12, 0.3, 4.0);
   const MeshPair pair = pairOf(rod, bent(twisted(rod, 1.2, 4.0), 1.5, 1.0, 4.0));
   const Plan plan = planOf(pair, 12);
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     const std::vector<glm::vec3> a = evaluate(plan, 0.0f, m), b = evaluate(plan, 1.0f, m);
     for (size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a[i], pair.from[i]) << toString(m) << " vertex " << i;
@@ -166,8 +166,8 @@ TEST(Plan, ArcsBeatLinearOnABend) {
   for (int k = 1; k < 20; ++k) {
     const float t = float(k) / 20.0f;
     const double ref = (1 - t) * v0 + t * v1;
-    dev_linear = std::max(dev_linear, std::abs(cappedVolume(evaluate(plan, t, Method::Linear), pair.triangles, none) - ref));
-    dev_uniform = std::max(dev_uniform, std::abs(cappedVolume(evaluate(plan, t, Method::Uniform), pair.triangles, none) - ref));
+    dev_linear = std::max(dev_linear, std::abs(cappedVolume(evaluate(plan, t, Evaluation::Linear), pair.triangles, none) - ref));
+    dev_uniform = std::max(dev_uniform, std::abs(cappedVolume(evaluate(plan, t, Evaluation::Uniform), pair.triangles, none) - ref));
   }
   // Measured: 5.4 % of the volume against linear's 10.2 %.
   EXPECT_LT(dev_uniform, 0.6 * dev_linear);
@@ -183,7 +183,7 @@ TEST(Plan, TheChosenTrialHasTheSmallestDeviation) {
   // The recorded t = 0.5 volume (computed in double before packing) is the
   // volume of the packed plan's own t = 0.5 shape, to float precision.
   const Boundary b = findBoundary(pair.vertexCount(), pair.triangles);
-  for (Method m : {Method::Paper, Method::Uniform})
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform})
     EXPECT_NEAR(cappedVolume(evaluate(plan, 0.5f, m), pair.triangles, b), plan.report.chosenTrial().volume_half,
                 1e-6 * plan.report.volume_initial);
 }
@@ -199,7 +199,7 @@ TEST(Plan, ScaledAndMovedInputGivesTheSameShapeScaledAndMoved) {
   const Plan pa = planOf(a, 12), pb = planOf(b, 12);
   EXPECT_EQ(pa.report.chosen, pb.report.chosen);
   for (float t : {0.2f, 0.5f, 0.8f}) {
-    const std::vector<glm::vec3> x = evaluate(pa, t, Method::Uniform), y = evaluate(pb, t, Method::Uniform);
+    const std::vector<glm::vec3> x = evaluate(pa, t, Evaluation::Uniform), y = evaluate(pb, t, Evaluation::Uniform);
     double worst = 0.0;
     for (size_t i = 0; i < x.size(); ++i) {
       glm::dvec3 mapped = glm::dvec3(x[i]) * 1000.0 + glm::dvec3(5000.0, -3000.0, 250.0);
@@ -240,7 +240,7 @@ TEST(Plan, IdenticalShapesStayPut) {
   const Mesh cube = cubeMesh(2);
   const MeshPair pair = pairOf(cube, cube);
   const Plan plan = planOf(pair, 3);
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     const std::vector<glm::vec3> mid = evaluate(plan, 0.5f, m);
     for (size_t i = 0; i < mid.size(); ++i) EXPECT_EQ(mid[i], pair.from[i]);
   }

@@ -39,7 +39,7 @@ using test::sharedDataDir;
   } while (0)
 
 void expectExactEndpointsAndFiniteFrames(const MeshPair& pair, const Plan& plan) {
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     const std::vector<glm::vec3> a = evaluate(plan, 0.0f, m), b = evaluate(plan, 1.0f, m);
     ASSERT_EQ(a, pair.from) << toString(m);
     ASSERT_EQ(b, pair.to) << toString(m);
@@ -51,7 +51,7 @@ void expectExactEndpointsAndFiniteFrames(const MeshPair& pair, const Plan& plan)
 }
 
 // Max over t of |V(t) − lerp(V0, V1, t)| / mean |V|.
-double volumeDeviation(const MeshPair& pair, const Plan& plan, Method m) {
+double volumeDeviation(const MeshPair& pair, const Plan& plan, Evaluation m) {
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
   const double v0 = plan.report.volume_initial, v1 = plan.report.volume_target;
   double worst = 0.0;
@@ -87,10 +87,10 @@ TEST(RealData, BendingRodKeepsVolumeBetterThanLinear) {
     Plan plan;
     ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
     expectExactEndpointsAndFiniteFrames(pair, plan);
-    const double linear = volumeDeviation(pair, plan, Method::Linear);
+    const double linear = volumeDeviation(pair, plan, Evaluation::Linear);
     // Measured: linear 1.49 %; uniform 0.67 % (3 planes), 0.09 % (12).
-    EXPECT_LT(volumeDeviation(pair, plan, Method::Uniform), 0.5 * linear) << planes << " planes";
-    EXPECT_LT(volumeDeviation(pair, plan, Method::Paper), 0.5 * linear) << planes << " planes";
+    EXPECT_LT(volumeDeviation(pair, plan, Evaluation::Uniform), 0.5 * linear) << planes << " planes";
+    EXPECT_LT(volumeDeviation(pair, plan, Evaluation::Projection), 0.5 * linear) << planes << " planes";
   }
 }
 
@@ -111,7 +111,7 @@ TEST(RealData, FaceRigOfAllShapes) {
   Status s = readRigMeshes(neutral_path, paths, &neutral, &targets);
   ASSERT_TRUE(s.ok()) << s.message;
   Rig rig;
-  s = buildRig(neutral, targets, PlanOptions{}, Method::Uniform, &rig);
+  s = buildRig(neutral, targets, PlanOptions{}, Evaluation::Uniform, &rig);
   ASSERT_TRUE(s.ok()) << s.message;
   const size_t k_count = rig.targets.size();
   // Sparse: every shape moves some vertices, none all of them, and the rig
@@ -146,7 +146,7 @@ TEST(RealData, GltfRigOfTheRobotsFace) {
   ASSERT_EQ(targets.size(), 3u);
   EXPECT_EQ(targets[0].name, "Angry");
   Rig rig;
-  s = buildRig(neutral, targets, PlanOptions{}, Method::Uniform, &rig);
+  s = buildRig(neutral, targets, PlanOptions{}, Evaluation::Uniform, &rig);
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_EQ(evaluateRig(rig, {0.0f, 0.0f, 0.0f}), neutral.positions);
   for (size_t k = 0; k < 3; ++k) {
@@ -170,8 +170,8 @@ TEST(RealData, BendingRodArapAndMidpoint) {
   Plan plan;
   ASSERT_TRUE(buildMidpointPlan(pair, arap, &plan).ok());
   expectExactEndpointsAndFiniteFrames(pair, plan);
-  const double linear = volumeDeviation(pair, plan, Method::Linear);
-  EXPECT_LT(volumeDeviation(pair, plan, Method::Uniform), 0.5 * linear);
+  const double linear = volumeDeviation(pair, plan, Evaluation::Linear);
+  EXPECT_LT(volumeDeviation(pair, plan, Evaluation::Uniform), 0.5 * linear);
   const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
   std::vector<glm::vec3> x(pair.vertexCount());
   double worst = 0.0;

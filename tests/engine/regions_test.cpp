@@ -55,7 +55,7 @@ Mesh twoTurns(const Mesh& tube, double angle, double band = 0.25) {
 
 QualityMeasures measure(const MeshPair& pair, const Plan& plan) {
   QualityMeter meter(pair);
-  for (int k = 0; k <= 30; ++k) meter.add(k / 30.0, evaluate(plan, float(k) / 30.0f, Method::Uniform));
+  for (int k = 0; k <= 30; ++k) meter.add(k / 30.0, evaluate(plan, float(k) / 30.0f, Evaluation::Uniform));
   return meter.result();
 }
 
@@ -66,7 +66,7 @@ bool sameRecords(const Plan& a, const Plan& b) {
 }
 
 // One plane, per-part planes and region planes on the same pair: the three
-// plans and their measures (31 frames, Method::Uniform).
+// plans and their measures (31 frames, Evaluation::Uniform).
 struct ThreeWays {
   Plan one, per_part, by_region;
   QualityMeasures q_one, q_part, q_region;
@@ -374,7 +374,7 @@ TEST(Regions, DegenerateInput) {
     Plan plan;
     ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
     EXPECT_EQ(plan.report.region_planes.size(), regions.regions.size());
-    EXPECT_EQ(evaluate(plan, 1.0f, Method::Uniform), pair.to);
+    EXPECT_EQ(evaluate(plan, 1.0f, Evaluation::Uniform), pair.to);
   }
 }
 

@@ -38,7 +38,7 @@ Plan planOf(const Mesh& a, const Mesh& b, const PlanOptions& options = PlanOptio
   return plan;
 }
 
-Rig rigOf(const Mesh& neutral, const std::vector<NamedMesh>& targets, Method method,
+Rig rigOf(const Mesh& neutral, const std::vector<NamedMesh>& targets, Evaluation method,
           const PlanOptions& options = PlanOptions{}) {
   Rig rig;
   Status s = buildRig(neutral, targets, options, method, &rig);
@@ -46,7 +46,7 @@ Rig rigOf(const Mesh& neutral, const std::vector<NamedMesh>& targets, Method met
   return rig;
 }
 
-const Method kMethods[] = {Method::Paper, Method::Uniform, Method::Linear};
+const Evaluation kMethods[] = {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear};
 
 TEST(Rig, OnlyMovedVerticesAreStored) {
   const Mesh cube = cubeMesh(3);
@@ -57,7 +57,7 @@ TEST(Rig, OnlyMovedVerticesAreStored) {
   // the top face's centre (0, 0, 1), which a turn about z keeps.
   ASSERT_GT(moved, 0u);
   ASSERT_LT(moved, cube.positions.size());
-  const Rig rig = rigOf(cube, {{"top", top}}, Method::Uniform);
+  const Rig rig = rigOf(cube, {{"top", top}}, Evaluation::Uniform);
   ASSERT_EQ(rig.targets.size(), 1u);
   const RigTarget& t = rig.targets[0];
   EXPECT_EQ(t.vertices.size(), moved);
@@ -72,7 +72,7 @@ TEST(Rig, OnlyMovedVerticesAreStored) {
 TEST(Rig, SingleTargetIsItsPlansEvaluation) {
   const Mesh cube = cubeMesh(3);
   const Mesh top = turnSome(cube, 1.2, [](const glm::vec3& p) { return p.z > 0.0f; });
-  for (Method m : kMethods) {
+  for (Evaluation m : kMethods) {
     const Plan plan = planOf(cube, top);
     const Rig rig = rigOf(cube, {{"top", top}}, m);
     for (float w : {0.25f, 0.5f, 0.9f, 1.0f}) {
@@ -92,7 +92,7 @@ TEST(Rig, OneFullWeightGivesThatTargetExactly) {
   const Mesh a = turnSome(cube, 0.8, [](const glm::vec3& p) { return p.x > 0.0f; });
   const Mesh b = turnSome(cube, -0.5, [](const glm::vec3& p) { return p.y > -0.5f; });
   const Mesh c = turnSome(cube, 2.0, [](const glm::vec3& p) { return p.z < 0.2f; });
-  for (Method m : kMethods) {
+  for (Evaluation m : kMethods) {
     const Rig rig = rigOf(cube, {{"a", a}, {"b", b}, {"c", c}}, m);
     const Mesh* shapes[] = {&a, &b, &c};
     for (size_t k = 0; k < 3; ++k) {
@@ -110,7 +110,7 @@ TEST(Rig, ZeroNegativeAndNanWeightsGiveTheNeutralMeshBitForBit) {
   const Mesh cube = cubeMesh(2);
   const Mesh a = turnSome(cube, 0.8, [](const glm::vec3& p) { return p.x > 0.0f; });
   const Mesh b = turnSome(cube, 1.5, [](const glm::vec3&) { return true; });
-  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, Method::Uniform);
+  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, Evaluation::Uniform);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (const std::vector<float>& w : {std::vector<float>{0.0f, 0.0f}, {-0.0f, -1.0f}, {nan, -3.0f}}) {
     std::vector<glm::vec3> got = evaluateRig(rig, w), lin(cube.positions.size());
@@ -127,7 +127,7 @@ TEST(Rig, DisjointTargetsEachGiveTheirOwnPlansResult) {
   auto upper = [](const glm::vec3& p) { return p.z > 0.3f; };
   auto lower = [](const glm::vec3& p) { return p.z < -0.3f; };
   const Mesh a = turnSome(cube, 1.0, upper), b = turnSome(cube, -2.2, lower);
-  for (Method m : kMethods) {
+  for (Evaluation m : kMethods) {
     const Plan pa = planOf(cube, a), pb = planOf(cube, b);
     const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, m);
     const float wa = 0.35f, wb = 0.8f;
@@ -152,7 +152,7 @@ TEST(Rig, OverlappingTurnsAddTheirDisplacements) {
   const Mesh a = rotated(cube, {0, 0, 1}, alpha), b = rotated(cube, {0, 0, 1}, beta);
   PlanOptions options;
   options.planes = candidatePlanes(3);
-  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, Method::Uniform, options);
+  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, Evaluation::Uniform, options);
   const float wa = 0.4f, wb = 0.7f;
   const std::vector<glm::vec3> got = evaluateRig(rig, {wa, wb});
   const double diag = 2.0 * std::sqrt(3.0);
@@ -177,7 +177,7 @@ TEST(Rig, LinearRigIsClassicBlendShapes) {
   const Mesh b = rotated(cube, {1, 2, 3}, 0.5);
   const Mesh c = turnSome(cube, 2.0, [](const glm::vec3& p) { return p.z < 0.2f; });
   const Mesh* shapes[] = {&a, &b, &c};
-  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}, {"c", c}}, Method::Uniform);
+  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}, {"c", c}}, Evaluation::Uniform);
   const std::vector<float> w = {0.3f, 1.4f, 0.55f};  // 1.4 counts as 1
   const double clamped[] = {double(w[0]), 1.0, double(w[2])};
   std::vector<glm::vec3> got(cube.positions.size());
@@ -205,7 +205,7 @@ TEST(Rig, VertexMajorLayoutHoldsTheSameEntries) {
   const Mesh cube = cubeMesh(3);
   const Mesh a = turnSome(cube, 0.8, [](const glm::vec3& p) { return p.x > 0.0f; });
   const Mesh b = turnSome(cube, -0.5, [](const glm::vec3& p) { return p.y > -0.5f; });
-  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, Method::Uniform);
+  const Rig rig = rigOf(cube, {{"a", a}, {"b", b}}, Evaluation::Uniform);
   const RigCsr csr = rigVertexMajor(rig);
   const size_t n = cube.positions.size();
   ASSERT_EQ(csr.offsets.size(), n + 1);
@@ -233,17 +233,17 @@ TEST(Rig, BadTargetsAreNamed) {
   Mesh fewer = a;
   fewer.positions.pop_back();
   Rig rig;
-  Status s = buildRig(cube, {{"a", a}, {"smaller", fewer}}, PlanOptions{}, Method::Uniform, &rig);
+  Status s = buildRig(cube, {{"a", a}, {"smaller", fewer}}, PlanOptions{}, Evaluation::Uniform, &rig);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message.rfind("smaller: ", 0), 0u) << s.message;
-  s = buildRig(cube, {{"a", a}, {"a", a}}, PlanOptions{}, Method::Uniform, &rig);
+  s = buildRig(cube, {{"a", a}, {"a", a}}, PlanOptions{}, Evaluation::Uniform, &rig);
   EXPECT_EQ(s.message, "a: duplicate target name");
   Mesh nan_neutral = cube;
   nan_neutral.positions[3].y = std::numeric_limits<float>::quiet_NaN();
-  s = buildRig(nan_neutral, {{"a", a}}, PlanOptions{}, Method::Uniform, &rig);
+  s = buildRig(nan_neutral, {{"a", a}}, PlanOptions{}, Evaluation::Uniform, &rig);
   EXPECT_EQ(s.message.rfind("neutral mesh: ", 0), 0u) << s.message;
   // No targets: every frame is the neutral mesh.
-  ASSERT_TRUE(buildRig(cube, {}, PlanOptions{}, Method::Uniform, &rig).ok());
+  ASSERT_TRUE(buildRig(cube, {}, PlanOptions{}, Evaluation::Uniform, &rig).ok());
   EXPECT_EQ(evaluateRig(rig, {}), cube.positions);
 }
 

@@ -58,7 +58,7 @@ TEST_P(VertexAxisHalfTurn, FollowsTheTurnOneWay) {
     EXPECT_LE(test::planPathError(mesh, sense * axis, angle, turn.origin, plan, pair), 1e-4) << "sense " << sense;
     const Boundary boundary = findBoundary(pair.vertexCount(), pair.triangles);
     const double v0 = cappedVolume(pair.from, pair.triangles, boundary);
-    const double v_half = cappedVolume(evaluate(plan, 0.5f, Method::Uniform), pair.triangles, boundary);
+    const double v_half = cappedVolume(evaluate(plan, 0.5f, Evaluation::Uniform), pair.triangles, boundary);
     EXPECT_LE(std::abs(v_half - v0) / std::abs(v0), 1e-5);
   }
 }
@@ -80,8 +80,8 @@ TEST(VertexAxis, ObliqueTurnDefeatsThePaperButNotTheAxes) {
   const Boundary none = findBoundary(pair.vertexCount(), pair.triangles);
   double worst_paper = 0.0, worst_axes = 0.0;
   for (float t : {0.25f, 0.5f, 0.75f}) {
-    worst_paper = std::max(worst_paper, std::abs(cappedVolume(evaluate(a, t, Method::Uniform), pair.triangles, none) - 8.0));
-    worst_axes = std::max(worst_axes, std::abs(cappedVolume(evaluate(b, t, Method::Uniform), pair.triangles, none) - 8.0));
+    worst_paper = std::max(worst_paper, std::abs(cappedVolume(evaluate(a, t, Evaluation::Uniform), pair.triangles, none) - 8.0));
+    worst_axes = std::max(worst_axes, std::abs(cappedVolume(evaluate(b, t, Evaluation::Uniform), pair.triangles, none) - 8.0));
   }
   EXPECT_GT(worst_paper, 0.08);  // more than 1 % of the volume
   EXPECT_LT(worst_axes, 8e-5);
@@ -102,9 +102,9 @@ TEST(VertexAxis, ScaledTurnedAndMovedInputGivesTheSameShapeTransformed) {
   ASSERT_TRUE(buildVertexAxisPlan(b, &pb).ok());
   for (float t : {0.2f, 0.5f, 0.8f}) {
     Mesh shape;
-    shape.positions = evaluate(pa, t, Method::Uniform);
+    shape.positions = evaluate(pa, t, Evaluation::Uniform);
     const Mesh mapped = transform(shape);
-    const std::vector<glm::vec3> y = evaluate(pb, t, Method::Uniform);
+    const std::vector<glm::vec3> y = evaluate(pb, t, Evaluation::Uniform);
     double worst = 0.0;
     for (size_t i = 0; i < y.size(); ++i)
       worst = std::max(worst, glm::length(glm::dvec3(mapped.positions[i]) - glm::dvec3(y[i])));
@@ -117,12 +117,12 @@ TEST(VertexAxis, EndpointsAreExactAndAStillMeshStaysStill) {
   const MeshPair moved = pairOf(rod, bent(rod, 1.0, 0.5, 1.5));
   Plan plan;
   ASSERT_TRUE(buildVertexAxisPlan(moved, &plan).ok());
-  EXPECT_EQ(evaluate(plan, 0.0f, Method::Uniform), moved.from);
-  EXPECT_EQ(evaluate(plan, 1.0f, Method::Uniform), moved.to);
+  EXPECT_EQ(evaluate(plan, 0.0f, Evaluation::Uniform), moved.from);
+  EXPECT_EQ(evaluate(plan, 1.0f, Evaluation::Uniform), moved.to);
   const MeshPair still = pairOf(rod, rod);
   ASSERT_TRUE(buildVertexAxisPlan(still, &plan).ok());
   EXPECT_EQ(plan.report.chosenTrial().counts.linear, still.vertexCount());
-  EXPECT_EQ(evaluate(plan, 0.5f, Method::Uniform), still.from);
+  EXPECT_EQ(evaluate(plan, 0.5f, Evaluation::Uniform), still.from);
 }
 
 }  // namespace

@@ -158,7 +158,7 @@ TEST_F(GltfExportTest, TargetCountIsTheSmallestMeetingTheChordBound) {
   EXPECT_NEAR(report.bound_error, quarterError(5), 1e-6 * quarterError(5));
   // Straight lines need one target whatever the tolerance.
   GltfExportOptions linear;
-  linear.method = Method::Linear;
+  linear.method = Evaluation::Linear;
   linear.tolerance = 1e-12;
   ASSERT_TRUE(chooseGltfTargetCount(plan, linear, &report).ok());
   EXPECT_EQ(report.targets, 1);
@@ -169,7 +169,7 @@ TEST_F(GltfExportTest, PaperMethodMeetsTheToleranceItsTimingNeeds) {
   const MeshPair pair = twistedRod();
   const Plan plan = planOf(pair);
   GltfExportOptions options;
-  options.method = Method::Paper;
+  options.method = Evaluation::Projection;
   options.max_targets = kGltfMaxTargets;
   GltfExportReport report;
   ASSERT_TRUE(chooseGltfTargetCount(plan, options, &report).ok());
@@ -355,7 +355,7 @@ TEST_F(GltfExportTest, PlanAttributesRoundTripExactly) {
     EXPECT_EQ(back.report.volume_initial, plan.report.volume_initial);
     EXPECT_EQ(back.report.volume_target, plan.report.volume_target);
     for (float t : {0.0f, 0.1f, 0.5f, 0.77f, 1.0f})
-      for (Method m : {Method::Paper, Method::Uniform, Method::Linear})
+      for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear})
         EXPECT_EQ(evaluate(back, t, m), evaluate(plan, t, m)) << name << " t " << t;
     // The file stays a normal morph-target asset for the reader.
     Mesh from, to;

@@ -78,7 +78,7 @@ inline double planPathError(const Mesh& mesh, const glm::dvec3& axis, double ang
   double worst = 0.0;
   for (int k = 0; k <= 20; ++k) {
     const float t = float(k) / 20.0f;
-    const std::vector<glm::vec3> got = evaluate(plan, t, Method::Uniform);
+    const std::vector<glm::vec3> got = evaluate(plan, t, Evaluation::Uniform);
     const Mesh want = rotated(mesh, axis, double(t) * angle, origin);
     for (size_t i = 0; i < got.size(); ++i)
       worst = std::max(worst, glm::length(glm::dvec3(got[i]) - glm::dvec3(want.positions[i])));

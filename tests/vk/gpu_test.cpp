@@ -30,7 +30,7 @@ class Gpu : public test::ValidatedGpuTest {
   // Evaluates on the GPU into a fresh buffer with `pad` sentinel vec4s before
   // and after the output; checks the sentinels and returns the positions.
   // max_groups and max_binding_bytes: EmbedCreateInfo's test caps (0: none).
-  std::vector<glm::vec3> run(const Plan& plan, float t, Method m, uint32_t max_groups = 0, uint32_t pad = 4,
+  std::vector<glm::vec3> run(const Plan& plan, float t, Evaluation m, uint32_t max_groups = 0, uint32_t pad = 4,
                              uint64_t max_binding_bytes = 0) {
     std::unique_ptr<vk::Evaluator> local;
     const vk::Evaluator* ev = evaluator_.get();
@@ -69,7 +69,7 @@ Plan randomPlan(size_t n, uint32_t seed) {
   return plan;
 }
 
-void expectWithinTolerance(const Plan& plan, const std::vector<glm::vec3>& got, float t, Method m) {
+void expectWithinTolerance(const Plan& plan, const std::vector<glm::vec3>& got, float t, Evaluation m) {
   const std::vector<glm::vec3> want = evaluate(plan, t, m);
   ASSERT_EQ(got.size(), want.size());
   double worst_ratio = 0.0;
@@ -87,14 +87,14 @@ void expectWithinTolerance(const Plan& plan, const std::vector<glm::vec3>& got, 
 
 TEST_F(Gpu, RandomRecordsMatchTheCpuReference) {
   const Plan plan = randomPlan(100000, 1234);
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     for (float t : {0.001f, 0.25f, 0.5f, 0.8f, 0.999f}) expectWithinTolerance(plan, run(plan, t, m), t, m);
   }
 }
 
 TEST_F(Gpu, EndpointsAreBitExact) {
   const Plan plan = randomPlan(5000, 99);
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     const std::vector<glm::vec3> a = run(plan, 0.0f, m), b = run(plan, 1.0f, m);
     for (size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(std::memcmp(&a[i], &plan.records[i].origin_angle, 12), 0) << toString(m) << " vertex " << i;
@@ -105,14 +105,14 @@ TEST_F(Gpu, EndpointsAreBitExact) {
 
 TEST_F(Gpu, TwoRunsGiveIdenticalOutput) {
   const Plan plan = randomPlan(20000, 5);
-  const std::vector<glm::vec3> a = run(plan, 0.37f, Method::Uniform), b = run(plan, 0.37f, Method::Uniform);
+  const std::vector<glm::vec3> a = run(plan, 0.37f, Evaluation::Uniform), b = run(plan, 0.37f, Evaluation::Uniform);
   ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)), 0);
 }
 
 TEST_F(Gpu, EdgeVertexCounts) {
   for (size_t n : {size_t(0), size_t(1), size_t(63), size_t(64), size_t(65), size_t(1000)}) {
     const Plan plan = randomPlan(n, uint32_t(n) + 7);
-    expectWithinTolerance(plan, run(plan, 0.6f, Method::Uniform), 0.6f, Method::Uniform);
+    expectWithinTolerance(plan, run(plan, 0.6f, Evaluation::Uniform), 0.6f, Evaluation::Uniform);
   }
 }
 
@@ -121,7 +121,7 @@ TEST_F(Gpu, LargeWorkSplitsIntoSeveralDispatches) {
   // every vertex is still written once, and none past the end.
   const Plan plan = randomPlan(1000, 77);
   for (uint32_t groups : {1u, 2u, 15u}) {
-    expectWithinTolerance(plan, run(plan, 0.3f, Method::Paper, groups), 0.3f, Method::Paper);
+    expectWithinTolerance(plan, run(plan, 0.3f, Evaluation::Projection, groups), 0.3f, Evaluation::Projection);
   }
 }
 
@@ -130,7 +130,7 @@ TEST_F(Gpu, SmallBindingRangesGiveTheSameFrames) {
   // vertices into 12 chunks, also with one workgroup per dispatch: the same
   // frame bit for bit as one binding.
   const Plan plan = randomPlan(3001, 78);
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     const std::vector<glm::vec3> one = run(plan, 0.3f, m);
     for (uint32_t groups : {0u, 1u}) {
       const std::vector<glm::vec3> chunked = run(plan, 0.3f, m, groups, 4, 8192);
@@ -154,16 +154,16 @@ TEST_F(Gpu, BackToBackFramesInOneCommandBufferAreSynchronised) {
   ASSERT_TRUE(context_->createHostBuffer(plan.vertexCount() * 16, &out).ok());
   ASSERT_TRUE(context_
                   ->submitAndWait([&](VkCommandBuffer cmd) {
-                    evaluator_->cmdEvaluate(cmd, *gp, 0.2f, Method::Uniform, out.buffer, 0);
-                    evaluator_->cmdEvaluate(cmd, *gp, 0.7f, Method::Uniform, out.buffer, 0);
+                    evaluator_->cmdEvaluate(cmd, *gp, 0.2f, Evaluation::Uniform, out.buffer, 0);
+                    evaluator_->cmdEvaluate(cmd, *gp, 0.7f, Evaluation::Uniform, out.buffer, 0);
                   })
                   .ok());
-  const std::vector<glm::vec3> want = evaluate(plan, 0.7f, Method::Uniform);
+  const std::vector<glm::vec3> want = evaluate(plan, 0.7f, Evaluation::Uniform);
   const float* f = static_cast<const float*>(out.mapped);
   std::vector<glm::vec3> got(plan.vertexCount());
   for (size_t i = 0; i < got.size(); ++i) got[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
   context_->destroyHostBuffer(&out);
-  expectWithinTolerance(plan, got, 0.7f, Method::Uniform);
+  expectWithinTolerance(plan, got, 0.7f, Evaluation::Uniform);
 }
 
 TEST_F(Gpu, MoreThan65535WorkgroupsAndMoreThanOneBindingRange) {
@@ -182,7 +182,7 @@ TEST_F(Gpu, MoreThan65535WorkgroupsAndMoreThanOneBindingRange) {
     plan.axes[i] = base.axes[i % 100000];
     plan.targets[i] = base.targets[i % 100000];
   }
-  expectWithinTolerance(plan, run(plan, 0.45f, Method::Uniform), 0.45f, Method::Uniform);
+  expectWithinTolerance(plan, run(plan, 0.45f, Evaluation::Uniform), 0.45f, Evaluation::Uniform);
 }
 
 TEST_F(Gpu, NormalsPassMatchesTheCpuReference) {
@@ -210,7 +210,7 @@ TEST_F(Gpu, NormalsPassMatchesTheCpuReference) {
   for (int i = 0; i < 16; ++i) sentinel[i] = kSentinel;
   ASSERT_TRUE(context_
                   ->submitAndWait([&](VkCommandBuffer cmd) {
-                    evaluator_->cmdEvaluate(cmd, *gp, 0.5f, Method::Uniform, positions.buffer, 0);
+                    evaluator_->cmdEvaluate(cmd, *gp, 0.5f, Evaluation::Uniform, positions.buffer, 0);
                     evaluator_->cmdNormals(cmd, *topology, positions.buffer, 0, normals.buffer, 0);
                   })
                   .ok());
@@ -248,7 +248,7 @@ TEST_F(Gpu, RealPlanMatchesTheCpuReference) {
   ASSERT_TRUE(validatePair(rod, bent(twisted(rod, 1.0, 4.0), kPi / 2, 1.0, 4.0), &pair).ok());
   Plan plan;
   ASSERT_TRUE(buildPlan(pair, PlanOptions{}, &plan).ok());
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear})
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear})
     for (float t : {0.1f, 0.5f, 0.9f}) expectWithinTolerance(plan, run(plan, t, m), t, m);
 }
 

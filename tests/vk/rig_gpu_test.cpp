@@ -123,7 +123,7 @@ std::vector<float> randomWeights(size_t k, uint32_t seed) {
 
 TEST_F(GpuRigTest, RandomRigMatchesTheCpuReference) {
   Rig rig = randomRig(20000, 24, 0.3, 11);
-  for (Method m : {Method::Paper, Method::Uniform, Method::Linear}) {
+  for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear}) {
     rig.method = m;
     for (uint32_t seed : {1u, 2u, 3u}) {
       const std::vector<float> w = randomWeights(rig.targets.size(), seed);
@@ -312,7 +312,7 @@ TEST_F(GpuRigTest, FaceRigMatchesTheCpuReference) {
   std::vector<NamedMesh> targets;
   ASSERT_TRUE(readRigMeshes(dir + "/generic_neutral_mesh.obj", paths, &neutral, &targets).ok());
   Rig rig;
-  ASSERT_TRUE(buildRig(neutral, targets, PlanOptions{}, Method::Uniform, &rig).ok());
+  ASSERT_TRUE(buildRig(neutral, targets, PlanOptions{}, Evaluation::Uniform, &rig).ok());
   for (uint32_t seed : {31u, 32u}) {
     const std::vector<float> w = randomWeights(rig.targets.size(), seed);
     for (vk::RigKernel kernel : {vk::RigKernel::Arc, vk::RigKernel::Linear})

@@ -6,7 +6,7 @@
 //     (ticks masked to the queue family's timestampValidBits, × timestampPeriod);
 //     one record → submit → wait per frame; `warmup` frames discarded, then
 //     `frames` measured;
-//   - the CPU reference, morph::evaluate(…, Method::Uniform), by std::chrono
+//   - the CPU reference, morph::evaluate(…, Evaluation::Uniform), by std::chrono
 //     (one core);
 // and, once, the fixed per-frame overhead: the wall clock of a whole
 // record + submit + wait of the arc kernel at 1 and 1,000 vertices.

@@ -118,7 +118,7 @@ Status faceRig(const std::string& dir, Rig* out) {
   Mesh neutral;
   std::vector<NamedMesh> targets;
   if (Status s = readRigMeshes(dir + "/generic_neutral_mesh.obj", paths, &neutral, &targets); !s) return s;
-  return buildRig(neutral, targets, PlanOptions{}, Method::Uniform, out);
+  return buildRig(neutral, targets, PlanOptions{}, Evaluation::Uniform, out);
 }
 
 std::vector<float> rigWeights(size_t k_count, size_t active, int f) {

@@ -25,14 +25,14 @@ namespace {
 struct KernelSpec {
   const char* name;
   vk::Kernel kernel;
-  Method method;
+  Evaluation method;
   uint32_t read;  // bytes per vertex
 };
 constexpr KernelSpec kSpecs[] = {
-    {"arc-uniform", vk::Kernel::Arc, Method::Uniform, kRecordBytes + kAxisBytes},
-    {"arc-paper", vk::Kernel::Arc, Method::Paper, kRecordBytes + kAxisBytes},
-    {"lerp", vk::Kernel::Lerp, Method::Linear, 2 * 16},
-    {"copy", vk::Kernel::Copy, Method::Linear, 16},
+    {"arc-uniform", vk::Kernel::Arc, Evaluation::Uniform, kRecordBytes + kAxisBytes},
+    {"arc-paper", vk::Kernel::Arc, Evaluation::Projection, kRecordBytes + kAxisBytes},
+    {"lerp", vk::Kernel::Lerp, Evaluation::Linear, 2 * 16},
+    {"copy", vk::Kernel::Copy, Evaluation::Linear, 16},
 };
 constexpr size_t kGpuKernels = sizeof kSpecs / sizeof kSpecs[0];
 
@@ -105,7 +105,7 @@ class Bench {
         if (k >= o_.warmup) rs[i].samples_ms.push_back(ms);
       }
       const auto t0 = std::chrono::steady_clock::now();
-      evaluate(plan, t, Method::Uniform, positions.data());
+      evaluate(plan, t, Evaluation::Uniform, positions.data());
       const double ms = msSince(t0);
       if (k >= o_.warmup) cpu.samples_ms.push_back(ms);
     }
@@ -136,7 +136,7 @@ class Bench {
       const float t = frameT(k);
       const auto t0 = std::chrono::steady_clock::now();
       Status s = c_->submitAndWait([&](VkCommandBuffer cmd) {
-        e_->cmdEvaluate(cmd, *gpu, t, Method::Uniform, output_.buffer(), 0, vk::Kernel::Arc);
+        e_->cmdEvaluate(cmd, *gpu, t, Evaluation::Uniform, output_.buffer(), 0, vk::Kernel::Arc);
       });
       const double ms = msSince(t0);
       if (!s) return s;

@@ -35,7 +35,7 @@ Status GpuFrames::create(const Plan& plan, const std::string& device, std::uniqu
 
 GpuFrames::~GpuFrames() = default;
 
-Status GpuFrames::evaluate(float t, Method method, glm::vec3* out) {
+Status GpuFrames::evaluate(float t, Evaluation method, glm::vec3* out) {
   Impl& m = *impl_;
   if (Status s = m.context->submitAndWait([&](VkCommandBuffer cmd) {
         m.evaluator->cmdEvaluate(cmd, *m.plan, t, method, m.output.buffer, 0);

@@ -22,7 +22,7 @@ class GpuFrames {
   ~GpuFrames();
   /// Evaluates at t on the device and copies the positions into `out`
   /// (plan.vertexCount() of them).
-  Status evaluate(float t, Method method, glm::vec3* out);
+  Status evaluate(float t, Evaluation method, glm::vec3* out);
   const std::string& deviceName() const;
   std::string driverInfo() const;
 

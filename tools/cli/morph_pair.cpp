@@ -49,7 +49,7 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     const float t = float(k) / float(frames - 1);
     auto t0 = Clock::now();
     if (gpu) {
-      if (Status s = gpu->evaluate(t, morph.kernel(), shape.data()); !s) {
+      if (Status s = gpu->evaluate(t, morph.evaluation(), shape.data()); !s) {
         *gpu_failed = true;
         return s;
       }
@@ -60,11 +60,11 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     eval_total += ms;
     r->evaluate_ms_max = std::max(r->evaluate_ms_max, ms);
     auto t1 = Clock::now();
-    evaluate(plan, t, Method::Linear, line.data());
+    evaluate(plan, t, Evaluation::Linear, line.data());
     linear_total += msSince(t1);
     if (arcs_beside) {
       auto t2 = Clock::now();
-      evaluate(plan, t, morph.kernel(), arcs.data());
+      evaluate(plan, t, morph.evaluation(), arcs.data());
       arc_total += msSince(t2);
     }
     r->t.push_back(t);
@@ -76,7 +76,7 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
       std::string path;
       if (Status s = sink.staged->stagedPath(frameName(size_t(k)), &path); !s) return s;
       char comment[96];
-      std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.kernel()), k,
+      std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.evaluation()), k,
                     frames, double(t));
       if (Status s = writeObj(path, shape, pair.triangles, comment); !s)
         return Status::failure(sink.dir + "/" + frameName(size_t(k)) + ": cannot write");

@@ -35,7 +35,7 @@ Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std:
   // The plane of the paper's pipeline when a method uses it, else axis's,
   // else midpoint's.
   r.plane = "none";
-  for (const Centres c : {Centres::ArapMidpoint, Centres::VertexAxis, Centres::Paper})
+  for (const Centres c : {Centres::ArapMidpoint, Centres::VertexAxis, Centres::Planes})
     for (size_t m = 0; m < methods.size(); ++m)
       if (methods[m].centres() == c && methods[m].hasGpuPlan()) r.plane = morphs[m].plan().report.chosenTrial().plane.name;
   r.triangles = pair.triangles.size();

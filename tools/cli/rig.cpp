@@ -91,7 +91,7 @@ int fail(const std::string& message) {
 
 /// The plan options and kernel of --method and --planes, and --device
 /// checked; prints the error and returns 2 on a bad flag, else 0.
-int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Method* method) {
+int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* method) {
   // A rig's targets are plans evaluated on the GPU: not midpoint or arap,
   // whose ARAP solve per target is not wired into rigs.
   MethodSpec spec;
@@ -100,7 +100,7 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Method* metho
     return 2;
   }
   plan_options->centres = spec.centres();
-  *method = spec.kernel();
+  *method = spec.evaluation();
   plan_options->planes = candidatePlanes(o.plane_count);
   if (plan_options->planes.empty()) {
     std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
@@ -154,7 +154,7 @@ Status readRigInputs(const RigOptions& o, RigInputs* in) {
 }
 
 /// buildRig, its error naming the file: the target's, or NEUTRAL.
-Status buildRigFromFiles(const RigOptions& o, const RigInputs& in, const PlanOptions& plan_options, Method method,
+Status buildRigFromFiles(const RigOptions& o, const RigInputs& in, const PlanOptions& plan_options, Evaluation method,
                          Rig* rig) {
   Status s = buildRig(in.neutral, in.targets, plan_options, method, rig);
   if (s) return s;
@@ -219,7 +219,7 @@ int runRig(const RigOptions& o) {
   InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
   enableProgress(!o.quiet);
   PlanOptions plan_options;
-  Method method{};
+  Evaluation method{};
   if (int code = rigPlanOptions(o, &plan_options, &method)) return code;
   const auto start = std::chrono::steady_clock::now();
   RigInputs in;

@@ -135,7 +135,7 @@ struct GltfStage {
 
   explicit GltfStage(const RunOptions& o) {
     options.tolerance = o.gltf_tolerance;
-    options.method = o.method.kernel();
+    options.method = o.method.evaluation();
     options.plan_attributes = o.gltf_plan;
     if (o.gltf.empty()) return;
     const size_t slash = o.gltf.find_last_of('/');

@@ -22,7 +22,7 @@ struct RunOptions {
   MethodSpec method = defaultMethod();
   int plane_count = 12;     ///< used when `plane` is empty
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
-  NormalWeighting normals = NormalWeighting::Paper;
+  NormalWeighting normals = NormalWeighting::AreaTurn;
   bool quiet = false;
   /// Where frames are evaluated: "cpu" (the reference; the default), "gpu"
   /// (any device error fails the run) or "auto" (the GPU when it works, else

@@ -98,7 +98,7 @@ Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool b
   return Status::success();
 }
 
-void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Method method, VkBuffer output,
+void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method, VkBuffer output,
                             VkDeviceSize offset, Kernel kernel) const {
   const Impl& m = *impl_;
   const uint32_t n = plan.count_;

@@ -20,12 +20,12 @@ namespace morph {
 /// (SIMD where the compiler vectorises), so for the lanes whose result is
 /// discarded (a line's arc, say) they may raise floating-point exception flags
 /// that the reference would not: do not call it with FP traps enabled.
-void evaluate(const Plan& plan, float t, Method method, glm::vec3* out);
+void evaluate(const Plan& plan, float t, Evaluation method, glm::vec3* out);
 
 /// Convenience form returning a new vector.
-std::vector<glm::vec3> evaluate(const Plan& plan, float t, Method method);
+std::vector<glm::vec3> evaluate(const Plan& plan, float t, Evaluation method);
 
 /// One vertex (index < plan.vertexCount()).
-glm::vec3 evaluateVertex(const Plan& plan, size_t vertex, float t, Method method);
+glm::vec3 evaluateVertex(const Plan& plan, size_t vertex, float t, Evaluation method);
 
 }  // namespace morph

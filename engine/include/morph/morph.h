@@ -27,14 +27,15 @@ namespace morph {
 
 /// Where the circles' centres come from.
 enum class Centres {
-  /// The paper's pipeline (this header): own circles, directory vertices,
-  /// θ stealing, plane-specific centres, the plane chosen by volume.
-  Paper,
+  /// The paper's pipeline (engine/src/paper/paper_plan.h): own circles,
+  /// directory vertices, θ stealing, plane-specific centres in the
+  /// transformation plane chosen by volume.
+  Planes,
   /// Beyond the paper: every vertex's own best-fit rotation axis and a screw
   /// motion about it (axis/vertex_axis.h); normals and planes are not used.
   VertexAxis,
   /// Beyond the paper: every vertex on the circle through its ARAP t = 0.5
-  /// position, evaluated with Method::Uniform (arap/midpoint.h); normals and
+  /// position, evaluated with Evaluation::Uniform (arap/midpoint.h); normals and
   /// planes are not used.
   ArapMidpoint,
 };
@@ -44,8 +45,9 @@ enum class NormalWeighting {
   /// The paper's eq. 5/6: face i weighs (A_i / A_max) · arccos(n_i·n'_i) / π,
   /// where A_max is the largest area among the vertex's faces on the same mesh
   /// and n_i, n'_i are the face's normals on the initial and the target mesh:
-  /// 0 for a face that does not turn, 1 for one that turns by π.
-  Paper,
+  /// 0 for a face that does not turn, 1 for one that turns by π. Named
+  /// "paper" on the command line.
+  AreaTurn,
   Gouraud,  ///< eq. 3: plain average of the incident face normals.
   Angle,    ///< eq. 4: weighted by the face's corner angle at the vertex.
   Area,     ///< eq. 4: weighted by the face's area.
@@ -78,7 +80,7 @@ struct RegionOptions {
 };
 
 /// Which parts of the mesh choose a transformation plane of their own
-/// (Centres::Paper only). Each chooses among the candidates by the paper's
+/// (Centres::Planes only). Each chooses among the candidates by the paper's
 /// criterion applied to it alone: the candidate whose t = 0.5 shape gives its
 /// triangles (capped as the whole mesh's volume is capped) the volume nearest
 /// (V_initial + V_target)/2 of its own; ties go to the earlier candidate.
@@ -105,8 +107,8 @@ enum class PlaneScope {
 
 /// What buildPlan uses.
 struct PlanOptions {
-  Centres centres = Centres::Paper;
-  NormalWeighting normals = NormalWeighting::Paper;
+  Centres centres = Centres::Planes;
+  NormalWeighting normals = NormalWeighting::AreaTurn;
   /// Candidate planes; buildPlan fails on an empty list.
   std::vector<Plane> planes = candidatePlanes(12);
   /// A vertex is a directory vertex when its normal is within this angle of
@@ -120,15 +122,15 @@ struct PlanOptions {
   /// results are combined in a fixed order.
   unsigned threads = 0;
   /// Beyond the paper: which parts of the mesh choose a plane of their own
-  /// (Centres::Paper only; see PlaneScope).
+  /// (Centres::Planes only; see PlaneScope).
   PlaneScope scope = PlaneScope::Mesh;
   /// The region rule's thresholds (PlaneScope::Regions only).
   RegionOptions regions;
 };
 
-/// The plan of `options.centres` for `pair`: the paper's pipeline (Paper), the
+/// The plan of `options.centres` for `pair`: the paper's pipeline (Planes), the
 /// per-vertex axes (VertexAxis) or the ARAP midpoint arcs (ArapMidpoint).
-/// Fails with one line: an empty plane list (Paper), an ARAP factorisation
+/// Fails with one line: an empty plane list (Planes), an ARAP factorisation
 /// that fails ("arap: …", ArapMidpoint).
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 
@@ -141,14 +143,14 @@ Status buildPlanForPlane(const MeshPair& pair, const PlanOptions& options, const
 enum class MethodId : uint32_t {
   Linear,    ///< straight lines (1 − t)·P + t·P' (the paper's eq. 14–16): the baseline
   Paper,     ///< the paper as written: its arcs, central projection of the chord point (eq. 17–19)
-  Uniform,   ///< the paper's arcs at constant angular speed (same plane choice as Paper)
+  Uniform,   ///< the paper's arcs at constant angular speed (same plane choice as paper)
   Axis,      ///< beyond the paper: each vertex's best-fit rotation axis, a screw motion
   Midpoint,  ///< beyond the paper: arcs through the as-rigid-as-possible t = 0.5 shape
   Arap,      ///< as-rigid-as-possible interpolation, a sparse solve per frame, CPU only
 };
 
 /// A method as the user names it, and what it means to the engine: which plan
-/// it builds (Centres), how that plan's records are evaluated (Method: the
+/// it builds (Centres), how that plan's records are evaluated (Evaluation: the
 /// kernel of the CPU reference and the GPU), and whether frames come from ARAP
 /// solves instead of the plan.
 struct MethodSpec {
@@ -156,9 +158,9 @@ struct MethodSpec {
 
   /// "linear", "paper", "uniform", "axis", "midpoint" or "arap".
   const char* name() const;
-  /// How the plan's records are evaluated: Paper for paper, Linear for linear,
+  /// How the plan's records are evaluated: Projection for paper, Linear for linear,
   /// Uniform for every other method.
-  Method kernel() const;
+  Evaluation evaluation() const;
   /// Where the plan's circle centres come from.
   Centres centres() const;
   /// True for linear, paper and uniform: the paper's pipeline, which chooses
@@ -213,17 +215,17 @@ class Morph {
   /// The shape at t on the CPU: writes vertexCount() positions to `out`
   /// (caller-owned). t ≤ 0 gives the initial positions and t ≥ 1 the target
   /// positions, bit for bit. For every method but arap this is
-  /// morph/evaluate.h evaluate(plan(), t, kernel()), the reference the GPU is
+  /// morph/evaluate.h evaluate(plan(), t, evaluation()), the reference the GPU is
   /// checked against; for arap, an ARAP solve rounded to float.
   void frame(float t, glm::vec3* out) const;
   std::vector<glm::vec3> frame(float t) const;
 
-  /// The plan (records the GPU kernel evaluates with kernel(), and the
+  /// The plan (records the GPU kernel evaluates with evaluation(), and the
   /// preprocessing's report). For arap, the midpoint plan built from the same
   /// factorisation: its arcs are the GPU's nearest to ARAP's path, but arap's
   /// frames do not come from it (hasGpuPlan() is false).
   const Plan& plan() const;
-  Method kernel() const { return method().kernel(); }
+  Evaluation evaluation() const { return method().evaluation(); }
 
  private:
   struct Impl;

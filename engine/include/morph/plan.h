@@ -15,21 +15,25 @@
 
 namespace morph {
 
-/// The per-frame methods. Every method evaluates the same plan.
-enum class Method : uint32_t {
+/// How a plan's records are evaluated at t, by the CPU reference
+/// (morph/evaluate.h) and the GPU kernel (shaders/arc.comp) alike. A method
+/// (morph/morph.h MethodSpec) is a plan plus one of these.
+enum class Evaluation : uint32_t {
   /// The paper as written: central projection of the chord point (eq. 17–19).
   /// Keeps the arcs but not the timing: at large angles it rushes through the
-  /// middle of the arc.
-  Paper = gpu::MORPH_METHOD_PAPER,
+  /// middle of the arc. What `--method paper` evaluates.
+  Projection = gpu::MORPH_METHOD_PAPER,
   /// The paper's arcs at constant angular speed. At t = 0.5 it gives the same
-  /// shape as Paper (the chord's midpoint projects onto the arc's midpoint), so
-  /// the plane choice is the same. The default: it is what Paper means to do.
+  /// shape as Projection (the chord's midpoint projects onto the arc's
+  /// midpoint), so the plane choice is the same.
   Uniform = gpu::MORPH_METHOD_UNIFORM,
   /// Straight lines, (1 − t)·P + t·P' (eq. 14–16): the baseline.
   Linear = gpu::MORPH_METHOD_LINEAR,
 };
 
-const char* toString(Method method);
+/// The evaluation's name as methods and frame files give it: "paper"
+/// (Projection), "uniform", "linear".
+const char* toString(Evaluation evaluation);
 
 /// One candidate transformation plane: a name for reports and its unit
 /// normal (only its direction matters: u and −u are the same plane).

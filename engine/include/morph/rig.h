@@ -51,12 +51,12 @@ struct RigTarget {
 
 /// The neutral mesh and its targets. `method` is how every target's arc is
 /// evaluated (paper, uniform or linear; the `axis` method of `morph run` is
-/// Centres::VertexAxis in the plan options with Method::Uniform).
+/// Centres::VertexAxis in the plan options with Evaluation::Uniform).
 struct Rig {
   std::vector<glm::vec3> neutral;
   std::vector<Triangle> triangles;
   std::vector<RigTarget> targets;
-  Method method = Method::Uniform;
+  Evaluation method = Evaluation::Uniform;
 
   size_t vertexCount() const { return neutral.size(); }
   /// Σ over targets of the vertices each moves (the entries the GPU reads).
@@ -77,7 +77,7 @@ struct NamedMesh {
 /// names ("NAME: duplicate target name"). No targets is allowed (every frame is
 /// the neutral mesh).
 Status buildRig(const Mesh& neutral, const std::vector<NamedMesh>& targets, const PlanOptions& options,
-                Method method, Rig* out);
+                Evaluation method, Rig* out);
 
 /// The sparse form of one plan over `neutral` (plan.vertexCount() ==
 /// neutral.size()): the vertices with plan.targets[i] != neutral[i].

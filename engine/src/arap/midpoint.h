@@ -14,7 +14,7 @@
 //  2. per vertex, the circle through P, Q and P', where Q is M projected onto
 //     the plane bisecting the chord PP' perpendicularly; Q is then the arc's
 //     own midpoint, which the uniform evaluation (constant angular speed,
-//     Method::Uniform, plan_layout.h morphArcUniform) passes at t = 0.5.
+//     Evaluation::Uniform, plan_layout.h morphArcUniform) passes at t = 0.5.
 // Why the projection: at t = 0.5 the uniform evaluation of any record — any
 // circle, any screw (circle plus axial motion) — is equidistant from P and P'
 // (the half screw carries P to it and it to P'), so it lies on that bisecting

@@ -16,7 +16,7 @@
 //     (stages/circle.h planeCircle with u = w, turning counter-clockwise about
 //     w, as R does).
 // The result is an ordinary plan (morph/plan.h): the same record, the same
-// CPU and GPU evaluators (at constant angular speed, Method::Uniform). A rigid
+// CPU and GPU evaluators (at constant angular speed, Evaluation::Uniform). A rigid
 // motion of the whole mesh — a screw about any axis — is followed exactly at
 // every t. It is invariant under moving, turning and scaling the input: it
 // uses only differences of positions and a rotation fit.

@@ -1,5 +1,5 @@
 // paper/paper_plan.h — the paper's pipeline (its section 3, as
-// ../shared/paper/NOTES.md reads it), Centres::Paper:
+// ../shared/paper/NOTES.md reads it), Centres::Planes:
 //  1. vertex normals n1, n2 (stages/normals.h) and every vertex's own circle
 //     (stages/circle.h) — these do not depend on the plane, so they are
 //     computed once, not once per candidate (paper/stage.h);

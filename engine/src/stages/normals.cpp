@@ -10,7 +10,7 @@ namespace {
 }
 
 bool parseNormalWeighting(const std::string& name, NormalWeighting* out) {
-  if (name == "paper") *out = NormalWeighting::Paper;
+  if (name == "paper") *out = NormalWeighting::AreaTurn;
   else if (name == "gouraud") *out = NormalWeighting::Gouraud;
   else if (name == "angle") *out = NormalWeighting::Angle;
   else if (name == "area") *out = NormalWeighting::Area;
@@ -20,7 +20,7 @@ bool parseNormalWeighting(const std::string& name, NormalWeighting* out) {
 
 const char* toString(NormalWeighting weighting) {
   switch (weighting) {
-    case NormalWeighting::Paper: return "paper";
+    case NormalWeighting::AreaTurn: return "paper";
     case NormalWeighting::Gouraud: return "gouraud";
     case NormalWeighting::Angle: return "angle";
     case NormalWeighting::Area: return "area";
@@ -82,7 +82,7 @@ VertexNormals vertexNormals(const MeshPair& pair, NormalWeighting weighting) {
     const glm::dvec3 n1 = glm::cross(b - a, c - a), n2 = glm::cross(b2 - a2, c2 - a2);
     const double l1 = glm::length(n1), l2 = glm::length(n2);
     switch (weighting) {
-      case NormalWeighting::Paper: {
+      case NormalWeighting::AreaTurn: {
         if (l1 == 0.0 || l2 == 0.0) break;
         // arccos(n·n')/π, from atan2 (precise near 0 and π; scale-free).
         const double turn = std::atan2(glm::length(glm::cross(n1, n2)), glm::dot(n1, n2)) / kPi;

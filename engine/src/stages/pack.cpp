@@ -14,7 +14,7 @@ namespace morph {
 void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan) {
   plan->report.volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
   plan->report.volume_target = cappedVolume(pair.to, pair.triangles, boundary);
-  trial.volume_half = cappedVolume(evaluate(*plan, 0.5f, Method::Uniform), pair.triangles, boundary);
+  trial.volume_half = cappedVolume(evaluate(*plan, 0.5f, Evaluation::Uniform), pair.triangles, boundary);
   trial.deviation = std::abs(0.5 * (plan->report.volume_initial + plan->report.volume_target) - trial.volume_half);
   plan->report.trials = {trial};
   plan->report.chosen = 0;

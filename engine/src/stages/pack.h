@@ -25,7 +25,7 @@ struct Boundary;  // stages/volume.h
 /// Completes a plan built without candidate planes (Centres::VertexAxis,
 /// Centres::ArapMidpoint) whose records, axes and targets are filled: sets its
 /// initial and target capped volumes (over `boundary`, found for
-/// pair.triangles), `trial`'s t = 0.5 volume (Method::Uniform) and deviation,
+/// pair.triangles), `trial`'s t = 0.5 volume (Evaluation::Uniform) and deviation,
 /// and makes `trial` its single, chosen trial.
 void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan);
 

@@ -15,10 +15,10 @@
 // r_i·(1 − cos(θ_i / 2K)) (r = |e1|, θ from the record: the sagitta of one
 // step of a constant-speed arc; straight lines and the axial part are exact
 // with K = 1), is at most `tolerance` × the pair's bounding diagonal, capped
-// at `max_targets`. For Method::Paper the step angle is the largest of the
+// at `max_targets`. For Evaluation::Projection the step angle is the largest of the
 // paper's non-uniform steps (the one at t = 1/2), and K is then raised until
 // the measured error (which includes the paper's timing) meets the tolerance.
-// For Method::Linear, K = 1.
+// For Evaluation::Linear, K = 1.
 //
 // The file: one mesh with one TRIANGLES primitive (indices UNSIGNED_SHORT
 // below 65535 vertices, else UNSIGNED_INT), POSITION and every target's
@@ -56,7 +56,7 @@ struct GltfExportOptions {
   /// needs more, the report says which error was achieved.
   int max_targets = 64;
   /// The method whose shapes are baked.
-  Method method = Method::Uniform;
+  Evaluation method = Evaluation::Uniform;
   /// Length of the animation in seconds.
   float seconds = 2.0f;
   /// Also store the plan as `_MORPH_*` vertex attributes (see above).
@@ -75,7 +75,7 @@ struct GltfExportReport {
   double tolerance_abs = 0.0;    ///< tolerance × diagonal
   double bound_error = 0.0;      ///< max_i r_i(1 − cos(Δθ_i/2)) at K (absolute)
   /// Max over vertices, and over the midpoints of every step (plus the
-  /// quarter points for Method::Paper), of |blend of the float targets −
+  /// quarter points for Evaluation::Projection), of |blend of the float targets −
   /// evaluate(plan, t, method)|: what a viewer shows against the engine.
   double measured_error = 0.0;
   size_t bytes = 0;              ///< size of the file written

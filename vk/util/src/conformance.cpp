@@ -32,7 +32,7 @@ constexpr uint32_t kPad = 16;
 constexpr uint32_t kOne = 0x3f800000u;  // 1.0f
 constexpr size_t kMaxDetails = 5;
 
-const Method kMethods[] = {Method::Paper, Method::Uniform, Method::Linear};
+const Evaluation kMethods[] = {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear};
 
 // ---- Random records -------------------------------------------------------
 
@@ -123,14 +123,14 @@ struct Case {
 // The GPU's vertices at an interior t (`first`, n vec4) against the CPU
 // reference with method m: records expected non-finite, non-finite
 // references, errors over the bound; r's worst vertex where `compared`.
-void compareWithReference(const Case& c, const std::vector<float>& first, float t, Method m, const std::string& at,
+void compareWithReference(const Case& c, const std::vector<float>& first, float t, Evaluation m, const std::string& at,
                           bool* compared, CaseResult* r, Problems* problem) {
   const Plan& plan = c.plan;
   const size_t n = plan.vertexCount();
   const std::vector<glm::vec3> want = evaluate(plan, t, m);
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3 got(first[4 * i], first[4 * i + 1], first[4 * i + 2]);
-    const bool expected_nonfinite = c.expect_nonfinite && (*c.expect_nonfinite)[i] && m != Method::Linear &&
+    const bool expected_nonfinite = c.expect_nonfinite && (*c.expect_nonfinite)[i] && m != Evaluation::Linear &&
                                     plan.records[i].origin_angle.w > 0.0f;
     if (expected_nonfinite) {
       if (t == c.ts.front()) ++r->expected_nonfinite;
@@ -192,7 +192,7 @@ class Runner {
     if (Status s = ctx_.createHostBuffer((n + 2 * kPad) * 16, &buf); !s) return s;
     const Case c{name, plan, ts, notes, expect_nonfinite};
     Status status;
-    for (Method m : kMethods)
+    for (Evaluation m : kMethods)
       if (status = runMethod(c, m, *gp, buf, out); !status) break;
     ctx_.destroyHostBuffer(&buf);
     return status;
@@ -232,7 +232,7 @@ class Runner {
       status = ctx_.submitAndWait([&](VkCommandBuffer cmd) {
         vkCmdResetQueryPool(cmd, pool, 0, 1);
         vkCmdBeginQuery(cmd, pool, 0, 0);
-        ev_.cmdEvaluate(cmd, *gp, 0.5f, Method::Uniform, buf.buffer, 0);
+        ev_.cmdEvaluate(cmd, *gp, 0.5f, Evaluation::Uniform, buf.buffer, 0);
         vkCmdEndQuery(cmd, pool, 0);
       });
       ctx_.destroyHostBuffer(&buf);
@@ -267,7 +267,7 @@ class Runner {
   // One case with method m: at t = 0, 1 and every interior t, two runs that
   // must agree bit for bit, the endpoints P and P' bit for bit, the interior
   // against the CPU reference; appends the result (none when a run fails).
-  Status runMethod(const Case& c, Method m, const GpuPlan& gp, const HostBuffer& buf, std::vector<CaseResult>* out) {
+  Status runMethod(const Case& c, Evaluation m, const GpuPlan& gp, const HostBuffer& buf, std::vector<CaseResult>* out) {
     const Plan& plan = c.plan;
     const size_t n = plan.vertexCount();
     const uint32_t messages_before = ctx_.validationMessages();
@@ -311,7 +311,7 @@ class Runner {
   // Fills the buffer with sentinels, evaluates into its middle, checks the
   // sentinels and w, and copies the n vec4 out.
   template <typename Problem>
-  Status evaluateOnce(const GpuPlan& gp, size_t n, float t, Method m, const HostBuffer& buf, std::vector<float>* out,
+  Status evaluateOnce(const GpuPlan& gp, size_t n, float t, Evaluation m, const HostBuffer& buf, std::vector<float>* out,
                       Problem& problem, const std::string& at) {
     uint32_t* w = static_cast<uint32_t*>(buf.mapped);
     const size_t words = (n + 2 * kPad) * 4;

@@ -154,7 +154,7 @@ class Evaluator {
   /// maxComputeWorkGroupCount[0], and binds the buffers in chunks past
   /// maxStorageBufferRange. See the synchronisation contract above.
   /// A plan of 0 vertices records nothing.
-  void cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Method method,
+  void cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method,
                    VkBuffer output, VkDeviceSize offset, Kernel kernel = Kernel::Arc) const;
 
   /// Copies a mesh's triangles and its vertex → face lists to the device, for

@@ -68,7 +68,7 @@ class GpuRig {
   uint32_t vertexCount() const { return vertices_; }
   uint32_t targetCount() const { return targets_; }
   uint32_t entryCount() const { return entries_; }
-  Method method() const { return method_; }
+  Evaluation method() const { return method_; }
   /// Bytes the arc kernel reads per entry of an active target (record 32,
   /// axis word 4, entry index 4; the target P' only at w ≥ 1), and the linear
   /// kernel (P' 16, entry index 4).
@@ -96,7 +96,7 @@ class GpuRig {
   GpuRig() = default;
   const RigEvaluator* owner_ = nullptr;
   uint32_t vertices_ = 0, targets_ = 0, entries_ = 0;
-  Method method_ = Method::Uniform;
+  Evaluation method_ = Evaluation::Uniform;
   static constexpr int kBuffers = 7;  // records, axes, targets, offsets, entry targets, weights, neutral
   std::vector<Chunk> chunks_;
   VkBuffer buffers_[kBuffers] = {};

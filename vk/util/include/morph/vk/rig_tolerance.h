@@ -36,7 +36,7 @@ namespace morph::vk {
 /// The largest |GPU − CPU reference| (Euclidean) a conforming implementation
 /// may produce at vertex `v` of the rig (its vertex-major form `csr`, neutral
 /// position `p`) for `weights`, with the given kernel (see above).
-inline double gpuRigTolerance(const RigCsr& csr, const glm::vec3& p, uint32_t v, const float* weights, Method method,
+inline double gpuRigTolerance(const RigCsr& csr, const glm::vec3& p, uint32_t v, const float* weights, Evaluation method,
                               RigKernel kernel) {
   auto inf = [](const glm::vec3& x) { return double(std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z)})); };
   double arcs = 0.0, s = kernel == RigKernel::Linear ? inf(p) : 0.0;

@@ -100,7 +100,7 @@ namespace morph::vk {
 /// The largest |GPU − CPU reference| (Euclidean) a conforming implementation
 /// may produce for this record, method and 0 < t < 1 (see above). The
 /// default t = 0.5 is the worst case over t.
-inline double gpuTolerance(const gpu::MorphArcRecord& r, const glm::vec3& target, Method m, float t = 0.5f) {
+inline double gpuTolerance(const gpu::MorphArcRecord& r, const glm::vec3& target, Evaluation m, float t = 0.5f) {
   const glm::dvec3 p(glm::vec3(r.origin_angle));
   const glm::dvec3 e1(glm::vec3(r.radius_axial));
   const double radius = std::sqrt(e1.x * e1.x + e1.y * e1.y + e1.z * e1.z);
@@ -108,10 +108,10 @@ inline double gpuTolerance(const gpu::MorphArcRecord& r, const glm::vec3& target
                            std::abs(double(target.x)), std::abs(double(target.y)), std::abs(double(target.z))});
   constexpr double kDenormals = 0x1p-120;
   const double theta = r.origin_angle.w;
-  if (m == Method::Linear || !(theta > 0.0)) return std::ldexp(scale, -20) + kDenormals;
+  if (m == Evaluation::Linear || !(theta > 0.0)) return std::ldexp(scale, -20) + kDenormals;
   const double arc = std::ldexp(scale, -16);
   const double squares = 0x1p-122 / radius;  // packArc stores arcs with e1 != 0 only
-  if (m == Method::Uniform) return arc + squares + kDenormals;
+  if (m == Evaluation::Uniform) return arc + squares + kDenormals;
   // Paper: amplified by r/|q| at this t, capped by the circle's diameter.
   const double s = std::sin(0.5 * theta), tt = double(t);
   const double q_over_r = std::sqrt(std::max(0.0, 1.0 - 4.0 * tt * (1.0 - tt) * s * s));
