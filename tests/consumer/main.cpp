@@ -239,6 +239,22 @@ morph::Mesh cubeOf(int n) {
   return m;
 }
 
+// morph::io as a host that loads its meshes would use it: `mesh` written as
+// OBJ and read back (9 significant digits round-trip float exactly). Empty
+// when it comes back the same, else what went wrong.
+std::string ioRoundTrip(const morph::Mesh& mesh) {
+  const std::string obj = (std::filesystem::temp_directory_path() /
+                           ("morph_consumer_" + std::to_string(::getpid()) + ".obj")).string();
+  morph::Mesh back;
+  morph::Status io = morph::writeObj(obj, mesh.positions, mesh.triangles, "morph_consumer");
+  if (io) io = morph::readMesh(obj, &back);
+  std::remove(obj.c_str());
+  if (!io) return io.message;
+  if (back.positions != mesh.positions || back.triangles != mesh.triangles)
+    return "the cube read back differs from the one written";
+  return {};
+}
+
 // `mesh` turned by `angle` radians about the unit `axis` through the origin.
 morph::Mesh turned(const morph::Mesh& mesh, glm::dvec3 axis, double angle) {
   axis = glm::normalize(axis);
@@ -258,19 +274,7 @@ int main() {
   // 1.2 rad about a tilted axis; the plan; the reference positions.
   const morph::Mesh from = cubeOf(8);
   const morph::Mesh to = turned(from, glm::dvec3(0.3, 0.4, 1.0), 1.2);
-  // morph::io as a host that loads its meshes would use it: the cube written
-  // as OBJ and read back (9 significant digits round-trip float exactly).
-  {
-    const std::string obj = (std::filesystem::temp_directory_path() /
-                             ("morph_consumer_" + std::to_string(::getpid()) + ".obj")).string();
-    morph::Mesh back;
-    morph::Status io = morph::writeObj(obj, from.positions, from.triangles, "morph_consumer");
-    if (io) io = morph::readMesh(obj, &back);
-    std::remove(obj.c_str());
-    if (!io) return fail("morph::io: " + io.message);
-    if (back.positions != from.positions || back.triangles != from.triangles)
-      return fail("morph::io: the cube read back differs from the one written");
-  }
+  if (std::string why = ioRoundTrip(from); !why.empty()) return fail("morph::io: " + why);
   morph::MeshPair pair;
   morph::Status s = morph::validatePair(from, to, &pair);
   if (!s) return fail("validatePair: " + s.message);
