@@ -1,0 +1,186 @@
+// python/src/morph_object.cpp — morph.Morph: a morph::Morph and the pair it
+// was made from (for its report and quality()). The GIL is released while the
+// engine preprocesses, evaluates frames and measures them.
+#include <chrono>
+#include <cmath>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "morph/morph.h"
+#include "morph/quality.h"
+#include "options.h"
+#include "report.h"
+
+namespace morph::python {
+namespace {
+
+struct PyMorph {
+  MeshPair pair;
+  Morph morph;
+  ReportExtras extras;
+
+  size_t vertices() const { return pair.vertexCount(); }
+};
+
+PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py::object& triangles,
+                     const std::string& method, const py::object& planes, const std::string& normals,
+                     const std::string& scope, long threads) {
+  const MethodSpec spec = methodByName(method);
+  const PlanOptions options = planOptions(spec, planes, normals, scope, threads);
+  Mesh from{toPositions(v_from, "v_from"), toTriangles(triangles, "triangles")};
+  Mesh to{toPositions(v_to, "v_to"), {}};
+  auto out = std::make_unique<PyMorph>();
+  Status valid, created;
+  {
+    py::gil_scoped_release release;
+    to.triangles = from.triangles;
+    valid = validatePair(from, to, &out->pair);
+    if (valid) {
+      from = {};
+      to = {};
+      const auto start = std::chrono::steady_clock::now();
+      created = Morph::create(out->pair, spec, options, &out->morph);
+      out->extras.preprocess_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (created) {
+        const VolumeMeter volume(out->pair);
+        out->extras.closed = volume.closed();
+        out->extras.boundary_components = volume.boundaryComponents();
+      }
+    }
+  }
+  throwValueError(valid);
+  throwRuntimeError(created);
+  return out.release();
+}
+
+py::array_t<float> frame(const PyMorph& self, double t, const py::object& out) {
+  const float tf = checkedT(t, "t");
+  py::array_t<float> result;
+  float* data;
+  if (out.is_none()) {
+    result = newPositions(self.vertices());
+    data = result.mutable_data();
+  } else {
+    data = checkedOut(out, self.vertices());
+    result = py::reinterpret_borrow<py::array_t<float>>(out);
+  }
+  py::gil_scoped_release release;
+  self.morph.frame(tf, reinterpret_cast<glm::vec3*>(data));
+  return result;
+}
+
+py::array_t<float> frames(const PyMorph& self, const py::object& ts) {
+  const std::vector<double> values = toDoubles(ts, "ts");
+  std::vector<float> t(values.size());
+  for (size_t k = 0; k < values.size(); ++k) t[k] = checkedT(values[k], "ts: a value");
+  const size_t n = self.vertices();
+  py::array_t<float> result(std::vector<py::ssize_t>{py::ssize_t(t.size()), py::ssize_t(n), 3});
+  glm::vec3* data = reinterpret_cast<glm::vec3*>(result.mutable_data());
+  py::gil_scoped_release release;
+  for (size_t k = 0; k < t.size(); ++k) self.morph.frame(t[k], data + k * n);
+  return result;
+}
+
+py::dict quality(const PyMorph& self, long count, const py::object& reference) {
+  if (count < 2) throw py::value_error("frames must be at least 2 (got " + std::to_string(count) + ")");
+  std::vector<glm::vec3> ref;
+  if (!reference.is_none()) {
+    ref = toPositions(reference, "reference");
+    if (ref.size() != self.vertices())
+      throw py::value_error("reference: has " + std::to_string(ref.size()) + " vertices, the morph " +
+                            std::to_string(self.vertices()));
+    for (size_t i = 0; i < ref.size(); ++i)
+      if (!std::isfinite(ref[i].x) || !std::isfinite(ref[i].y) || !std::isfinite(ref[i].z))
+        throw py::value_error("reference: vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  QualityMeasures measures;
+  {
+    py::gil_scoped_release release;
+    QualityMeter meter(self.pair, reference.is_none() ? nullptr : &ref);
+    std::vector<glm::vec3> shape(self.vertices());
+    for (long k = 0; k < count; ++k) {
+      const float t = float(k) / float(count - 1);  // as `morph quality` and `morph run`
+      self.morph.frame(t, shape.data());
+      meter.add(t, shape);
+    }
+    measures = meter.result();
+  }
+  return qualityDict(std::move(measures), !reference.is_none());
+}
+
+}  // namespace
+
+void bindMorph(py::module_& m) {
+  py::class_<PyMorph>(m, "Morph", R"doc(
+One morph of one mesh pair by one method: the preprocessing runs once, here,
+and frame(t) gives the shape at any t (the engine's CPU reference).
+
+Morph(v_from, v_to, triangles, method="uniform", planes=12, normals="paper",
+      scope="mesh", threads=0)
+
+v_from, v_to: (V, 3) float32 arrays, the initial and the target shape (float64
+    is accepted and rounded to float32; any strides). Vertex i of one
+    corresponds to vertex i of the other.
+triangles: (T, 3) integer array (uint32, int32, int64, …), shared by both.
+method: one of morph.methods(): linear, paper, uniform, axis, midpoint, arap.
+planes: candidate transformation planes: 3, 9 or 12 (the paper's nested
+    sets), one normal (x, y, z), or a (K, 3) array of normals. Used by linear,
+    paper and uniform; ignored by the others.
+normals: vertex normal weighting: paper, gouraud, angle or area (linear,
+    paper and uniform).
+scope: which parts choose a plane of their own: "mesh" (the paper),
+    "parts" (every connected part) or "regions" (parts split where the
+    vertices' rotation axes differ); not "mesh" only with linear, paper, uniform.
+threads: preprocessing threads, 0 for one per core (the plan is the same for
+    every value).
+
+Raises ValueError for bad arrays or names (the engine's message, e.g.
+"initial mesh: vertex 3 has a non-finite coordinate") and RuntimeError when
+the preprocessing fails (e.g. "arap: ..."). The GIL is released while it runs.
+)doc")
+      .def(py::init(&createMorph), py::arg("v_from"), py::arg("v_to"), py::arg("triangles"),
+           py::arg("method") = "uniform", py::arg("planes") = 12, py::arg("normals") = "paper",
+           py::arg("scope") = "mesh", py::arg("threads") = 0)
+      .def("frame", &frame, py::arg("t"), py::arg("out") = py::none(), R"doc(
+The shape at t as a new (V, 3) float32 array (or written into `out`, a
+C-contiguous writable (V, 3) float32 array, which is returned).
+
+t is rounded to float32, as the engine takes it; t <= 0 gives v_from and
+t >= 1 gives v_to bit for bit. The values are those of the engine's CPU
+evaluator (Morph::frame), bit for bit. NaN is a ValueError. Releases the GIL.
+)doc")
+      .def("frames", &frames, py::arg("ts"), R"doc(
+The shapes at every t of the 1-D sequence ts, as a new (N, V, 3) float32
+array: frames(ts)[k] equals frame(ts[k]). Releases the GIL.
+)doc")
+      .def("quality", &quality, py::arg("frames") = 41, py::arg("reference") = py::none(), R"doc(
+Measures the frames at t = k/(frames - 1), k = 0 .. frames-1 (morph/quality.h
+QualityMeter, as `morph quality` does), and returns a dict:
+max_volume_deviation, max_area_deviation, max_edge_distortion (relative), and
+the curves t, volume, area, edge_distortion (float64 arrays of length
+frames). With reference, a (V, 3) shape (e.g. a sculpted t = 0.5 pose), also
+reference_rms, reference_max (relative to the bounding diagonal) and
+reference_t (the frame nearest t = 0.5 they were taken at). Releases the GIL.
+)doc")
+      .def_property_readonly("method", [](const PyMorph& self) { return std::string(self.morph.method().name()); },
+                             "The method's name, e.g. 'uniform'.")
+      .def_property_readonly("vertex_count", &PyMorph::vertices, "V, the number of vertices.")
+      .def_property_readonly("report", [](const PyMorph& self) { return planReport(self.pair, self.morph, self.extras); },
+                             R"doc(
+The preprocessing's report as a new dict, with report.json's field names
+(tools/cli/run_report.cpp): method, normals, vertices, triangles,
+degenerate_triangles, isolated_vertices, duplicate_triangles,
+non_manifold_edges, missing_normals, closed, boundary_components,
+volume_initial, volume_target, volume_reference_half, planes (every trial:
+name, normal, volume_half, deviation, counts), chosen_plane, counts, and where
+the plan has them per_part_planes (scope="parts"), regions (scope="regions")
+and midpoint (midpoint, arap); timing_ms holds preprocess (milliseconds).
+)doc")
+      .def("__repr__", [](const PyMorph& self) {
+        return "<morph.Morph " + std::string(self.morph.method().name()) + ", " + std::to_string(self.vertices()) +
+               " vertices, plane " + self.morph.plan().report.chosenTrial().plane.name + ">";
+      });
+}
+
+}  // namespace morph::python

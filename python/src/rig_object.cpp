@@ -1,0 +1,157 @@
+// python/src/rig_object.cpp — morph.Rig: a morph::Rig (morph/rig.h) built
+// from numpy arrays, evaluated by evaluateRig. The GIL is released while the
+// targets' plans are built and while frames are evaluated.
+#include <pybind11/stl.h>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "morph/rig.h"
+#include "options.h"
+
+namespace morph::python {
+namespace {
+
+struct PyRig {
+  Rig rig;
+  std::string method;
+};
+
+// buildRig's failure as the right exception: the inputs' (validateMesh,
+// validatePair, names) are ValueErrors, a plan's failure a RuntimeError.
+[[noreturn]] void throwRigFailure(const Status& s, const Mesh& neutral, const std::vector<NamedMesh>& targets) {
+  if (s.message.rfind("neutral mesh: ", 0) == 0 || s.message == "a target has an empty name")
+    throw py::value_error(s.message);
+  for (const NamedMesh& t : targets) {
+    if (s.message.rfind(t.name + ": ", 0) != 0) continue;
+    MeshPair pair;
+    if (!validatePair(neutral, t.mesh, &pair)) throw py::value_error(s.message);
+  }
+  throw std::runtime_error(s.message);
+}
+
+PyRig* createRig(const py::object& neutral, const py::dict& targets, const py::object& triangles,
+                 const std::string& method, const py::object& planes, const std::string& normals, long threads) {
+  const MethodSpec spec = methodByName(method);
+  if (spec.solvesArap())
+    throw py::value_error("a rig's method must be paper, uniform, linear or axis (got '" + method + "')");
+  const PlanOptions options = planOptions(spec, planes, normals, "mesh", threads);
+  Mesh base{toPositions(neutral, "neutral"), toTriangles(triangles, "triangles")};
+  std::vector<NamedMesh> meshes;
+  for (const auto& [key, value] : targets) {
+    if (!py::isinstance<py::str>(key)) throw py::value_error("targets: every name must be a str");
+    const std::string name = key.cast<std::string>();
+    const std::string what = "targets['" + name + "']";
+    meshes.push_back({name, {toPositions(value, what.c_str()), base.triangles}});
+  }
+  auto out = std::make_unique<PyRig>();
+  out->method = spec.name();
+  Status built;
+  {
+    py::gil_scoped_release release;
+    built = buildRig(base, meshes, options, spec.evaluation(), &out->rig);
+  }
+  if (!built) throwRigFailure(built, base, meshes);
+  return out.release();
+}
+
+// The weights, one per target: from a dict by name (absent: 0) or a sequence.
+std::vector<float> weightVector(const PyRig& self, const py::object& weights) {
+  const size_t k = self.rig.targets.size();
+  std::vector<float> w(k, 0.0f);
+  if (py::isinstance<py::dict>(weights)) {
+    for (const auto& [key, value] : weights.cast<py::dict>()) {
+      const std::string name = py::str(key);
+      size_t i = 0;
+      while (i < k && self.rig.targets[i].name != name) ++i;
+      if (i == k) throw py::value_error("weights: no target '" + name + "' in the rig");
+      try {
+        w[i] = float(value.cast<double>());
+      } catch (const py::cast_error&) {
+        throw py::value_error("weights: '" + name + "' is not a number");
+      }
+    }
+    return w;
+  }
+  const std::vector<double> values = toDoubles(weights, "weights");
+  if (values.size() != k)
+    throw py::value_error("weights: expected " + std::to_string(k) + " (one per target), got " +
+                          std::to_string(values.size()));
+  for (size_t i = 0; i < k; ++i) w[i] = float(values[i]);
+  return w;
+}
+
+py::array_t<float> rigFrame(const PyRig& self, const py::object& weights, const py::object& out) {
+  const std::vector<float> w = weightVector(self, weights);
+  py::array_t<float> result;
+  float* data;
+  if (out.is_none()) {
+    result = newPositions(self.rig.vertexCount());
+    data = result.mutable_data();
+  } else {
+    data = checkedOut(out, self.rig.vertexCount());
+    result = py::reinterpret_borrow<py::array_t<float>>(out);
+  }
+  py::gil_scoped_release release;
+  evaluateRig(self.rig, w.data(), reinterpret_cast<glm::vec3*>(data));
+  return result;
+}
+
+py::dict rigPlanes(const PyRig& self) {
+  py::dict d;
+  for (const RigTarget& t : self.rig.targets) d[py::str(t.name)] = t.plane;
+  return d;
+}
+
+}  // namespace
+
+void bindRig(py::module_& m) {
+  py::class_<PyRig>(m, "Rig", R"doc(
+A face rig: a neutral mesh and named targets, each morphed along its own plan
+(neutral -> target), blended per frame by one weight per target
+(morph/rig.h).
+
+Rig(neutral, targets, triangles, method="uniform", planes=12, normals="paper",
+    threads=0)
+
+neutral: (V, 3) float32 array (float64 accepted, rounded).
+targets: dict name -> (V, 3) array, in the order frame()'s weight sequences use.
+triangles: (T, 3) integer array, shared by every shape.
+method: paper, uniform, linear or axis (not midpoint or arap).
+planes, normals, threads: as for morph.Morph.
+
+A frame with one weight w > 0 (the others 0) is that target's plan at t = w,
+bit for bit, on the vertices the target moves
+(morph.Morph(neutral, target, triangles, method).frame(w)); the vertices it
+does not move stay at their neutral positions exactly.
+Raises ValueError for bad arrays, names or weights; RuntimeError when a
+target's plan fails.
+)doc")
+      .def(py::init(&createRig), py::arg("neutral"), py::arg("targets"), py::arg("triangles"),
+           py::arg("method") = "uniform", py::arg("planes") = 12, py::arg("normals") = "paper",
+           py::arg("threads") = 0)
+      .def("frame", &rigFrame, py::arg("weights"), py::arg("out") = py::none(), R"doc(
+The rig's shape for `weights` as a new (V, 3) float32 array (or in `out`,
+as Morph.frame). weights: a dict name -> weight (targets not named weigh 0)
+or a sequence of one weight per target, in targets order. w <= 0 (or NaN):
+inactive; w >= 1: the whole target. Weights are rounded to float32.
+Releases the GIL.
+)doc")
+      .def_property_readonly("targets", [](const PyRig& self) {
+        std::vector<std::string> names;
+        for (const RigTarget& t : self.rig.targets) names.push_back(t.name);
+        return names;
+      }, "The target names, in order.")
+      .def_property_readonly("planes", &rigPlanes,
+                             "dict name -> the plane each target's plan chose ('' for axis).")
+      .def_property_readonly("method", [](const PyRig& self) { return self.method; }, "The method's name.")
+      .def_property_readonly("vertex_count", [](const PyRig& self) { return self.rig.vertexCount(); },
+                             "V, the number of vertices.")
+      .def_property_readonly("entry_count", [](const PyRig& self) { return self.rig.entryCount(); },
+                             "The (target, vertex) pairs the rig stores: the vertices each target moves, summed.")
+      .def("__repr__", [](const PyRig& self) {
+        return "<morph.Rig " + self.method + ", " + std::to_string(self.rig.vertexCount()) + " vertices, " +
+               std::to_string(self.rig.targets.size()) + " targets>";
+      });
+}
+
+}  // namespace morph::python
