@@ -11,7 +11,7 @@ endif()
 option(MORPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORPH_BUILD_TOOLS "Build the morph command line" ON)
 option(MORPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(MORPH_BUILD_PYTHON "Build the morph Python module (python/; skipped with a message without pybind11, python3-dev)" ON)
+option(MORPH_BUILD_PYTHON "Build the morph Python module (python/; skipped with a message without pybind11, python3-dev)" ${PROJECT_IS_TOP_LEVEL})
 # Off by default when morph is added to another project with add_subdirectory.
 option(MORPH_INSTALL "Generate install rules and the morph package config" ${PROJECT_IS_TOP_LEVEL})
 
