@@ -77,7 +77,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
         std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
         return exitCodeAfterFailure(1);
       }
-      deviation[m] = result.frames.max_deviation_method;
+      deviation[m] = result.frames.method.max_volume_deviation;
       if (method.usesPlanes()) plane = result.morph.plan().report.chosenTrial().plane.name;
     }
     std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what,

@@ -38,7 +38,8 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
   *gpu_failed = false;
   const Plan& plan = morph.plan();
   const bool arcs_beside = !morph.method().hasGpuPlan();  // arap: also time its midpoint arcs
-  const VolumeMeter volume(pair);
+  // Volume, area and edge lengths of every frame, the method's and linear's.
+  QualityMeter method_meter(pair), linear_meter(pair);
   std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
   std::vector<glm::vec3> arcs(arcs_beside ? pair.vertexCount() : 0);
   double eval_total = 0.0, linear_total = 0.0, arc_total = 0.0;
@@ -67,11 +68,8 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
       evaluate(plan, t, morph.evaluation(), arcs.data());
       arc_total += msSince(t2);
     }
-    r->t.push_back(t);
-    r->volume_method.push_back(volume.volume(shape));
-    r->volume_linear.push_back(volume.volume(line));
-    r->max_deviation_method = std::max(r->max_deviation_method, volume.deviation(t, r->volume_method.back()));
-    r->max_deviation_linear = std::max(r->max_deviation_linear, volume.deviation(t, r->volume_linear.back()));
+    method_meter.add(t, shape);
+    linear_meter.add(t, line);
     if (!sink.dir.empty()) {
       std::string path;
       if (Status s = sink.staged->stagedPath(frameName(size_t(k)), &path); !s) return s;
@@ -82,6 +80,8 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
         return Status::failure(sink.dir + "/" + frameName(size_t(k)) + ": cannot write");
     }
   }
+  r->method = method_meter.result();
+  r->linear = linear_meter.result();
   r->evaluate_ms_mean = eval_total / frames;
   r->linear_ms_mean = linear_total / frames;
   r->arcs_ms_mean = arc_total / frames;

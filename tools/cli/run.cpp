@@ -170,7 +170,42 @@ struct GltfStage {
   }
 };
 
-/// The two lines `morph run` prints on success.
+/// A method distorts edges "more than linear" when its mean relative edge-length
+/// change exceeds linear's by more than 10 % and by more than 0.1 % of the
+/// lengths: below that the difference is rounding and sampling, not shape.
+bool stretchesMoreThanLinear(const FrameMeasures& f) {
+  const double m = f.method.max_edge_distortion, l = f.linear.max_edge_distortion;
+  return m > 1.1 * l && m - l > 1e-3;
+}
+
+/// What to try instead of a method that stretches edges more than linear.
+const char* betterMethod(const MethodSpec& method) {
+  switch (method.id) {
+    case MethodId::Midpoint: return "--method arap (a solve per frame, CPU)";
+    case MethodId::Arap: return nullptr;  // the reference itself
+    default: return "--method midpoint (arcs through the as-rigid-as-possible middle, GPU) or arap";
+  }
+}
+
+/// The shape line: edge-length distortion, volume and area deviation of the
+/// method and of linear, maxima over t; and, when the method stretches edges
+/// more than linear does, one line saying so with a better method.
+void printShapeSummary(const MorphResult& result) {
+  const std::string method = result.morph.method().name();
+  const FrameMeasures& f = result.frames;
+  std::printf("morph run: max over t, %s / linear: edge-length distortion %.3f %% / %.3f %%, volume deviation "
+              "%.3f %% / %.3f %%, area deviation %.3f %% / %.3f %%\n",
+              method.c_str(), 100.0 * f.method.max_edge_distortion, 100.0 * f.linear.max_edge_distortion,
+              100.0 * f.method.max_volume_deviation, 100.0 * f.linear.max_volume_deviation,
+              100.0 * f.method.max_area_deviation, 100.0 * f.linear.max_area_deviation);
+  if (result.morph.method().id == MethodId::Linear || !stretchesMoreThanLinear(f)) return;
+  const char* better = betterMethod(result.morph.method());
+  std::printf("morph run: %s stretches edges more than linear does (%.3g %% against %.3g %%)%s%s\n",
+              method.c_str(), 100.0 * f.method.max_edge_distortion, 100.0 * f.linear.max_edge_distortion,
+              better ? ": try " : "", better ? better : "");
+}
+
+/// The lines `morph run` prints on success.
 void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResult& result,
                      const GltfExportReport& gltf, double ms) {
   const std::string method = result.report["method"].get<std::string>();
@@ -184,9 +219,9 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
                               : "");
     gltf_note = note;
   }
-  std::printf("morph run: max volume deviation over t: %s %.3f %%, linear %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
-              method.c_str(), 100.0 * result.frames.max_deviation_method,
-              100.0 * result.frames.max_deviation_linear, result.preprocess_ms, result.frames.evaluate_ms_mean);
+  printShapeSummary(result);
+  std::printf("morph run: preprocessing %.2f ms, evaluation %.3f ms/frame\n", result.preprocess_ms,
+              result.frames.evaluate_ms_mean);
   std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
               "plane %s of %zu)\n",
               o.frames, o.out_dir.c_str(), gltf_note.c_str(), ms / 1000.0, pair.vertexCount(),

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "morph/morph.h"
+#include "morph/quality.h"
 #include "morph/status.h"
 
 namespace morph::tools {
@@ -48,12 +49,13 @@ struct RunOptions {
 
 /// The numbers of one morph's frames, as written to report.json.
 struct FrameMeasures {
-  std::vector<double> t, volume_method, volume_linear;
+  /// The frames' shape (morph/quality.h: volume, area and edge-length
+  /// curves and their maxima over t) with the method, and with linear
+  /// interpolation of the same pair for comparison.
+  QualityMeasures method, linear;
   double evaluate_ms_mean = 0.0, evaluate_ms_max = 0.0, linear_ms_mean = 0.0;
   /// --method arap: the CPU evaluation of its midpoint plan, per frame.
   double arcs_ms_mean = 0.0;
-  double max_deviation_method = 0.0;  ///< max |V(t) − lerp(V0, V1, t)| / mean |V|
-  double max_deviation_linear = 0.0;
 };
 
 /// One morph as morphPair ran it.

@@ -79,8 +79,8 @@ nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& r, int
   const VolumeMeter volume(pair);
   const double v0 = plan.report.volume_initial, v1 = plan.report.volume_target;
   nlohmann::ordered_json volumes = nlohmann::ordered_json::array();
-  for (size_t k = 0; k < f.t.size(); ++k)
-    volumes.push_back({{"t", f.t[k]}, {"method", f.volume_method[k]}, {"linear", f.volume_linear[k]}});
+  for (size_t k = 0; k < f.method.t.size(); ++k)
+    volumes.push_back({{"t", f.method.t[k]}, {"method", f.method.volume[k]}, {"linear", f.linear.volume[k]}});
   const bool grouped = !plan.report.part_planes.empty() || !plan.report.region_planes.empty();
   nlohmann::ordered_json report = {
       {"inputs", inputs},
@@ -104,7 +104,9 @@ nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& r, int
       {"chosen_plane", plan.report.chosenTrial().plane.name},
       {"counts", countsJson(grouped ? plan.report.part_counts : plan.report.chosenTrial().counts, pair.vertexCount())},
       {"volume_per_frame", volumes},
-      {"max_volume_deviation", {{"method", f.max_deviation_method}, {"linear", f.max_deviation_linear}}},
+      {"max_volume_deviation", {{"method", f.method.max_volume_deviation}, {"linear", f.linear.max_volume_deviation}}},
+      {"max_edge_distortion", {{"method", f.method.max_edge_distortion}, {"linear", f.linear.max_edge_distortion}}},
+      {"max_area_deviation", {{"method", f.method.max_area_deviation}, {"linear", f.linear.max_area_deviation}}},
       {"timing_ms",
        {{"preprocess", r.preprocess_ms},
         {"evaluate_per_frame_mean", f.evaluate_ms_mean},

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# `morph run` tells the truth about shape: its summary and report.json give
+# the edge-length distortion and the area deviation beside the volume, for
+# the method and for linear; when the method stretches edges more than linear
+# does, one line says so and names a better method. The case is the lesson of
+# real characters in miniature: a tube bent by 90° at a joint, where the
+# paper's single plane (uniform) keeps the volume better than linear but
+# stretches the edges twice as much, and midpoint stretches them least.
+set -u
+morph=$1
+. "$(dirname "$0")/lib.sh"
+
+# A tube of 12 × 16 quads along z; b.obj bends everything above z = 4 by 90°
+# about y, the turn ramping up over one unit (the joint).
+awk 'BEGIN { pi = atan2(0, -1); n = 12; r = 17
+  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j * 0.5 }
+  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
+    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > a.obj
+awk 'BEGIN { pi = atan2(0, -1) } /^v / { z = $4 - 4; if (z > 0) { t = pi / 2 * (z > 1 ? 1 : z)
+    printf "v %.6f %.6f %.6f\n", $2 * cos(t) + z * sin(t), $3, 4 - $2 * sin(t) + z * cos(t) } else print; next } { print }' a.obj > b.obj
+
+field() {  # report.json FIELD KEY: the number
+  tr -d " \n" < "$1" | grep -o "\"$2\":{\"method\":[^,]*,\"linear\":[^}]*" | sed "s/.*\"method\":\([^,]*\),\"linear\":\(.*\)/\1 \2/"
+}
+"$morph" run a.obj b.obj -o uniform -n 21 --method uniform > uniform.txt 2> err.txt
+check "uniform runs" '[ $? -eq 0 ] && [ -f uniform/report.json ]'
+check "summary gives edges, volume and area" \
+  'grep -q "^morph run: max over t, uniform / linear: edge-length distortion [0-9.]* % / [0-9.]* %, volume deviation [0-9.]* % / [0-9.]* %, area deviation" uniform.txt'
+check "uniform is said to stretch edges more than linear, midpoint named" \
+  'grep -q "^morph run: uniform stretches edges more than linear does (.*): try --method midpoint" uniform.txt'
+read -r um ul <<< "$(field uniform/report.json max_edge_distortion)"
+check "report.json: uniform's edges stretch more than linear's" 'awk -v m="$um" -v l="$ul" "BEGIN { exit !(m > 1.5 * l && l > 0.05) }"'
+read -r vm vl <<< "$(field uniform/report.json max_volume_deviation)"
+check "…while its volume looks better than linear's" 'awk -v m="$vm" -v l="$vl" "BEGIN { exit !(m < l) }"'
+check "report.json: area deviation of both" '[ -n "$(field uniform/report.json max_area_deviation)" ]'
+
+"$morph" run a.obj b.obj -o midpoint -n 21 --method midpoint > midpoint.txt 2> err.txt
+check "midpoint: no such line" '! grep -q "stretches edges" midpoint.txt'
+read -r mm ml <<< "$(field midpoint/report.json max_edge_distortion)"
+check "midpoint stretches edges less than linear" 'awk -v m="$mm" -v l="$ml" "BEGIN { exit !(m < 0.5 * l) }"'
+"$morph" run a.obj b.obj -o linear -n 21 --method linear > linear.txt 2> err.txt
+check "linear: never compared with itself" '! grep -q "stretches edges" linear.txt'
+"$morph" run a.obj b.obj -o quiet -n 5 -q > quiet.txt 2> err.txt
+check "-q prints nothing" '[ ! -s quiet.txt ]'
+finish
