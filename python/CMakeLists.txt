@@ -102,4 +102,15 @@ if(MORPH_BUILD_TESTS)
     set_tests_properties(python.${stem} PROPERTIES LABELS cpu ENVIRONMENT "${morph_python_env}" TIMEOUT 300
                          SKIP_RETURN_CODE 5)
   endforeach()
+  # The Blender add-on's headless test (python/blender/test_addon.py, through
+  # run_test.sh; docs/python.md "Blender add-on"): Blender finds the module
+  # through the add-on's preferences, so no PYTHONPATH. Without `blender` on
+  # PATH (or MORPH_BLENDER) it skips (exit 77). Not in a sanitizer build: the
+  # instrumented module would need the ASan runtime preloaded into Blender.
+  if(morph_python_tests AND NOT MORPH_SANITIZE)
+    add_test(NAME python.blender
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_test.sh ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python.blender PROPERTIES LABELS cpu TIMEOUT 300 SKIP_RETURN_CODE 77
+                         ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+  endif()
 endif()
