@@ -188,16 +188,18 @@ const char* betterMethod(const MethodSpec& method) {
 }
 
 /// The shape line: edge-length distortion, volume and area deviation of the
-/// method and of linear, maxima over t; and, when the method stretches edges
-/// more than linear does, one line saying so with a better method.
+/// method and of linear, maxima over t, and the times; and, when the method
+/// stretches edges more than linear does, one line saying so with a better
+/// method.
 void printShapeSummary(const MorphResult& result) {
   const std::string method = result.morph.method().name();
   const FrameMeasures& f = result.frames;
   std::printf("morph run: max over t, %s / linear: edge-length distortion %.3f %% / %.3f %%, volume deviation "
-              "%.3f %% / %.3f %%, area deviation %.3f %% / %.3f %%\n",
+              "%.3f %% / %.3f %%, area deviation %.3f %% / %.3f %%; preprocessing %.2f ms, evaluation %.3f ms/frame\n",
               method.c_str(), 100.0 * f.method.max_edge_distortion, 100.0 * f.linear.max_edge_distortion,
               100.0 * f.method.max_volume_deviation, 100.0 * f.linear.max_volume_deviation,
-              100.0 * f.method.max_area_deviation, 100.0 * f.linear.max_area_deviation);
+              100.0 * f.method.max_area_deviation, 100.0 * f.linear.max_area_deviation, result.preprocess_ms,
+              f.evaluate_ms_mean);
   if (result.morph.method().id == MethodId::Linear || !stretchesMoreThanLinear(f)) return;
   const char* better = betterMethod(result.morph.method());
   std::printf("morph run: %s stretches edges more than linear does (%.3g %% against %.3g %%)%s%s\n",
@@ -220,8 +222,6 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
     gltf_note = note;
   }
   printShapeSummary(result);
-  std::printf("morph run: preprocessing %.2f ms, evaluation %.3f ms/frame\n", result.preprocess_ms,
-              result.frames.evaluate_ms_mean);
   std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
               "plane %s of %zu)\n",
               o.frames, o.out_dir.c_str(), gltf_note.c_str(), ms / 1000.0, pair.vertexCount(),
