@@ -116,11 +116,13 @@ Status parseMethodList(const std::string& list, std::vector<MethodSpec>* out) {
   return Status::success();
 }
 
+// Plan and factorisation are shared (const) by the Morphs of createAll that
+// evaluate one plan with different evaluations.
 struct Morph::Impl {
   MethodSpec method;
   PlanOptions options;
-  Plan plan;
-  ArapInterpolation arap;  // MethodId::Arap only: the frames come from here
+  std::shared_ptr<const Plan> plan;
+  std::shared_ptr<const ArapInterpolation> arap;  // MethodId::Arap only: the frames come from here
 };
 
 Morph::Morph() = default;
@@ -133,24 +135,48 @@ Status Morph::create(const MeshPair& pair, const MethodSpec& method, const PlanO
   impl->method = method;
   impl->options = options;
   impl->options.centres = method.centres();
+  auto plan = std::make_shared<Plan>();
   if (method.id == MethodId::Arap) {
-    if (Status s = ArapInterpolation::create(pair, &impl->arap); !s) return s;
-    if (Status s = buildMidpointPlan(pair, impl->arap, &impl->plan); !s) return s;
+    auto arap = std::make_shared<ArapInterpolation>();
+    if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
+    if (Status s = buildMidpointPlan(pair, *arap, plan.get()); !s) return s;
+    impl->arap = std::move(arap);
   } else {
-    if (Status s = buildPlan(pair, impl->options, &impl->plan); !s) return s;
+    if (Status s = buildPlan(pair, impl->options, plan.get()); !s) return s;
   }
+  impl->plan = std::move(plan);
   out->impl_ = std::move(impl);
+  return Status::success();
+}
+
+Status Morph::createAll(const MeshPair& pair, const std::vector<MethodSpec>& methods, const PlanOptions& options,
+                        std::vector<Morph>* out) {
+  std::vector<Morph> morphs(methods.size());
+  for (size_t m = 0; m < methods.size(); ++m) {
+    const MethodSpec& method = methods[m];
+    const Morph* same = nullptr;  // an earlier Morph whose plan this method evaluates too
+    for (size_t k = 0; k < m && !same; ++k)
+      if (method.hasGpuPlan() && methods[k].hasGpuPlan() && methods[k].centres() == method.centres()) same = &morphs[k];
+    if (!same) {
+      if (Status s = create(pair, method, options, &morphs[m]); !s) return s;
+      continue;
+    }
+    auto impl = std::make_unique<Impl>(*same->impl_);
+    impl->method = method;
+    morphs[m].impl_ = std::move(impl);
+  }
+  *out = std::move(morphs);
   return Status::success();
 }
 
 const MethodSpec& Morph::method() const { return impl_->method; }
 const PlanOptions& Morph::options() const { return impl_->options; }
-size_t Morph::vertexCount() const { return impl_->plan.vertexCount(); }
-const Plan& Morph::plan() const { return impl_->plan; }
+size_t Morph::vertexCount() const { return impl_->plan->vertexCount(); }
+const Plan& Morph::plan() const { return *impl_->plan; }
 
 void Morph::frame(float t, glm::vec3* out) const {
-  if (impl_->method.id == MethodId::Arap) impl_->arap.shape(double(t), out);
-  else evaluate(impl_->plan, t, impl_->method.evaluation(), out);
+  if (impl_->method.id == MethodId::Arap) impl_->arap->shape(double(t), out);
+  else evaluate(*impl_->plan, t, impl_->method.evaluation(), out);
 }
 
 std::vector<glm::vec3> Morph::frame(float t) const {

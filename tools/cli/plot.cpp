@@ -23,9 +23,8 @@ Status volumeCurves(const MeshPair& pair, const PlanOptions& options, const std:
                     int frames, VolumeCurves* out) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
   if (methods.empty()) return Status::failure("--method: no method given");
-  std::vector<Morph> morphs(methods.size());
-  for (size_t m = 0; m < methods.size(); ++m)
-    if (Status s = Morph::create(pair, methods[m], options, &morphs[m]); !s) return s;
+  std::vector<Morph> morphs;  // one plan per kind of centres, shared by the methods that evaluate it
+  if (Status s = Morph::createAll(pair, methods, options, &morphs); !s) return s;
 
   VolumeCurves& r = *out;
   r = VolumeCurves{};

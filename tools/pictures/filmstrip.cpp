@@ -91,9 +91,10 @@ Status evaluateFrames(const MeshPair& pair, const PlanOptions& plan_options, con
   const VertexFaces vertex_faces = buildVertexFaces(pair.vertexCount(), pair.triangles);
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   std::string plane, axis_plane;
-  for (const MethodSpec& m : o.methods) {
-    Morph morph;
-    if (Status s = Morph::create(pair, m, plan_options, &morph); !s) return s;
+  std::vector<Morph> morphs;  // one plan per kind of centres, shared by the rows that evaluate it
+  if (Status s = Morph::createAll(pair, o.methods, plan_options, &morphs); !s) return s;
+  for (const Morph& morph : morphs) {
+    const MethodSpec& m = morph.method();
     if (m.usesPlanes()) plane = morph.plan().report.chosenTrial().plane.name;
     if (m.centres() == Centres::VertexAxis) axis_plane = morph.plan().report.chosenTrial().plane.name;
     for (int k = 0; k < o.frames; ++k) {

@@ -207,6 +207,14 @@ class Morph {
   /// factorisation that fails: "arap: …"); writes nothing to *out then.
   static Status create(const MeshPair& pair, const MethodSpec& method, const PlanOptions& options, Morph* out);
 
+  /// The Morphs of `methods`, in their order, each as create() would make it,
+  /// but preprocessing each plan once: methods that build the same plan (the
+  /// same centres, both with a GPU plan — linear, paper and uniform evaluate
+  /// one plan of the paper's pipeline) share it. Fails as create() does, on
+  /// the first method that fails; writes nothing to *out then.
+  static Status createAll(const MeshPair& pair, const std::vector<MethodSpec>& methods, const PlanOptions& options,
+                          std::vector<Morph>* out);
+
   const MethodSpec& method() const;
   /// The options it was created with, `centres` as the method set it.
   const PlanOptions& options() const;
