@@ -16,7 +16,7 @@ _Planes = Union[int, Sequence[float], npt.ArrayLike]
 _Path = Union[str, bytes, "os.PathLike[str]", "os.PathLike[bytes]"]
 
 def methods() -> list[str]:
-    """The method names: linear, paper, uniform, axis, midpoint, arap."""
+    """The method names: linear, paper, uniform, axis, midpoint, keyed, arap."""
 
 def read_mesh(path: _Path) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.uint32]]:
     """An .obj or .ply file as ((V, 3) float32, (T, 3) uint32). OSError when it
@@ -30,11 +30,12 @@ class Morph:
         v_from: _Positions,
         v_to: _Positions,
         triangles: _Triangles,
-        method: str = "uniform",
+        method: str = "keyed",
         planes: _Planes = 12,
         normals: str = "paper",
         scope: str = "mesh",
         threads: int = 0,
+        segments: int = 2,
     ) -> None: ...
     def frame(self, t: float, out: npt.NDArray[np.float32] | None = None) -> npt.NDArray[np.float32]:
         """The (V, 3) float32 shape at t (rounded to float32), new or in `out`."""

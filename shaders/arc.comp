@@ -1,7 +1,8 @@
 #version 450
 // Evaluates the packed plan for every vertex: the per-frame path.
 // t ≤ 0 copies P and t ≥ 1 copies P' (bit-exact endpoints); otherwise the
-// shared functions of morph/plan_layout.h, exactly as the CPU reference.
+// shared functions of morph/plan_layout.h, exactly as the CPU reference. A
+// keyed plan's segment is bound by the host (skew, local time: push constants).
 #extension GL_GOOGLE_include_directive : require
 #include "morph/plan_layout.h"
 #include "morph/vk/gpu_interface.h"
@@ -24,6 +25,8 @@ void main() {
     p = targets[i].xyz;
   } else if (pc.method == MORPH_METHOD_LINEAR) {
     p = (1.0f - pc.t) * records[i].origin_angle.xyz + pc.t * targets[i].xyz;
+  } else if (pc.method == MORPH_METHOD_KEYED) {
+    p = morphArcKeyed(records[i + pc.skew], axes[i + pc.skew], pc.local);
   } else if (pc.method == MORPH_METHOD_PAPER) {
     p = morphArcPaper(records[i], axes[i], pc.t);
   } else {

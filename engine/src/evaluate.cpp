@@ -12,6 +12,11 @@ glm::vec3 evaluateVertex(const Plan& plan, size_t i, float t, Evaluation method)
   switch (method) {
     case Evaluation::Projection: return gpu::morphArcPaper(r, plan.axes[i], t);
     case Evaluation::Uniform: return gpu::morphArcUniform(r, plan.axes[i], t);
+    case Evaluation::Keyed: {
+      const uint32_t k = gpu::morphKeyedSegment(t, plan.segments);
+      const size_t at = size_t(k) * plan.vertexCount() + i;
+      return gpu::morphArcKeyed(plan.records[at], plan.axes[at], gpu::morphKeyedLocal(t, plan.segments, k));
+    }
     case Evaluation::Linear: break;
   }
   return (1.0f - t) * glm::vec3(r.origin_angle) + t * plan.targets[i];
@@ -77,7 +82,7 @@ void store(const Lanes& b, glm::vec3* out) {
   for (size_t l = 0; l < kLanes; ++l) out[l] = glm::vec3(b.ox[l], b.oy[l], b.oz[l]);
 }
 
-// The shared arc function of kEvaluation (Projection or Uniform) on every lane, but for
+// The shared arc function of kEvaluation (Projection, Uniform or Keyed) on every lane, but for
 // morphArcPaper's q = 0 return (the arc's midpoint): such a lane gets its
 // `centre` flag set instead, and its output is left to the caller. Returns
 // whether any lane has the flag.
@@ -88,7 +93,7 @@ bool arcLanes(float t, Lanes* b) {
     const glm::vec3 p(b->px[l], b->py[l], b->pz[l]);
     const float theta = b->theta[l];
     const glm::vec3 e1(b->ex[l], b->ey[l], b->ez[l]);
-    const glm::vec3 line = p + t * e1;  // the θ == 0 return of both
+    glm::vec3 line = p + t * e1;  // the θ == 0 return of Uniform and Projection
     const gpu::MorphFrame f = gpu::morphFrame(e1, b->word[l]);
     glm::vec3 arc;
     int32_t at_centre = 0;
@@ -96,6 +101,14 @@ bool arcLanes(float t, Lanes* b) {
       // morphArcUniform, line for line.
       const glm::vec2 sc = gpu::morphSinCos(0.5f * t * theta);
       arc = p + (2.0f * sc.x) * (sc.y * f.e2 - sc.x * e1) + (t * b->h[l]) * f.w;
+    } else if constexpr (kEvaluation == Evaluation::Keyed) {
+      // morphArcKeyed, line for line (t is the segment's local time).
+      const float g = gpu::morphKeyedTiming(t, b->h[l]);
+      line = p + g * e1;
+      const glm::vec2 q = gpu::morphSinCos(0.25f * g * theta);
+      const float sh = 2.0f * q.x * q.y;
+      const float ch = 1.0f - 2.0f * q.x * q.x;
+      arc = p + (2.0f * sh) * (ch * f.e2 - sh * e1);
     } else {
       // morphArcPaper, line for line.
       const glm::vec2 sc = gpu::morphSinCos(0.5f * theta);
@@ -134,9 +147,11 @@ void evaluateArcs(const gpu::MorphArcRecord* rec, const uint32_t* axes, size_t n
         if (b.centre[l]) out[i + l] = gpu::morphArcPaper(rec[i + l], axes[i + l], t);
   }
   // The last n mod kLanes vertices: the shared functions themselves.
-  for (; i < n; ++i)
-    out[i] = kEvaluation == Evaluation::Projection ? gpu::morphArcPaper(rec[i], axes[i], t)
-                                      : gpu::morphArcUniform(rec[i], axes[i], t);
+  for (; i < n; ++i) {
+    if constexpr (kEvaluation == Evaluation::Projection) out[i] = gpu::morphArcPaper(rec[i], axes[i], t);
+    else if constexpr (kEvaluation == Evaluation::Keyed) out[i] = gpu::morphArcKeyed(rec[i], axes[i], t);
+    else out[i] = gpu::morphArcUniform(rec[i], axes[i], t);
+  }
 }
 
 }  // namespace
@@ -154,6 +169,10 @@ void evaluate(const Plan& plan, float t, Evaluation method, glm::vec3* out) {
     evaluateArcs<Evaluation::Projection>(rec, axes, n, t, out);
   } else if (method == Evaluation::Uniform) {
     evaluateArcs<Evaluation::Uniform>(rec, axes, n, t, out);
+  } else if (method == Evaluation::Keyed) {
+    const uint32_t k = gpu::morphKeyedSegment(t, plan.segments);
+    const size_t at = size_t(k) * n;
+    evaluateArcs<Evaluation::Keyed>(rec + at, axes + at, n, gpu::morphKeyedLocal(t, plan.segments, k), out);
   } else {
     const float s = 1.0f - t;
     for (size_t i = 0; i < n; ++i) out[i] = s * glm::vec3(rec[i].origin_angle) + t * plan.targets[i];

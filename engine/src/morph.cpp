@@ -8,6 +8,7 @@
 #include "arap/arap.h"
 #include "arap/midpoint.h"
 #include "axis/vertex_axis.h"
+#include "keyed/keyed_plan.h"
 #include "morph/evaluate.h"
 #include "paper/paper_plan.h"
 
@@ -22,12 +23,13 @@ struct MethodInfo {
 };
 
 // The one table of the methods: their names and what each means.
-constexpr std::array<MethodInfo, 6> kMethods = {{
+constexpr std::array<MethodInfo, 7> kMethods = {{
     {MethodId::Linear, "linear", Evaluation::Linear, Centres::Planes},
     {MethodId::Paper, "paper", Evaluation::Projection, Centres::Planes},
     {MethodId::Uniform, "uniform", Evaluation::Uniform, Centres::Planes},
     {MethodId::Axis, "axis", Evaluation::Uniform, Centres::VertexAxis},
     {MethodId::Midpoint, "midpoint", Evaluation::Uniform, Centres::ArapMidpoint},
+    {MethodId::Keyed, "keyed", Evaluation::Keyed, Centres::ArapKeys},
     {MethodId::Arap, "arap", Evaluation::Uniform, Centres::ArapMidpoint},
 }};
 
@@ -40,6 +42,7 @@ const char* toString(Evaluation method) {
     case Evaluation::Projection: return "paper";
     case Evaluation::Uniform: return "uniform";
     case Evaluation::Linear: return "linear";
+    case Evaluation::Keyed: return "keyed";
   }
   return "?";
 }
@@ -50,6 +53,7 @@ Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out) {
   switch (options.centres) {
     case Centres::VertexAxis: return buildVertexAxisPlan(pair, out);
     case Centres::ArapMidpoint: return buildMidpointPlan(pair, out);
+    case Centres::ArapKeys: return buildKeyedPlan(pair, options.segments, options.threads, out);
     case Centres::Planes: break;
   }
   return paper::buildPaperPlan(pair, options, out);
@@ -66,7 +70,9 @@ Evaluation MethodSpec::evaluation() const { return info(id).evaluation; }
 Centres MethodSpec::centres() const { return info(id).centres; }
 bool MethodSpec::usesPlanes() const { return centres() == Centres::Planes; }
 bool MethodSpec::hasGpuPlan() const { return id != MethodId::Arap; }
-bool MethodSpec::solvesArap() const { return id == MethodId::Midpoint || id == MethodId::Arap; }
+bool MethodSpec::solvesArap() const {
+  return id == MethodId::Midpoint || id == MethodId::Keyed || id == MethodId::Arap;
+}
 
 const std::vector<MethodSpec>& allMethods() {
   static const std::vector<MethodSpec> all = [] {
@@ -86,7 +92,7 @@ std::string methodNames() {
   return out;
 }
 
-MethodSpec defaultMethod() { return MethodSpec{MethodId::Uniform}; }
+MethodSpec defaultMethod() { return MethodSpec{MethodId::Keyed}; }
 
 Status parseMethod(const std::string& name, MethodSpec* out) {
   for (const MethodInfo& m : kMethods) {

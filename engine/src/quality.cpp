@@ -9,12 +9,16 @@
 
 namespace morph {
 
+namespace {
+double triangleArea(const std::vector<glm::vec3>& p, const Triangle& t) {
+  const glm::dvec3 a(p[t[0]]), b(p[t[1]]), c(p[t[2]]);
+  return 0.5 * glm::length(glm::cross(b - a, c - a));
+}
+}  // namespace
+
 double surfaceArea(const std::vector<glm::vec3>& p, const std::vector<Triangle>& triangles) {
   double area = 0.0;
-  for (const Triangle& t : triangles) {
-    const glm::dvec3 a(p[t[0]]), b(p[t[1]]), c(p[t[2]]);
-    area += 0.5 * glm::length(glm::cross(b - a, c - a));
-  }
+  for (const Triangle& t : triangles) area += triangleArea(p, t);
   return area;
 }
 
@@ -66,12 +70,18 @@ QualityMeter::QualityMeter(const MeshPair& pair, const std::vector<glm::vec3>* r
     length0_.push_back(edgeLength(pair.from, e));
     length1_.push_back(edgeLength(pair.to, e));
   }
+  area0_.reserve(pair.triangles.size());
+  area1_.reserve(pair.triangles.size());
+  for (const Triangle& f : pair.triangles) {
+    area0_.push_back(triangleArea(pair.from, f));
+    area1_.push_back(triangleArea(pair.to, f));
+  }
   a0_ = surfaceArea(pair.from, pair.triangles);
   a1_ = surfaceArea(pair.to, pair.triangles);
   diagonal_ = std::max(boundingDiagonal(pair), 1e-300);
 }
 
-void QualityMeter::add(double t, const std::vector<glm::vec3>& x) {
+void QualityMeter::add(double t, const std::vector<glm::vec3>& x, const std::vector<glm::vec3>* path) {
   const double volume = volume_.volume(x);
   const double area = surfaceArea(x, pair_.triangles);
   double sum = 0.0;
@@ -91,6 +101,24 @@ void QualityMeter::add(double t, const std::vector<glm::vec3>& x) {
   m_.max_volume_deviation = std::max(m_.max_volume_deviation, volume_.deviation(t, volume));
   m_.max_area_deviation = std::max(m_.max_area_deviation, std::abs(area - ((1.0 - t) * a0_ + t * a1_)) / a_scale);
   m_.max_edge_distortion = std::max(m_.max_edge_distortion, distortion);
+  size_t collapsed = 0;
+  for (size_t f = 0; f < pair_.triangles.size(); ++f) {
+    const double want = (1.0 - t) * area0_[f] + t * area1_[f];
+    if (want > 0.0 && triangleArea(x, pair_.triangles[f]) < kCollapsedArea * want) ++collapsed;
+  }
+  m_.max_collapsed = std::max(m_.max_collapsed, collapsed);
+  if (path) {
+    double sum = 0.0, worst = 0.0;
+    for (size_t v = 0; v < x.size(); ++v) {
+      const double d = glm::length(glm::dvec3(x[v]) - glm::dvec3((*path)[v]));
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    const double mean = sum / double(std::max<size_t>(x.size(), 1)) / diagonal_;
+    m_.path_mean.push_back(mean);
+    m_.max_path_mean = std::isnan(m_.max_path_mean) ? mean : std::max(m_.max_path_mean, mean);
+    m_.max_path_vertex = std::isnan(m_.max_path_vertex) ? worst / diagonal_ : std::max(m_.max_path_vertex, worst / diagonal_);
+  }
   if (reference_ && (std::isnan(m_.reference_t) || std::abs(t - 0.5) < std::abs(m_.reference_t - 0.5))) {
     double sq = 0.0, worst = 0.0;
     for (size_t v = 0; v < x.size(); ++v) {

@@ -94,7 +94,8 @@ Status checkExport(const Plan& plan, const std::vector<Triangle>& triangles, con
   if (extension != ".gltf" && extension != ".glb")
     return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
   const size_t n = plan.vertexCount();
-  if (n == 0 || plan.targets.size() != n || plan.axes.size() != n)
+  if (n == 0 || plan.targets.size() != n || plan.axes.size() != n * std::max<size_t>(plan.segments, 1) ||
+      plan.records.size() != plan.axes.size())
     return Status::failure(path + ": cannot export an empty or inconsistent plan");
   if (triangles.empty()) return Status::failure(path + ": cannot export a mesh without triangles");
   if (n > UINT32_MAX) return Status::failure(path + ": too many vertices for glTF");
@@ -260,6 +261,9 @@ Status exportGltf(const Plan& plan, const std::vector<Triangle>& triangles, cons
                   const std::string& path, GltfExportReport* report) {
   const std::string extension = io_detail::lowerExtension(path);
   if (Status s = checkExport(plan, triangles, path, extension); !s) return s;
+  if (options.plan_attributes && plan.segments > 1)
+    return Status::failure(path + ": the plan attributes hold one record per vertex, a keyed plan has " +
+                           std::to_string(plan.segments) + " (bake it without them)");
   const size_t n = plan.vertexCount();
   GltfExportReport r;
   if (Status s = chooseGltfTargetCount(plan, options, &r); !s) return Status::failure(path + ": " + s.message);

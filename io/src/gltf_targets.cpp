@@ -78,7 +78,7 @@ namespace {
 double measuredError(const Plan& plan, int count, Evaluation method) {
   const size_t n = plan.vertexCount();
   const std::vector<float> fractions =
-      method == Evaluation::Projection ? std::vector<float>{0.25f, 0.5f, 0.75f} : std::vector<float>{0.5f};
+      method == Evaluation::Projection || method == Evaluation::Keyed ? std::vector<float>{0.25f, 0.5f, 0.75f} : std::vector<float>{0.5f};
   std::vector<glm::vec3> previous(n, glm::vec3(0.0f)), current, exact(n);
   double worst = 0.0;
   for (int k = 1; k <= count; ++k) {
@@ -119,12 +119,16 @@ Status chooseGltfTargetCount(const Plan& plan, const GltfExportOptions& options,
   if (options.method == Evaluation::Linear) {
     r.targets_needed = 1;  // straight lines: the blend is exact
   } else {
-    r.targets_needed = neededForBound(plan, eps);
+    // A keyed plan's segments each last 1/segments of the time: each needs
+    // the steps of its own arcs.
+    const int segments = int(std::max<uint32_t>(plan.segments, 1));
+    r.targets_needed = int(std::min<int64_t>(int64_t(segments) * neededForBound(plan, eps), kNeededLimit));
   }
   r.targets = std::min(r.targets_needed, options.max_targets);
-  if (options.method == Evaluation::Projection) {
+  if (options.method == Evaluation::Projection || options.method == Evaluation::Keyed) {
     // The sagitta of equal steps is only where the search starts: the paper's
-    // timing is not uniform, so raise K until the measured error meets eps.
+    // and the keyed timing are not uniform, so raise K until the measured
+    // error meets eps.
     r.measured_error = measuredError(plan, r.targets, options.method);
     for (int tries = 0; tries < 16 && r.measured_error > eps && r.targets < kNeededLimit; ++tries) {
       // The blend's error falls roughly as 1/K².

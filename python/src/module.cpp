@@ -70,7 +70,7 @@ See docs/python.md for the error policy and the timing.
   m.attr("__version__") = MORPH_VERSION;
   m.def("methods", &methods, R"doc(
 The method names, in the order `morph` lists them: linear, paper, uniform,
-axis, midpoint, arap.
+axis, midpoint, keyed, arap.
 )doc");
   m.def("read_mesh", &readMeshFile, py::arg("path"), R"doc(
 Reads an .obj or .ply file (morph::readMesh: polygons split into fans from

@@ -24,9 +24,9 @@ struct PyMorph {
 
 PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py::object& triangles,
                      const std::string& method, const py::object& planes, const std::string& normals,
-                     const std::string& scope, long threads) {
+                     const std::string& scope, long threads, long segments) {
   const MethodSpec spec = methodByName(method);
-  const PlanOptions options = planOptions(spec, planes, normals, scope, threads);
+  const PlanOptions options = planOptions(spec, planes, normals, scope, threads, segments);
   Mesh from{toPositions(v_from, "v_from"), toTriangles(triangles, "triangles")};
   Mesh to{toPositions(v_to, "v_to"), {}};
   auto out = std::make_unique<PyMorph>();
@@ -116,14 +116,15 @@ void bindMorph(py::module_& m) {
 One morph of one mesh pair by one method: the preprocessing runs once, here,
 and frame(t) gives the shape at any t (the engine's CPU reference).
 
-Morph(v_from, v_to, triangles, method="uniform", planes=12, normals="paper",
-      scope="mesh", threads=0)
+Morph(v_from, v_to, triangles, method="keyed", planes=12, normals="paper",
+      scope="mesh", threads=0, segments=2)
 
 v_from, v_to: (V, 3) float32 arrays, the initial and the target shape (float64
     is accepted and rounded to float32; any strides). Vertex i of one
     corresponds to vertex i of the other.
 triangles: (T, 3) integer array (uint32, int32, int64, …), shared by both.
-method: one of morph.methods(): linear, paper, uniform, axis, midpoint, arap.
+method: one of morph.methods(): linear, paper, uniform, axis, midpoint, keyed
+    (the default: arcs along the as-rigid-as-possible path), arap.
 planes: candidate transformation planes: 3, 9 or 12 (the paper's nested
     sets), one normal (x, y, z), or a (K, 3) array of normals. Used by linear,
     paper and uniform; ignored by the others.
@@ -134,14 +135,15 @@ scope: which parts choose a plane of their own: "mesh" (the paper),
     vertices' rotation axes differ); not "mesh" only with linear, paper, uniform.
 threads: preprocessing threads, 0 for one per core (the plan is the same for
     every value).
+segments: with keyed, the arc segments per vertex, 1 to 8.
 
 Raises ValueError for bad arrays or names (the engine's message, e.g.
 "initial mesh: vertex 3 has a non-finite coordinate") and RuntimeError when
 the preprocessing fails (e.g. "arap: ..."). The GIL is released while it runs.
 )doc")
       .def(py::init(&createMorph), py::arg("v_from"), py::arg("v_to"), py::arg("triangles"),
-           py::arg("method") = "uniform", py::arg("planes") = 12, py::arg("normals") = "paper",
-           py::arg("scope") = "mesh", py::arg("threads") = 0)
+           py::arg("method") = "keyed", py::arg("planes") = 12, py::arg("normals") = "paper",
+           py::arg("scope") = "mesh", py::arg("threads") = 0, py::arg("segments") = 2)
       .def("frame", &frame, py::arg("t"), py::arg("out") = py::none(), R"doc(
 The shape at t as a new (V, 3) float32 array (or written into `out`, a
 C-contiguous writable (V, 3) float32 array, which is returned).
@@ -175,7 +177,7 @@ non_manifold_edges, missing_normals, closed, boundary_components,
 volume_initial, volume_target, volume_reference_half, planes (every trial:
 name, normal, volume_half, deviation, counts), chosen_plane, counts, and where
 the plan has them per_part_planes (scope="parts"), regions (scope="regions")
-and midpoint (midpoint, arap); timing_ms holds preprocess (milliseconds).
+midpoint (midpoint, arap) and keyed (keyed); timing_ms holds preprocess (milliseconds).
 )doc")
       .def("__repr__", [](const PyMorph& self) {
         return "<morph.Morph " + std::string(self.morph.method().name()) + ", " + std::to_string(self.vertices()) +

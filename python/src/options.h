@@ -20,9 +20,9 @@ MethodSpec methodByName(const std::string& name);
 /// one normal (x, y, z) or K normals as a (K, 3) array (each through
 /// parsePlane); `normals` a parseNormalWeighting name; `scope` "mesh",
 /// "parts" or "regions" (not "mesh" only for methods that use planes);
-/// `threads` ≥ 0 (0: one per core).
+/// `threads` ≥ 0 (0: one per core); `segments` 1 … 8 (keyed).
 PlanOptions planOptions(const MethodSpec& method, const py::object& planes, const std::string& normals,
-                        const std::string& scope, long threads);
+                        const std::string& scope, long threads, long segments = 2);
 
 /// `t` as the engine's float; ValueError for NaN.
 float checkedT(double t, const char* name);

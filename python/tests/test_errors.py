@@ -59,7 +59,7 @@ ARRAY_CASES = [
      f"the meshes have different vertex counts ({N} and {N - 1})"),
     ("no_vertices", dict(v_from=V0[:0], v_to=V1[:0]), "initial mesh: the mesh has no vertices"),
     ("no_triangles", dict(triangles=T[:0]), "initial mesh: the mesh has no triangles"),
-    ("method_unknown", dict(method="cubic"), "'cubic' is not linear, paper, uniform, axis, midpoint or arap"),
+    ("method_unknown", dict(method="cubic"), "'cubic' is not linear, paper, uniform, axis, midpoint, keyed or arap"),
     ("normals_unknown", dict(normals="phong"), "normals must be paper, gouraud, angle or area (got 'phong')"),
     ("scope_unknown", dict(scope="all"), "scope must be mesh, parts or regions (got 'all')"),
     ("scope_without_planes", dict(method="axis", scope="parts"),

@@ -12,7 +12,7 @@ import pytest
 import meshes
 import morph
 
-METHODS = ["linear", "paper", "uniform", "axis", "midpoint", "arap"]
+METHODS = ["linear", "paper", "uniform", "axis", "midpoint", "keyed", "arap"]
 
 
 def morph_exe():
@@ -82,8 +82,8 @@ def test_report_equals_report_json(tmp_path, method):
 def test_scopes_equal_morph_run(tmp_path, scope, flag, key):
     v0, v1, t = meshes.two_parts()
     frames = 5
-    shapes, report = morph_run(tmp_path, v0, v1, t, frames, flag)
-    m = morph.Morph(v0, v1, t, scope=scope)
+    shapes, report = morph_run(tmp_path, v0, v1, t, frames, flag, "--method", "uniform")
+    m = morph.Morph(v0, v1, t, scope=scope, method="uniform")
     for k, at in enumerate(run_ts(frames)):
         assert np.array_equal(meshes.bits(m.frame(at)), meshes.bits(shapes[k])), (scope, k)
     assert m.report[key] == report[key]
@@ -92,12 +92,12 @@ def test_scopes_equal_morph_run(tmp_path, scope, flag, key):
 
 def test_planes_normals_and_one_plane_equal_morph_run(tmp_path):
     v0, v1, t = meshes.bent_pair()
-    shapes, report = morph_run(tmp_path, v0, v1, t, 3, "--planes", "3", "--normals", "area")
-    m = morph.Morph(v0, v1, t, planes=3, normals="area")
+    shapes, report = morph_run(tmp_path, v0, v1, t, 3, "--planes", "3", "--normals", "area", "--method", "uniform")
+    m = morph.Morph(v0, v1, t, planes=3, normals="area", method="uniform")
     assert np.array_equal(meshes.bits(m.frame(np.float32(0.5))), meshes.bits(shapes[1]))
     assert m.report["planes"] == report["planes"] and m.report["normals"] == "area"
-    shapes, report = morph_run(tmp_path, v0, v1, t, 3, "--plane", "0,1,0")
-    m = morph.Morph(v0, v1, t, planes=(0, 1, 0))
+    shapes, report = morph_run(tmp_path, v0, v1, t, 3, "--plane", "0,1,0", "--method", "uniform")
+    m = morph.Morph(v0, v1, t, planes=(0, 1, 0), method="uniform")
     assert np.array_equal(meshes.bits(m.frame(np.float32(0.5))), meshes.bits(shapes[1]))
     assert [p["normal"] for p in m.report["planes"]] == [[0.0, 1.0, 0.0]]
 

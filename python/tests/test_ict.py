@@ -51,7 +51,7 @@ def test_rig_single_weights_equal_each_targets_morph(face):
     assert rig.targets == list(targets)
     for name, target in targets.items():
         still = np.all(meshes.bits(target) == meshes.bits(neutral), axis=1)
-        expected = np.where(still[:, None], neutral, morph.Morph(neutral, target, tris).frame(0.6))
+        expected = np.where(still[:, None], neutral, morph.Morph(neutral, target, tris, method="uniform").frame(0.6))
         assert np.array_equal(meshes.bits(rig.frame({name: 0.6})), meshes.bits(expected)), name
     both = rig.frame({"jawOpen": 1.0, "eyeBlink_R": 1.0})
     assert np.isfinite(both).all()

@@ -43,7 +43,7 @@ def test_quality_with_reference_equals_morph_quality(tmp_path):
     v0, v1, t = meshes.bent_pair()
     reference = morph.Morph(v0, v1, t, method="arap").frame(0.5)
     expected = morph_quality(tmp_path, v0, v1, t, "uniform", 5, reference)["uniform"]
-    q = morph.Morph(v0, v1, t).quality(frames=5, reference=reference)
+    q = morph.Morph(v0, v1, t, method="uniform").quality(frames=5, reference=reference)
     for key in ["reference_rms", "reference_max", "reference_t"] + MAXIMA:
         assert q[key] == expected[key], key
 

@@ -46,7 +46,7 @@ def test_zero_weights_give_the_neutral_mesh_and_one_the_target():
 def test_planes_entries_and_out():
     v, targets, t, rig = rig_case()
     assert set(rig.planes) == {"bend", "wide"}
-    assert rig.planes["bend"] == morph.Morph(v, targets["bend"], t).report["chosen_plane"]
+    assert rig.planes["bend"] == morph.Morph(v, targets["bend"], t, method="uniform").report["chosen_plane"]
     assert rig.vertex_count == len(v)
     moved = sum(int(np.any(target != v, axis=1).sum()) for target in targets.values())
     assert rig.entry_count == moved
@@ -76,7 +76,7 @@ BAD_RIG_CASES = [
     ("method_arap", lambda: morph.Rig(V, TARGETS, T, method="arap"),
      "a rig's method must be paper, uniform, linear or axis (got 'arap')"),
     ("method_unknown", lambda: morph.Rig(V, TARGETS, T, method="cubic"),
-     "'cubic' is not linear, paper, uniform, axis, midpoint or arap"),
+     "'cubic' is not linear, paper, uniform, axis, midpoint, keyed or arap"),
     ("target_short", lambda: morph.Rig(V, {"bend": TARGETS["bend"][:-1]}, T),
      f"bend: triangle {FIRST_USE_OF_LAST} has vertex index {N - 1} out of range ({N - 1} vertices)"),
     ("target_nan", lambda: morph.Rig(V, {"bend": np.full_like(V, np.nan)}, T),

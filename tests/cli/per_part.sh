@@ -19,11 +19,11 @@ awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
 awk 'BEGIN { pi = atan2(0, -1); k = 0 } /^v / { k++; if (k <= 48) { t = pi / 2 * $4 / 5; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4 }
   else { t = pi / 2 * $2 / 5; y = $3 - 5; printf "v %.6f %.6f %.6f\n", $2, 5 + y * cos(t) - $4 * sin(t), y * sin(t) + $4 * cos(t) } next } { print }' a.obj > b.obj
 
-"$morph" run a.obj b.obj -o out -n 5 --planes 3 --per-part-planes -q 2>err.txt
+"$morph" run a.obj b.obj -o out -n 5 --planes 3 --per-part-planes --method uniform -q 2>err.txt
 check "runs" '[ $? -eq 0 ]'
 check "two parts listed" '[ "$(grep -c "\"vertices\": 48," out/report.json)" -eq 2 ]'
 check "tube A: XOY, tube B: YOZ" 'tr -d " \n" < out/report.json | grep -q "\"per_part_planes\":\[{\"vertices\":48,\"plane\":\"XOY\",\"deviation\":[^}]*},{\"vertices\":48,\"plane\":\"YOZ\""'
-"$morph" run a.obj b.obj -o single -n 5 --planes 3 -q 2>err.txt
+"$morph" run a.obj b.obj -o single -n 5 --planes 3 --method uniform -q 2>err.txt
 check "without the option: no per-part list" '! grep -q per_part_planes single/report.json'
 check "the frames differ from one plane's" '! cmp -s out/frame_0002.obj single/frame_0002.obj'
 "$morph" run a.obj b.obj -o bad --method axis --per-part-planes >out.txt 2>err.txt

@@ -50,7 +50,7 @@ bad "SVG directory missing" "nodir/out.svg" a.obj b.obj -o out.png --svg nodir/o
 bad "PNG directory missing" "nodir/out.png" a.obj b.obj -o nodir/out.png
 bad "bad size" "--size" a.obj b.obj -o out.png --size 12x3
 bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
-bad "unknown method" "'foo' is not linear, paper, uniform, axis, midpoint or arap" a.obj b.obj -o out.png --svg out.svg --method linear,foo
+bad "unknown method" "'foo' is not linear, paper, uniform, axis, midpoint, keyed or arap" a.obj b.obj -o out.png --svg out.svg --method linear,foo
 bad "repeated method" "'arap' is listed twice" a.obj b.obj -o out.png --method arap,arap
 # ARAP cannot factorise the sliver of the bad-input corpus: one line naming it, no picture.
 bad "ARAP failure names FROM" "obj_arap_sliver.obj: ARAP preprocessing" "$sliver" "$sliver" -o out.png --method linear,arap

@@ -16,15 +16,18 @@ twisted_tube 8 6 1 0.5 5
 "$morph" quality a.obj b.obj --json q.json --plot q.png --svg q.svg -n 11 >out.txt 2>err.txt
 check "runs" '[ $? -eq 0 ] && [ ! -s err.txt ]'
 col() { awk -v m="$1" -v c="$2" '$1 == m { gsub("%", "", $c); print $c }' out.txt; }
-check "six methods in the table" '[ "$(grep -cE "^(linear|paper|uniform|axis|midpoint|arap) " out.txt)" -eq 6 ]'
+check "seven methods in the table" '[ "$(grep -cE "^(linear|paper|uniform|axis|midpoint|keyed|arap) " out.txt)" -eq 7 ]'
+# The distance to ARAP's path: 0 for arap itself, small for keyed, larger for linear.
+check "arap is on its own path" '[ "$(col arap 6)" = "0.0000" ]'
+check "keyed follows the ARAP path closer than linear" 'awk -v a="$(col keyed 6)" -v b="$(col linear 6)" "BEGIN { exit !(a < b / 10) }"'
 for c in 2 3 4; do
   check "linear loses more than uniform (column $c)" 'awk -v a="$(col linear $c)" -v b="$(col uniform $c)" "BEGIN { exit !(a > 5 * b && a > 1) }"'
 done
-check "json has the curves" 'grep -q "\"max_edge_distortion\"" q.json && [ "$(grep -c "\"method\"" q.json)" -eq 6 ]'
+check "json has the curves" 'grep -q "\"max_edge_distortion\"" q.json && [ "$(grep -c "\"method\"" q.json)" -eq 7 ] && grep -q "\"max_path_mean\"" q.json'
 check "chart written" '[ "$(head -c 4 q.png | tail -c 3)" = "PNG" ] && grep -q "<svg" q.svg'
 
 "$morph" quality a.obj b.obj --reference b.obj -n 3 --method linear,uniform >out.txt 2>err.txt
-check "reference columns" 'grep -q "ref rms" out.txt && [ "$(awk "\$1 == \"uniform\"" out.txt | wc -w)" -eq 8 ]'
+check "reference columns" 'grep -q "ref rms" out.txt && [ "$(awk "\$1 == \"uniform\"" out.txt | wc -w)" -eq 11 ]'
 
 rm -f q2.json q2.png
 "$morph" quality a.obj b.obj --reference short.obj --json q2.json --plot q2.png >out.txt 2>err.txt
@@ -42,6 +45,6 @@ rm -f q3.json
 for m in arap midpoint; do
   "$morph" quality "$sliver" "$sliver" --method linear,$m --json q3.json >out.txt 2>err.txt
   rc=$?
-  check "ARAP failure under --method $m: one line naming the file, nothing written" '[ $rc -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "obj_arap_sliver.obj: ARAP preprocessing (--method arap, midpoint): the system matrix is not positive definite in floating point (.*); try --method axis or uniform" err.txt && [ ! -e q3.json ] && [ ! -s out.txt ]'
+  check "ARAP failure under --method $m: one line naming the file, nothing written" '[ $rc -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "obj_arap_sliver.obj: ARAP preprocessing (--method keyed, midpoint, arap): the system matrix is not positive definite in floating point (.*); try --method axis or uniform" err.txt && [ ! -e q3.json ] && [ ! -s out.txt ]'
 done
 finish

@@ -28,11 +28,11 @@ awk 'BEGIN { pi = atan2(0, -1); ang = pi / 6 } /^v / {
   printf "v %.6f %.6f %.6f\n", 5 + vx * c + cx * sn, vy * c + cy * sn + ky * d * (1 - c), vz * c + cz * sn + kz * d * (1 - c)
   next } { print }' a.obj > b.obj
 
-"$morph" run a.obj b.obj -o out -n 5 --planes 3 --region-planes -q 2>err.txt
+"$morph" run a.obj b.obj -o out -n 5 --planes 3 --region-planes --method uniform -q 2>err.txt
 check "runs" '[ $? -eq 0 ]'
 check "two regions: XOZ, then XOY" 'tr -d " \n" < out/report.json | grep -q "\"regions\":{\"count\":2,\"per_region\":\[{\"vertices\":[0-9]*,\"part\":0,\"plane\":\"XOZ\",[^}]*},{\"vertices\":[0-9]*,\"part\":0,\"plane\":\"XOY\""'
 check "the regions hold every vertex" '[ "$(tr -d " \n" < out/report.json | grep -o "\"vertices\":[0-9]*,\"part\"" | awk -F "[:,]" "{ s += \$2 } END { print s }")" -eq 494 ]'
-"$morph" run a.obj b.obj -o single -n 5 --planes 3 -q 2>err.txt
+"$morph" run a.obj b.obj -o single -n 5 --planes 3 --method uniform -q 2>err.txt
 check "without the option: no regions" '! grep -q "\"regions\"" single/report.json'
 deviation() { tr -d " \n" < "$1" | grep -o "\"max_volume_deviation\":{\"method\":[^,]*" | cut -d: -f3; }
 check "the volume is kept better than with one plane" "awk -v a=$(deviation out/report.json) -v b=$(deviation single/report.json) 'BEGIN { exit !(a < b) }'"
@@ -40,7 +40,7 @@ check "the frames differ from one plane's" '! cmp -s out/frame_0002.obj single/f
 "$morph" run a.obj b.obj -o bad --method axis --region-planes >out.txt 2>err.txt
 rc=$?
 check "refused with axis" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "region-planes" err.txt && [ ! -e bad ]'
-"$morph" run a.obj b.obj -o bad --region-planes --per-part-planes >out.txt 2>err.txt
+"$morph" run a.obj b.obj -o bad --region-planes --per-part-planes --method uniform >out.txt 2>err.txt
 rc=$?
 check "refused beside --per-part-planes" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && [ ! -e bad ]'
 finish

@@ -28,7 +28,7 @@ OBJ
 # The same cube turned by 90° about z: (x, y) → (−y, x).
 awk '/^v /{print "v", -$3, $2, $4; next} {print}' a.obj > b.obj
 
-check "run exits 0" '"$morph" run a.obj b.obj -o out -n 5 --planes 3 >stdout 2>stderr'
+check "run exits 0" '"$morph" run a.obj b.obj -o out -n 5 --planes 3 --method uniform >stdout 2>stderr'
 check "five frames" '[ "$(ls out | grep -c "^frame_000[0-4].obj$")" -eq 5 ]'
 check "nothing else but the report" '[ "$(ls -A out | wc -l)" -eq 6 ] && [ -f out/report.json ]'
 check "frame 0 is the input" 'diff <(grep "^v " out/frame_0000.obj) <(awk "/^v /{printf \"v %.9g %.9g %.9g\\n\", \$2, \$3, \$4}" a.obj)'

@@ -54,8 +54,9 @@ Status writeRender(vk::Context& context, const DemoCase& c, const MeshPair& pair
 int demoCommand(const std::string& out_dir, bool quiet) {
   InterruptScope interrupt_scope;  // a case being written is removed; finished ones stay
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
-  std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
-              "uniform", "axis", "midpoint", "arap");
+  std::printf("%-7s %-38s %9s %-8s", "case", "what", "triangles", "plane");
+  for (const MethodSpec& method : allMethods()) std::printf(" %9s", method.name());
+  std::printf("\n");
   // The pictures of the morphs need a Vulkan device; without one the rest still runs.
   std::unique_ptr<vk::Context> context;
   if (Status s = vk::Context::create(vk::ContextOptions{}, &context); !s)
@@ -66,7 +67,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
       std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
       return 1;
     }
-    double deviation[6] = {0, 0, 0, 0, 0, 0};
+    std::vector<double> deviation(allMethods().size(), 0.0);
     std::string plane;
     for (const MethodSpec& method : allMethods()) {
       const size_t m = size_t(method.id);
@@ -80,9 +81,9 @@ int demoCommand(const std::string& out_dir, bool quiet) {
       deviation[m] = result.frames.method.max_volume_deviation;
       if (method.usesPlanes()) plane = result.morph.plan().report.chosenTrial().plane.name;
     }
-    std::printf("%-7s %-38s %9zu %-8s %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%% %8.2f%%\n", c.name, c.what,
-                pair.triangles.size(), plane.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2],
-                100 * deviation[3], 100 * deviation[4], 100 * deviation[5]);
+    std::printf("%-7s %-38s %9zu %-8s", c.name, c.what, pair.triangles.size(), plane.c_str());
+    for (double d : deviation) std::printf(" %8.2f%%", 100 * d);
+    std::printf("\n");
 
     // The volume over t of all four methods, as a picture (Fig. 4).
     VolumeCurves curves;

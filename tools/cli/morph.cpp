@@ -15,19 +15,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunOptions run;
-  std::string method = "uniform", normals = "paper";
+  std::string method = defaultMethod().name(), normals = "paper";
   CLI::App* run_cmd = app.add_subcommand("run", "morph FROM into TO and write the frames and report.json");
   run_cmd->add_option("FROM", run.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();
   run_cmd->add_option("TO", run.to, "target mesh with FROM's vertices and triangles (.obj, .ply)");
   run_cmd->add_option("-o,--output", run.out_dir, "output directory for frame_NNNN.obj and report.json")->required();
   run_cmd->add_option("-n,--frames", run.frames, "number of frames, t = k/(N-1)")->capture_default_str();
   run_cmd->add_option("--method", method,
-                      "paper (the paper as written: central projection), uniform (the same arcs at constant "
-                      "angular speed; default: what the paper means, exact for rigid turns in the plane), linear, "
-                      "axis (beyond the paper: each vertex's best-fit rotation axis and a screw motion; exact "
-                      "for rigid turns about any axis), midpoint (arcs through the as-rigid-as-possible t = 0.5 "
-                      "shape, uniform timing, CPU or GPU), arap (as-rigid-as-possible interpolation, a sparse solve "
-                      "per frame, CPU only: the quality reference)")
+                      "keyed (default: arcs along the as-rigid-as-possible path, --segments per vertex, CPU or "
+                      "GPU; never tears a character), paper (the paper as written: central projection), uniform "
+                      "(the paper's arcs at constant angular speed), linear, axis (each vertex's best-fit "
+                      "rotation axis and a screw motion), midpoint (arcs through the as-rigid-as-possible "
+                      "t = 0.5 shape), arap (as-rigid-as-possible interpolation, a sparse solve per frame, CPU "
+                      "only: the quality reference)")
+      ->capture_default_str();
+  run_cmd->add_option("--segments", run.segments,
+                      "with --method keyed: arc segments per vertex, 1 to 8 (more follow ARAP closer; each adds "
+                      "32 bytes per vertex to the plan, not to a frame's reads)")
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");

@@ -20,7 +20,7 @@ struct PairCli {
   std::string plane, normals = "paper";
 };
 
-/// Adds FROM, TO, --target, --planes, --plane and --normals to `cmd`, bound
+/// Adds FROM, TO, --target, --planes, --plane, --segments and --normals to `cmd`, bound
 /// to *o (which must outlive the parse).
 void addPairOptions(CLI::App* cmd, PairCli* o);
 

@@ -29,9 +29,11 @@ double msSince(Clock::time_point start) {
 
 struct QualityCli {
   PairCli pair;
-  std::string reference, json, png, svg, methods = "linear,paper,uniform,axis,midpoint,arap", size = "960x600";
+  std::string reference, json, png, svg, methods = "linear,paper,uniform,axis,midpoint,keyed,arap",
+      size = "960x600";
   int frames = 31;
   bool quiet = false;
+  bool no_path = false;  ///< --no-path: skip the distance to ARAP's frames
 };
 
 struct MethodResult {
@@ -99,7 +101,7 @@ Status readReference(const std::string& file, const MeshPair& pair, Mesh* refere
 
 /// One method's Morph built and its frames measured and timed.
 Status measureMethod(const QualityCli& o, const MeshPair& pair, const MethodSpec& m, const PlanOptions& plan_options,
-                     const Mesh& reference, MethodResult* out) {
+                     const Mesh& reference, const std::vector<std::vector<glm::vec3>>& path, MethodResult* out) {
   MethodResult r;
   r.name = m.name();
   Morph morph;
@@ -120,11 +122,32 @@ Status measureMethod(const QualityCli& o, const MeshPair& pair, const MethodSpec
     const auto t0 = Clock::now();
     morph.frame(t, frame.data());
     total += msSince(t0);
-    meter.add(t, frame);
+    meter.add(t, frame, path.empty() ? nullptr : &path[size_t(k)]);
   }
   r.frame_ms = total / o.frames;
   r.q = meter.result();
   *out = std::move(r);
+  return Status::success();
+}
+
+/// The reference path: ARAP's frame at every t of the table (empty with
+/// --no-path). Fails where ARAP's factorisation does.
+Status arapPath(const QualityCli& o, const MeshPair& pair, std::vector<std::vector<glm::vec3>>* path) {
+  if (o.no_path) return Status::success();
+  Morph arap;
+  MethodSpec spec;
+  (void)parseMethod("arap", &spec);
+  {
+    Progress progress("morph quality: the ARAP path", 0);
+    if (Status s = Morph::create(pair, spec, PlanOptions{}, &arap); !s) return explainArapFailure(s, o.pair.input.from);
+  }
+  Progress progress("morph quality: ARAP path frames", size_t(o.frames));
+  path->assign(size_t(o.frames), std::vector<glm::vec3>(pair.vertexCount()));
+  for (int k = 0; k < o.frames; ++k) {
+    progress.update(size_t(k));
+    if (Status s = checkInterrupted(); !s) return s;
+    arap.frame(float(k) / float(o.frames - 1), (*path)[size_t(k)].data());
+  }
   return Status::success();
 }
 
@@ -140,12 +163,18 @@ nlohmann::ordered_json qualityJson(const QualityCli& o, const MeshPair& pair, co
                                 {"max_volume_deviation", r.q.max_volume_deviation},
                                 {"max_area_deviation", r.q.max_area_deviation},
                                 {"max_edge_distortion", r.q.max_edge_distortion},
+                                {"max_collapsed_triangles", r.q.max_collapsed},
                                 {"preprocess_ms", r.preprocess_ms},
                                 {"cpu_ms_per_frame", r.frame_ms},
                                 {"t", curveJson(r.q.t)},
                                 {"volume", curveJson(r.q.volume)},
                                 {"area", curveJson(r.q.area)},
                                 {"edge_distortion", curveJson(r.q.edge_distortion)}};
+    if (!o.no_path) {
+      j["max_path_mean"] = r.q.max_path_mean;
+      j["max_path_vertex"] = r.q.max_path_vertex;
+      j["path_mean"] = curveJson(r.q.path_mean);
+    }
     if (!o.reference.empty()) {
       j["reference_t"] = r.q.reference_t;
       j["reference_rms"] = r.q.reference_rms;
@@ -159,12 +188,14 @@ nlohmann::ordered_json qualityJson(const QualityCli& o, const MeshPair& pair, co
 
 /// The table on stdout and the summary line.
 void printQuality(const QualityCli& o, const MeshPair& pair, const std::vector<MethodResult>& results) {
-  std::printf("%-10s %10s %10s %10s", "method", "volume", "area", "edges");
+  std::printf("%-10s %10s %10s %10s %9s", "method", "volume", "area", "edges", "collapsed");
+  if (!o.no_path) std::printf(" %11s %11s", "arap mean", "arap max");
   if (!o.reference.empty()) std::printf(" %11s %11s", "ref rms", "ref max");
   std::printf(" %12s %12s\n", "preproc ms", "ms/frame");
   for (const MethodResult& r : results) {
-    std::printf("%-10s %9.3f%% %9.3f%% %9.3f%%", r.name.c_str(), 100.0 * r.q.max_volume_deviation,
-                100.0 * r.q.max_area_deviation, 100.0 * r.q.max_edge_distortion);
+    std::printf("%-10s %9.3f%% %9.3f%% %9.3f%% %9zu", r.name.c_str(), 100.0 * r.q.max_volume_deviation,
+                100.0 * r.q.max_area_deviation, 100.0 * r.q.max_edge_distortion, r.q.max_collapsed);
+    if (!o.no_path) std::printf(" %10.4f%% %10.4f%%", 100.0 * r.q.max_path_mean, 100.0 * r.q.max_path_vertex);
     if (!o.reference.empty()) std::printf(" %10.4f%% %10.4f%%", 100.0 * r.q.reference_rms, 100.0 * r.q.reference_max);
     std::printf(" %12.2f %12.3f\n", r.preprocess_ms, r.frame_ms);
   }
@@ -198,10 +229,23 @@ int runQuality(const QualityCli& o) {
     if (Status s = readReference(o.reference, pair, &reference); !s) return fail(1, s.message);
   }
 
+  std::vector<std::vector<glm::vec3>> path;
+  bool path_failed = false;
+  if (Status s = arapPath(o, pair, &path); !s) {
+    // A method that solves ARAP would fail the same way: say it once, now.
+    for (const MethodSpec& m : methods)
+      if (m.solvesArap()) return fail(1, s.message);
+    clearProgressLine();
+    std::fprintf(stderr, "morph quality: no distance to the ARAP path: %s\n", s.message.c_str());
+    path.clear();
+    path_failed = true;
+  }
+  QualityCli shown = o;
+  shown.no_path = o.no_path || path_failed;
   std::vector<MethodResult> results;
   for (const MethodSpec& m : methods) {
     MethodResult r;
-    if (Status s = measureMethod(o, pair, m, plan_options, reference, &r); !s) return fail(1, s.message);
+    if (Status s = measureMethod(o, pair, m, plan_options, reference, path, &r); !s) return fail(1, s.message);
     results.push_back(std::move(r));
   }
 
@@ -213,7 +257,7 @@ int runQuality(const QualityCli& o) {
       return fail(1, s.message);
   }
   if (!o.json.empty()) {
-    const nlohmann::ordered_json doc = qualityJson(o, pair, results);
+    const nlohmann::ordered_json doc = qualityJson(shown, pair, results);
     if (Status s = checkInterrupted(); !s) return fail(1, s.message);
     if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) {
       // All or nothing: the chart written above goes again.
@@ -222,7 +266,7 @@ int runQuality(const QualityCli& o) {
       return fail(1, s.message);
     }
   }
-  if (!o.quiet) printQuality(o, pair, results);
+  if (!o.quiet) printQuality(shown, pair, results);
   return 0;
 }
 
@@ -233,8 +277,8 @@ void registerQuality(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "quality",
       "measure every method side by side: max over t of the volume and surface-area deviation from their "
-      "straight lines and of the mean edge-length distortion (all in %), the distance to a reference shape "
-      "at t = 0.5, and the CPU cost");
+      "straight lines and of the mean edge-length distortion (all in %), the most collapsed triangles in a "
+      "frame, the distance to ARAP's frames, the distance to a reference shape at t = 0.5, and the CPU cost");
   addPairOptions(cmd, &o->pair);
   cmd->add_option("--reference", o->reference,
                   "a mesh with the pair's vertices (e.g. a sculpted t = 0.5 pose): report the RMS and largest "
@@ -245,6 +289,9 @@ void registerQuality(CLI::App& app, int* exit_code) {
   cmd->add_option("--plot", o->png, "also chart the volume and area curves as this PNG");
   cmd->add_option("--svg", o->svg, "with --plot: the chart also as SVG");
   cmd->add_option("--size", o->size, "chart size WxH in pixels")->capture_default_str();
+  cmd->add_flag("--no-path", o->no_path,
+                "skip the distance to ARAP's frames (max over t of the mean and the largest vertex distance, in % "
+                "of the bounding diagonal; costs one ARAP solve per frame)");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   cmd->callback([o, exit_code] { *exit_code = runQuality(*o); });
 }

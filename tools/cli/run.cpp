@@ -60,8 +60,15 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
 Status explainArapFailure(const Status& status, const std::string& from) {
   static const std::string kPrefix = "arap: ";
   if (status.ok() || status.message.rfind(kPrefix, 0) != 0) return status;
-  return Status::failure(from + ": ARAP preprocessing (--method arap, midpoint): " +
+  return Status::failure(from + ": ARAP preprocessing (--method keyed, midpoint, arap): " +
                          status.message.substr(kPrefix.size()) + "; try --method axis or uniform, which need no solve");
+}
+
+Status segmentsOption(int segments, PlanOptions* plan_options) {
+  if (segments < 1 || segments > 8)
+    return Status::failure("--segments must be between 1 and 8 (got " + std::to_string(segments) + ")");
+  plan_options->segments = uint32_t(segments);
+  return Status::success();
 }
 
 namespace {
@@ -70,6 +77,10 @@ namespace {
 /// returns the exit code (2) on bad flags, 0 when they are good.
 int runPlanOptions(const RunOptions& o, PlanOptions* plan_options) {
   plan_options->normals = o.normals;
+  if (Status s = segmentsOption(o.segments, plan_options); !s) {
+    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
+    return 2;
+  }
   if (o.per_part_planes) plan_options->scope = PlaneScope::Parts;
   if (o.region_planes) plan_options->scope = PlaneScope::Regions;
   for (const auto& [flag, set] : {std::pair{"--per-part-planes", o.per_part_planes},
@@ -109,6 +120,11 @@ int checkGltfOptions(const RunOptions& o) {
   if (!o.method.hasGpuPlan()) {
     std::fprintf(stderr, "morph run: %s: --gltf bakes a plan's arcs, not --method arap's solves (use --method midpoint)\n",
                  o.gltf.c_str());
+    return 2;
+  }
+  if (o.gltf_plan && o.method.id == MethodId::Keyed) {
+    std::fprintf(stderr, "morph run: %s: --gltf-plan stores one record per vertex, --method keyed has one per "
+                 "segment (drop --gltf-plan, or use --method midpoint)\n", o.gltf.c_str());
     return 2;
   }
   if (!endsWithGltf(o.gltf)) {
@@ -222,11 +238,19 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
     gltf_note = note;
   }
   printShapeSummary(result);
+  const PlanReport& report = result.morph.plan().report;
+  std::string plan_note;  // what the plan chose: a plane, segments, or the method's own arcs
+  if (result.morph.method().usesPlanes())
+    plan_note = "plane " + report.chosenTrial().plane.name + " of " + std::to_string(report.trials.size());
+  else if (report.keyed.used)
+    plan_note = std::to_string(report.keyed.segments) + (report.keyed.segments == 1 ? " segment" : " segments");
+  else
+    plan_note = report.chosenTrial().plane.name;
   std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
-              "plane %s of %zu)\n",
+              "%s)\n",
               o.frames, o.out_dir.c_str(), gltf_note.c_str(), ms / 1000.0, pair.vertexCount(),
               pair.triangles.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
-              result.morph.plan().report.chosenTrial().plane.name.c_str(), result.morph.plan().report.trials.size());
+              plan_note.c_str());
 }
 
 }  // namespace

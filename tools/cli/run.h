@@ -45,7 +45,13 @@ struct RunOptions {
   /// `--region-planes`: every region (regions/regions.h) its own plane
   /// (PlanOptions::region_planes; paper, uniform and linear only).
   bool region_planes = false;
+  /// `--segments K`: arc segments per vertex (PlanOptions::segments; keyed only).
+  int segments = 2;
 };
+
+/// --segments: K in 1 … 8 into plan_options->segments; fails with a one-line
+/// message naming the option.
+Status segmentsOption(int segments, PlanOptions* plan_options);
 
 /// The numbers of one morph's frames, as written to report.json.
 struct FrameMeasures {

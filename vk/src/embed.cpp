@@ -84,10 +84,12 @@ Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool b
   std::unique_ptr<GpuPlan> g(new GpuPlan());
   g->owner_ = this;
   g->count_ = uint32_t(n);
+  g->segments_ = std::max<uint32_t>(plan.segments, 1);
+  const uint64_t entries = uint64_t(g->segments_) * n;  // every segment's records, segment-major
   std::vector<glm::vec4> targets(n), initial;
   for (uint64_t i = 0; i < n; ++i) targets[i] = glm::vec4(plan.targets[i], 1.0f);
-  if (Status s = m.buffer("the plan", n * sizeof(gpu::MorphArcRecord), plan.records.data(), &g->records_, &g->memories_[0]); !s) return s;
-  if (Status s = m.buffer("the plan", n * sizeof(uint32_t), plan.axes.data(), &g->axes_, &g->memories_[1]); !s) return s;
+  if (Status s = m.buffer("the plan", entries * sizeof(gpu::MorphArcRecord), plan.records.data(), &g->records_, &g->memories_[0]); !s) return s;
+  if (Status s = m.buffer("the plan", entries * sizeof(uint32_t), plan.axes.data(), &g->axes_, &g->memories_[1]); !s) return s;
   if (Status s = m.buffer("the plan", n * sizeof(glm::vec4), targets.data(), &g->targets_, &g->memories_[2]); !s) return s;
   if (baselines) {
     initial.resize(n);
@@ -112,25 +114,38 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
   m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
 
   // Each binding may span at most maxStorageBufferRange bytes: bind the plan
-  // in chunks of whole 256-vertex blocks (so every descriptor offset is a
-  // multiple of 1024 bytes, above any minStorageBufferOffsetAlignment), the
-  // largest binding being the 32-byte records.
+  // in chunks of whole 64-entry blocks (so every descriptor offset is a
+  // multiple of 256 bytes, the largest minStorageBufferOffsetAlignment Vulkan
+  // allows, even for the 4-byte axis words), the largest binding being the
+  // 32-byte records. A keyed plan's segment starts at record k·n, which need
+  // not be so aligned: its bindings start at the block below and the kernel
+  // skips `skew` entries (one block less per chunk leaves room for them).
+  constexpr uint64_t kBlock = 64;
   const uint64_t range = m.binding_range;
-  const uint64_t chunk = std::max<uint64_t>(256, (range / sizeof(gpu::MorphArcRecord)) / 256 * 256);
+  const uint64_t blocks = std::max<uint64_t>(2, (range / sizeof(gpu::MorphArcRecord)) / kBlock);
+  const uint64_t chunk = (blocks - 1) * kBlock;
   const VkBuffer first_binding = kernel == Kernel::Arc ? plan.records_ : plan.initial_;
   const VkDeviceSize first_stride = kernel == Kernel::Arc ? sizeof(gpu::MorphArcRecord) : 16;
+  PushConstants pc{t, uint32_t(method), 0, 0};
+  uint64_t segment_start = 0;  // the segment's first record
+  if (method == Evaluation::Keyed && kernel == Kernel::Arc && t > 0.0f && t < 1.0f) {
+    const uint32_t k = gpu::morphKeyedSegment(t, plan.segments_);
+    segment_start = uint64_t(k) * n;
+    pc.local = gpu::morphKeyedLocal(t, plan.segments_, k);
+  }
   for (uint64_t base = 0; base < n; base += chunk) {
     const uint64_t count = std::min<uint64_t>(chunk, n - base);
+    const uint64_t entry = segment_start + base, aligned = entry / kBlock * kBlock;
+    pc.skew = uint32_t(entry - aligned);
     VkDescriptorBufferInfo infos[4] = {
-        {first_binding, base * first_stride, count * first_stride},
-        {plan.axes_, base * 4, count * 4},
+        {first_binding, aligned * first_stride, (count + pc.skew) * first_stride},
+        {plan.axes_, aligned * 4, (count + pc.skew) * 4},
         {plan.targets_, base * 16, count * 16},
         {output, offset + base * 16, count * 16},
     };
     m.pushBuffers(cmd, m.layout, infos, 4);
     // Past maxComputeWorkGroupCount[0] workgroups, several dispatches, each
     // told its first vertex within the chunk.
-    PushConstants pc{t, uint32_t(method), 0, 0};
     m.dispatchSplit(cmd, m.layout, pc, count);
   }
 

@@ -16,7 +16,8 @@ namespace morph {
 
 /// Writes plan.vertexCount() positions to `out` (caller-owned, that many;
 /// 4-byte aligned as any glm::vec3). Bit for bit evaluateVertex for every
-/// vertex. Paper and Uniform run several vertices at a time without branches
+/// vertex. Evaluation::Keyed reads the one segment of t (a keyed plan's);
+/// the others read segment 0 (every other plan has one). Paper, Uniform and Keyed run several vertices at a time without branches
 /// (SIMD where the compiler vectorises), so for the lanes whose result is
 /// discarded (a line's arc, say) they may raise floating-point exception flags
 /// that the reference would not: do not call it with FP traps enabled.

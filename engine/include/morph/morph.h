@@ -2,7 +2,7 @@
 // gives the shape at any t on the CPU, and the plan the GPU evaluates.
 //
 //   morph::MeshPair pair;                       // morph/mesh.h validatePair
-//   morph::MethodSpec method;                   // uniform unless parsed
+//   morph::MethodSpec method;                   // keyed (the default) unless parsed
 //   if (morph::Status s = morph::parseMethod("axis", &method); !s) …
 //   morph::Morph m;
 //   if (morph::Status s = morph::Morph::create(pair, method, {}, &m); !s) …
@@ -38,6 +38,10 @@ enum class Centres {
   /// position, evaluated with Evaluation::Uniform (arap/midpoint.h); normals and
   /// planes are not used.
   ArapMidpoint,
+  /// Beyond the paper: every vertex on PlanOptions::segments circle segments
+  /// through its ARAP shapes at t = j/(2K), evaluated with Evaluation::Keyed
+  /// (keyed/keyed_plan.h); normals and planes are not used.
+  ArapKeys,
 };
 
 /// How face normals are weighted into a vertex normal.
@@ -126,12 +130,17 @@ struct PlanOptions {
   PlaneScope scope = PlaneScope::Mesh;
   /// The region rule's thresholds (PlaneScope::Regions only).
   RegionOptions regions;
+  /// Centres::ArapKeys only: the number K of arc segments per vertex, 1 … 8
+  /// (buildPlan fails outside). The plan holds K records per vertex; a frame
+  /// reads one segment's. Default chosen by measurement (docs/methods.md).
+  uint32_t segments = 2;
 };
 
 /// The plan of `options.centres` for `pair`: the paper's pipeline (Planes), the
-/// per-vertex axes (VertexAxis) or the ARAP midpoint arcs (ArapMidpoint).
-/// Fails with one line: an empty plane list (Planes), an ARAP factorisation
-/// that fails ("arap: …", ArapMidpoint).
+/// per-vertex axes (VertexAxis), the ARAP midpoint arcs (ArapMidpoint) or
+/// the keyed ARAP arcs (ArapKeys). Fails with one line: an empty plane list
+/// (Planes), an ARAP factorisation that fails ("arap: …", ArapMidpoint and
+/// ArapKeys), a segment count outside 1 … 8 ("keyed: …").
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 
 /// The paper's pipeline for one given plane only, with its single trial
@@ -146,6 +155,7 @@ enum class MethodId : uint32_t {
   Uniform,   ///< the paper's arcs at constant angular speed (same plane choice as paper)
   Axis,      ///< beyond the paper: each vertex's best-fit rotation axis, a screw motion
   Midpoint,  ///< beyond the paper: arcs through the as-rigid-as-possible t = 0.5 shape
+  Keyed,     ///< beyond the paper: K arc segments per vertex along the as-rigid-as-possible path (default)
   Arap,      ///< as-rigid-as-possible interpolation, a sparse solve per frame, CPU only
 };
 
@@ -154,12 +164,12 @@ enum class MethodId : uint32_t {
 /// kernel of the CPU reference and the GPU), and whether frames come from ARAP
 /// solves instead of the plan.
 struct MethodSpec {
-  MethodId id = MethodId::Uniform;
+  MethodId id = MethodId::Keyed;
 
-  /// "linear", "paper", "uniform", "axis", "midpoint" or "arap".
+  /// "linear", "paper", "uniform", "axis", "midpoint", "keyed" or "arap".
   const char* name() const;
-  /// How the plan's records are evaluated: Projection for paper, Linear for linear,
-  /// Uniform for every other method.
+  /// How the plan's records are evaluated: Projection for paper, Linear for
+  /// linear, Keyed for keyed, Uniform for every other method.
   Evaluation evaluation() const;
   /// Where the plan's circle centres come from.
   Centres centres() const;
@@ -169,7 +179,7 @@ struct MethodSpec {
   /// False for arap alone: its frames are ARAP solves, not a plan's arcs, so
   /// there is nothing for the GPU kernel to evaluate.
   bool hasGpuPlan() const;
-  /// True for midpoint and arap, whose preprocessing factorises the ARAP
+  /// True for midpoint, keyed and arap, whose preprocessing factorises the ARAP
   /// system (and can fail where that factorisation does).
   bool solvesArap() const;
 
@@ -179,7 +189,7 @@ struct MethodSpec {
 
 /// Every method, in MethodId order.
 const std::vector<MethodSpec>& allMethods();
-/// "linear, paper, uniform, axis, midpoint or arap", for messages and --help.
+/// "linear, paper, uniform, axis, midpoint, keyed or arap", for messages and --help.
 std::string methodNames();
 /// The method used when none is named.
 MethodSpec defaultMethod();

@@ -29,10 +29,15 @@ enum class Evaluation : uint32_t {
   Uniform = gpu::MORPH_METHOD_UNIFORM,
   /// Straight lines, (1 − t)·P + t·P' (eq. 14–16): the baseline.
   Linear = gpu::MORPH_METHOD_LINEAR,
+  /// A keyed plan's segments (Plan::segments of them), each with its own
+  /// timing (morph/plan_layout.h "Keyed plans"): the segment of t, then its
+  /// arc at the local time. What `--method keyed` evaluates; only for plans
+  /// built with Centres::ArapKeys.
+  Keyed = gpu::MORPH_METHOD_KEYED,
 };
 
 /// The evaluation's name as methods and frame files give it: "paper"
-/// (Projection), "uniform", "linear".
+/// (Projection), "uniform", "linear", "keyed".
 const char* toString(Evaluation evaluation);
 
 /// One candidate transformation plane: a name for reports and its unit
@@ -112,6 +117,19 @@ struct MidpointFit {
   ArapStats arap;             ///< what the ARAP preprocessing found
 };
 
+/// How a Centres::ArapKeys plan meets its keys (keyed/keyed_plan.h): the
+/// as-rigid-as-possible shapes at t = j/(2K), j = 0 … 2K, that its K segments
+/// pass through.
+struct KeyedFit {
+  bool used = false;          ///< false for every other kind of plan
+  uint32_t segments = 0;      ///< K
+  /// The largest |evaluated − key| over the segments' middle and end keys,
+  /// evaluated in float as the evaluators do (the start keys are exact: the
+  /// records hold them), in the mesh's length unit.
+  double key_error_max = 0.0;
+  ArapStats arap;             ///< what the ARAP preprocessing found
+};
+
 /// What the preprocessing decided and found, for reports and tests; the GPU
 /// never reads it.
 struct PlanReport {
@@ -123,6 +141,7 @@ struct PlanReport {
   double volume_target = 0.0;   ///< capped volume of the target shape
   size_t missing_normals = 0;   ///< vertices without a normal (the paper's pipeline)
   MidpointFit midpoint;         ///< Centres::ArapMidpoint only
+  KeyedFit keyed;               ///< Centres::ArapKeys only
 
   /// With PlaneScope::Parts: one entry per connected part, in the order of
   /// their smallest vertex index (empty otherwise). `chosen` is then still
@@ -141,15 +160,18 @@ struct PlanReport {
 /// The plan: the per-vertex payload the per-frame evaluation reads, in the
 /// GPU's layout (morph/plan_layout.h), and beside it the report.
 struct Plan {
-  /// One record and one axis word per vertex (morph/plan_layout.h).
+  /// One record and one axis word per vertex and segment, segment-major
+  /// (morph/plan_layout.h): segments × vertexCount() of each.
   std::vector<gpu::MorphArcRecord> records;
   std::vector<uint32_t> axes;
+  /// 1, or K for a keyed plan (Evaluation::Keyed).
+  uint32_t segments = 1;
   /// The target positions P', for t = 1 and the linear method.
   std::vector<glm::vec3> targets;
   /// Diagnostics only: not uploaded, not needed to evaluate.
   PlanReport report;
 
-  size_t vertexCount() const { return records.size(); }
+  size_t vertexCount() const { return segments > 1 ? records.size() / segments : records.size(); }
 };
 
 }  // namespace morph

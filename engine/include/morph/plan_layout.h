@@ -30,6 +30,25 @@
  *   bits 26–31  reserved, 0.
  * and the target positions P' (read only for t == 1 and by the linear method).
  *
+ * ## Keyed plans (MORPH_METHOD_KEYED): K segments, segment-major
+ * A keyed plan holds K ≥ 1 segments of records and axis words, segment after
+ * segment: record k·N + v is vertex v's arc over t in [k/K, (k+1)/K] (N the
+ * vertex count), so a frame reads one segment, 36 bytes per vertex as above.
+ * A segment's record is the circle through three points of the vertex's path
+ * (its keys, the as-rigid-as-possible shapes at the segment's start, middle
+ * and end), with one change: radius_axial.w is not h (a keyed arc has no
+ * axial part) but the timing f in (0, 1), the fraction of the arc's angle (of
+ * the line's length when θ == 0) covered at the segment's middle. The local
+ * time s in [0, 1) of the segment (morphKeyedSegment, morphKeyedLocal) goes
+ * through g(s) = s·f / (s·f + (1 − s)·(1 − f)) (morphKeyedTiming: g(0) = 0,
+ * g(1/2) = f, g(1) = 1, increasing), and the vertex is at the angle g(s)·θ:
+ *   keyed:   P(s) = P + 2 sin(gθ/2)·(cos(gθ/2)·e2 − sin(gθ/2)·e1),
+ *            θ == 0: P + g·(end − P), radius_axial.xyz holding end − P.
+ * f = 1/2 is constant angular speed. A keyed arc may turn by up to θ < 2π (a
+ * path that goes out and comes back within one segment), so sin and cos of
+ * gθ/2 come from the quarter angle gθ/4 (within morphSinCos's domain) by the
+ * double-angle formulas.
+ *
  * Why this shape: the per-frame kernel reads 36 bytes per vertex where a lerp
  * of two vec4 positions reads 32; C is stored relative to P so that nearly
  * straight arcs (huge r, tiny θ) keep their precision in float; the arc is
@@ -77,6 +96,7 @@ typedef uint32_t uint;
 MORPH_CONST uint MORPH_METHOD_PAPER = 0u;
 MORPH_CONST uint MORPH_METHOD_UNIFORM = 1u;
 MORPH_CONST uint MORPH_METHOD_LINEAR = 2u;
+MORPH_CONST uint MORPH_METHOD_KEYED = 3u;
 
 /* Kinds of arc, bits 24–25 of the axis word. */
 MORPH_CONST uint MORPH_KIND_LINE = 0u;      /* straight line (θ == 0) */
@@ -187,6 +207,46 @@ MORPH_FN vec3 morphArcPaper(MorphArcRecord rec, uint axis_word, float t) {
   }
   float k = dot(chord, chord) * (t * (1.0f - t)) / (ql * (r + ql));
   return p + t * chord + k * q + axial;
+}
+
+/* A keyed plan's segment at 0 < t < 1 for K segments: floor(t·K), at most
+ * K − 1. Computed once per frame by the host (CPU evaluator and GPU dispatch
+ * alike), never per vertex. */
+MORPH_FN uint morphKeyedSegment(float t, uint segments) {
+  float x = t * float(segments);
+  uint k = uint(x);
+  return k < segments ? k : segments - 1u;
+}
+
+/* The local time in segment k: t·K − k, in [0, 1] (1 only for the last
+ * segment's end, which t < 1 never reaches but rounding of t·K may). */
+MORPH_FN float morphKeyedLocal(float t, uint segments, uint segment) {
+  float s = t * float(segments) - float(segment);
+  return s < 1.0f ? s : 1.0f;
+}
+
+/* The keyed timing g(s) = s·f / (s·f + (1 − s)·(1 − f)), 0 ≤ s ≤ 1, for
+ * 0 < f < 1: exactly 0 at s = 0 and 1 at s = 1, f at s = 1/2 to rounding. */
+MORPH_FN float morphKeyedTiming(float s, float f) {
+  float a = s * f;
+  return a / (a + (1.0f - s) * (1.0f - f));
+}
+
+/* A keyed segment's point at local time s (0 ≤ s ≤ 1): the uniform arc's
+ * formula at the angle g(s)·θ, 0 ≤ θ < 2π, no axial part; sin and cos of the
+ * half angle from the quarter angle q = gθ/4: sin = 2 sin q cos q,
+ * cos = 1 − 2 sin² q. s == 0 gives P bit for bit. */
+MORPH_FN vec3 morphArcKeyed(MorphArcRecord rec, uint axis_word, float s) {
+  vec3 p = vec3(rec.origin_angle);
+  float theta = rec.origin_angle.w;
+  vec3 e1 = vec3(rec.radius_axial);
+  float g = morphKeyedTiming(s, rec.radius_axial.w);
+  if (theta == 0.0f) return p + g * e1;
+  MorphFrame f = morphFrame(e1, axis_word);
+  vec2 q = morphSinCos(0.25f * g * theta);
+  float sh = 2.0f * q.x * q.y;
+  float ch = 1.0f - 2.0f * q.x * q.x;
+  return p + (2.0f * sh) * (ch * f.e2 - sh * e1);
 }
 
 /* Smooth normals (morph/smooth_normals.h and shaders/normals.comp): a face's

@@ -14,7 +14,14 @@
 //  - distance to a reference shape (optional, e.g. a sculpted or simulated
 //    t = 0.5 pose with the same vertices): at the frame nearest t = 0.5, the
 //    root-mean-square and the largest |x_v − ref_v| over the vertices,
-//    relative to the bounding diagonal of both input shapes.
+//    relative to the bounding diagonal of both input shapes;
+//  - distance to a reference path (optional, e.g. ARAP's frames at the same
+//    t): per frame the mean and the largest |x_v − path_v| over the vertices,
+//    relative to the bounding diagonal; the maxima over the frames;
+//  - collapsed triangles: a triangle whose area falls below 1 % of the
+//    straight line between its end areas (kCollapsedArea), counted per frame;
+//    the largest count over the frames (triangles of zero area at both ends
+//    are skipped).
 // The maxima are over the frames given. Everything in double precision.
 #pragma once
 
@@ -41,7 +48,20 @@ struct QualityMeasures {
   double reference_rms = std::numeric_limits<double>::quiet_NaN();
   double reference_max = std::numeric_limits<double>::quiet_NaN();
   double reference_t = std::numeric_limits<double>::quiet_NaN();  ///< the frame's t
+  /// With a path (QualityMeter::add's `path`): per frame the mean distance to
+  /// it over the vertices, relative to the bounding diagonal (empty without).
+  std::vector<double> path_mean;
+  /// Their largest, and the largest single vertex's, over the frames; NaN
+  /// without a path.
+  double max_path_mean = std::numeric_limits<double>::quiet_NaN();
+  double max_path_vertex = std::numeric_limits<double>::quiet_NaN();
+  /// The largest number of collapsed triangles in one frame.
+  size_t max_collapsed = 0;
 };
+
+/// A triangle whose area falls below this fraction of the straight line
+/// between its end areas is collapsed (QualityMeasures::max_collapsed).
+constexpr double kCollapsedArea = 0.01;
 
 struct Boundary;  // the boundary components a capped volume caps (engine-internal)
 
@@ -81,8 +101,10 @@ class QualityMeter {
  public:
   /// `reference`, when given, has the pair's vertex count (the caller checks).
   explicit QualityMeter(const MeshPair& pair, const std::vector<glm::vec3>* reference = nullptr);
-  /// Adds the frame at t (positions: the pair's vertex count).
-  void add(double t, const std::vector<glm::vec3>& positions);
+  /// Adds the frame at t (positions: the pair's vertex count), and, when
+  /// `path` is given (the same count), its distance to that frame of a
+  /// reference path; give a path for every frame or for none.
+  void add(double t, const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>* path = nullptr);
   const QualityMeasures& result() const { return m_; }
 
  private:
@@ -90,7 +112,7 @@ class QualityMeter {
   const std::vector<glm::vec3>* reference_;
   VolumeMeter volume_;
   std::vector<std::array<uint32_t, 2>> edges_;
-  std::vector<double> length0_, length1_;
+  std::vector<double> length0_, length1_, area0_, area1_;
   double a0_ = 0.0, a1_ = 0.0, diagonal_ = 0.0;
   QualityMeasures m_;
 };

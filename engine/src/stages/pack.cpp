@@ -11,10 +11,11 @@
 
 namespace morph {
 
-void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan) {
+void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan,
+                       Evaluation evaluation) {
   plan->report.volume_initial = cappedVolume(pair.from, pair.triangles, boundary);
   plan->report.volume_target = cappedVolume(pair.to, pair.triangles, boundary);
-  trial.volume_half = cappedVolume(evaluate(*plan, 0.5f, Evaluation::Uniform), pair.triangles, boundary);
+  trial.volume_half = cappedVolume(evaluate(*plan, 0.5f, evaluation), pair.triangles, boundary);
   trial.deviation = std::abs(0.5 * (plan->report.volume_initial + plan->report.volume_target) - trial.volume_half);
   plan->report.trials = {trial};
   plan->report.chosen = 0;

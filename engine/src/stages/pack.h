@@ -23,10 +23,11 @@ void packArc(const Arc& arc, const glm::vec3& p, const glm::vec3& p_target, uint
 
 struct Boundary;  // stages/volume.h
 /// Completes a plan built without candidate planes (Centres::VertexAxis,
-/// Centres::ArapMidpoint) whose records, axes and targets are filled: sets its
-/// initial and target capped volumes (over `boundary`, found for
-/// pair.triangles), `trial`'s t = 0.5 volume (Evaluation::Uniform) and deviation,
-/// and makes `trial` its single, chosen trial.
-void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan);
+/// Centres::ArapMidpoint, Centres::ArapKeys) whose records, axes and targets
+/// are filled: sets its initial and target capped volumes (over `boundary`,
+/// found for pair.triangles), `trial`'s t = 0.5 volume (by `evaluation`) and
+/// deviation, and makes `trial` its single, chosen trial.
+void finishSingleTrial(const MeshPair& pair, const Boundary& boundary, PlaneTrial trial, Plan* plan,
+                       Evaluation evaluation = Evaluation::Uniform);
 
 }  // namespace morph

@@ -115,6 +115,9 @@ class GpuPlan {
   GpuPlan(const GpuPlan&) = delete;
   GpuPlan& operator=(const GpuPlan&) = delete;
   uint32_t vertexCount() const { return count_; }
+  /// Plan::segments of the plan uploaded (1 but for keyed plans, whose
+  /// segments are all uploaded; a frame reads one).
+  uint32_t segments() const { return segments_; }
   /// Bytes the arc kernel reads per vertex per frame (records + axis words).
   static constexpr uint32_t kArcBytesPerVertex = 36;
 
@@ -123,6 +126,7 @@ class GpuPlan {
   GpuPlan() = default;
   const Evaluator* owner_ = nullptr;
   uint32_t count_ = 0;
+  uint32_t segments_ = 1;
   VkBuffer records_ = VK_NULL_HANDLE, axes_ = VK_NULL_HANDLE, targets_ = VK_NULL_HANDLE,
            initial_ = VK_NULL_HANDLE;
   VkDeviceMemory memories_[4] = {VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE};

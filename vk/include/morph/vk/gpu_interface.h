@@ -36,14 +36,21 @@
 #ifdef __cplusplus
 #include <cstdint>
 namespace morph::vk {
-/// Push constants of every evaluation kernel (16 bytes).
+/// Push constants of every evaluation kernel (32 bytes).
 struct PushConstants {
   float t;          ///< 0 ≤ t ≤ 1
   uint32_t method;  ///< MORPH_METHOD_* of morph/plan_layout.h
   uint32_t first;   ///< first vertex of this dispatch (dispatches are split)
   uint32_t count;   ///< vertices in this dispatch
+  /// MORPH_METHOD_KEYED: the segment's local time (morphKeyedLocal).
+  float local = 0.0f;
+  /// MORPH_METHOD_KEYED: records and axis words are read at vertex + skew
+  /// (the segment's records start skew entries into their binding, which
+  /// begins at an offset aligned to 64 entries); 0 for every other method.
+  uint32_t skew = 0;
+  uint32_t pad0 = 0, pad1 = 0;
 };
-static_assert(sizeof(PushConstants) == 16, "push constants must match the GLSL block");
+static_assert(sizeof(PushConstants) == 32, "push constants must match the GLSL block");
 }  // namespace morph::vk
 #else
 layout(push_constant) uniform MorphPush {
@@ -51,6 +58,10 @@ layout(push_constant) uniform MorphPush {
   uint method;
   uint first;
   uint count;
+  float local;
+  uint skew;
+  uint pad0;
+  uint pad1;
 } pc;
 #endif
 
