@@ -18,7 +18,7 @@ interrupt() {
   local sig=$1 dir=$2 waited=0; shift 2
   "$morph" run a.obj b.obj -o "$dir" -n 5000 -q "$@" >out.txt 2>err.txt &
   local pid=$!
-  while [ "$(ls "$dir"/.morph-partial-*/ 2>/dev/null | grep -c frame_)" -lt 2 ]; do
+  while [ "$(ls .morph-partial-*-"$dir"/ 2>/dev/null | grep -c frame_)" -lt 2 ]; do
     sleep 0.05; waited=$((waited + 1))
     if [ $waited -gt 1200 ] || ! kill -0 $pid 2>/dev/null; then echo "FAIL: the run did not start writing frames"; kill -9 $pid 2>/dev/null; rc=-1; return; fi
   done
@@ -37,18 +37,18 @@ check "SIGINT: one line saying so" '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "i
 check "SIGINT: no output directory" '[ ! -e fresh ]'
 
 # An existing directory with earlier results: untouched, no staging left.
-mkdir kept && printf 'old frame\n' > kept/frame_0000.obj && printf '{"old": true}\n' > kept/report.json && echo keep > kept/notes.txt
+mkdir kept && printf 'old frame\n' > kept/frame_0000.obj && printf '{"old": true}\n' > kept/report.json && echo old > kept/frame_0099.obj
 printf 'old glTF\n' > kept.glb
-before=$(cd kept && ls -A | sort && cat frame_0000.obj report.json notes.txt; cat ../kept.glb)
+before=$(cd kept && ls -A | sort && cat frame_0000.obj report.json frame_0099.obj; cat ../kept.glb)
 interrupt TERM kept --gltf kept.glb
 check "SIGTERM: exit 143" '[ $rc -eq 143 ]'
 check "SIGTERM: one line saying so" '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "interrupted by SIGTERM" err.txt'
-after=$(cd kept && ls -A | sort && cat frame_0000.obj report.json notes.txt; cat ../kept.glb)
+after=$(cd kept && ls -A | sort && cat frame_0000.obj report.json frame_0099.obj; cat ../kept.glb)
 check "SIGTERM: existing directory and glTF unchanged, nothing staged left" '[ "$before" = "$after" ]'
-check "SIGTERM: no hidden partial files beside the glTF" '[ -z "$(ls -A | grep morph-partial)" ]'
+check "SIGTERM: no hidden partial files or locks beside the outputs" '[ -z "$(ls -A | grep -E "morph-(partial|old|lock)")" ]'
 
 # The same run, not interrupted, does replace them (so the check above could fail).
 "$morph" run a.obj b.obj -o kept -n 2 -q --gltf kept.glb 2>err.txt
-check "uninterrupted run replaces the results" '[ "$(head -c 9 kept/frame_0000.obj)" != "old frame" ] && [ "$(head -c 4 kept.glb)" = "glTF" ]'
+check "uninterrupted run replaces the results" '[ "$(head -c 9 kept/frame_0000.obj)" != "old frame" ] && [ "$(head -c 4 kept.glb)" = "glTF" ] && [ ! -e kept/frame_0099.obj ]'
 
 finish

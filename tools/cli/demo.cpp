@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <regex>
 
 #include "filmstrip.h"
 #include "morph/io.h"
@@ -9,6 +10,7 @@
 #include "morph/vk/context.h"
 #include "plot.h"
 #include "interrupt.h"
+#include "output_commit.h"
 #include "run.h"
 
 namespace morph::tools {
@@ -49,10 +51,24 @@ Status writeRender(vk::Context& context, const DemoCase& c, const MeshPair& pair
   return writeFileAtomic(path, picture.png);
 }
 
+/// What the demo writes: <case>/<method>/frame_NNNN.obj and report.json,
+/// <case>/volume.png, volume.svg and render.png.
+bool isDemoEntry(const std::string& relative, bool is_directory) {
+  static const std::regex dirs(R"([a-z]+(/[a-z]+)?)");
+  static const std::regex files(R"([a-z]+/(volume\.png|volume\.svg|render\.png|[a-z]+/report\.json|[a-z]+/frame_[0-9]+\.obj))");
+  return std::regex_match(relative, is_directory ? dirs : files);
+}
+
 }  // namespace
 
 int demoCommand(const std::string& out_dir, bool quiet) {
-  InterruptScope interrupt_scope;  // a case being written is removed; finished ones stay
+  InterruptScope interrupt_scope;  // nothing is committed then: DIR stays as it was
+  OutputCommit outputs;
+  std::string staged;
+  if (Status s = outputs.addFolder("-o", out_dir, isDemoEntry, &staged); !s) {
+    std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+    return outputs.failureCode();
+  }
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
   std::printf("%-7s %-38s %9s %-8s %9s %9s %9s %9s %9s %9s\n", "case", "what", "triangles", "plane", "linear", "paper",
               "uniform", "axis", "midpoint", "arap");
@@ -70,10 +86,12 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     std::string plane;
     for (const MethodSpec& method : allMethods()) {
       const size_t m = size_t(method.id);
-      const std::string dir = (std::filesystem::path(out_dir) / c.name / method.name()).string();
+      const std::string dir = std::string(c.name) + "/" + method.name();
       MorphResult result;
       nlohmann::ordered_json inputs = {{"demo", c.name}, {"what", c.what}};
-      if (Status s = morphPair(pair, PlanOptions{}, method, 30, dir, inputs, &result); !s) {
+      if (Status s = morphPair(pair, PlanOptions{}, method, 30, {staged + "/" + dir, out_dir + "/" + dir}, inputs,
+                               &result);
+          !s) {
         std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
         return exitCodeAfterFailure(1);
       }
@@ -90,18 +108,26 @@ int demoCommand(const std::string& out_dir, bool quiet) {
       std::fprintf(stderr, "morph demo: %s: %s\n", c.name, s.message.c_str());
       return 1;
     }
-    const std::filesystem::path case_dir = std::filesystem::path(out_dir) / c.name;
+    const std::filesystem::path case_dir = std::filesystem::path(staged) / c.name;
     const PlotChart chart = volumeChart(curves, std::string(c.name) + ": " + c.what);
     if (Status s = writeChart(chart, (case_dir / "volume.png").string(), (case_dir / "volume.svg").string()); !s) {
-      std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+      std::fprintf(stderr, "morph demo: %s\n", outputs.shown(s.message).c_str());
       return 1;
     }
     if (context) {
       if (Status s = writeRender(*context, c, pair, (case_dir / "render.png").string()); !s) {
-        std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+        std::fprintf(stderr, "morph demo: %s\n", outputs.shown(s.message).c_str());
         return 1;
       }
     }
+  }
+  if (Status s = checkInterrupted(); !s) {
+    std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+    return exitCodeAfterFailure(1);
+  }
+  if (Status s = outputs.commit(); !s) {
+    std::fprintf(stderr, "morph demo: %s\n", s.message.c_str());
+    return 1;
   }
   if (!quiet)
     std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",

@@ -1,10 +1,12 @@
 // morphPair (tools/run.h): a Morph, its frames on the CPU or the GPU, their
-// volumes and times, and the staged output — shared by `morph run` and
+// volumes and times, written into a staging folder — shared by `morph run` and
 // `morph demo`.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "morph/evaluate.h"
 #include "morph/io.h"
@@ -15,6 +17,8 @@
 #include "progress.h"
 #include "run.h"
 
+namespace fs = std::filesystem;
+
 namespace morph::tools {
 namespace {
 
@@ -23,16 +27,10 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Where a frame loop writes its frames (nothing when dir is empty).
-struct FrameSink {
-  StagedDirectory* staged = nullptr;
-  std::string dir;
-};
-
 // Evaluates and measures every frame, writing each to `sink`. A device error
 // of `gpu` returns its status with *gpu_failed set, so that the caller may
 // start again on the CPU (all frames then come from one device).
-Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, int frames, const FrameSink& sink,
+Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, int frames, const FrameFolder& sink,
                       FrameMeasures* r, bool* gpu_failed) {
   *r = FrameMeasures{};
   *gpu_failed = false;
@@ -43,7 +41,7 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
   std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
   std::vector<glm::vec3> arcs(arcs_beside ? pair.vertexCount() : 0);
   double eval_total = 0.0, linear_total = 0.0, arc_total = 0.0;
-  Progress progress(sink.dir.empty() ? "evaluating frames" : "writing frames to " + sink.dir, size_t(frames));
+  Progress progress(sink.staged.empty() ? "evaluating frames" : "writing frames to " + sink.shown, size_t(frames));
   for (int k = 0; k < frames; ++k) {
     progress.update(size_t(k));
     if (Status s = checkInterrupted(); !s) return s;
@@ -70,14 +68,13 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     }
     method_meter.add(t, shape);
     linear_meter.add(t, line);
-    if (!sink.dir.empty()) {
-      std::string path;
-      if (Status s = sink.staged->stagedPath(frameName(size_t(k)), &path); !s) return s;
+    if (!sink.staged.empty()) {
+      const std::string path = sink.staged + "/" + frameName(size_t(k));
       char comment[96];
       std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.evaluation()), k,
                     frames, double(t));
       if (Status s = writeObj(path, shape, pair.triangles, comment); !s)
-        return Status::failure(sink.dir + "/" + frameName(size_t(k)) + ": cannot write");
+        return Status::failure(sink.shown + "/" + frameName(size_t(k)) + ": cannot write");
     }
   }
   r->method = method_meter.result();
@@ -105,16 +102,17 @@ Status createMorph(const MeshPair& pair, const PlanOptions& plan_options, const 
 }  // namespace
 
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method, int frames,
-                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* r,
+                 const FrameFolder& out, nlohmann::ordered_json inputs, MorphResult* r,
                  const std::string& device, const std::string& vk_device, const BeforeCommit& before_commit) {
   if (frames < 2) return Status::failure("-n must be at least 2 (got " + std::to_string(frames) + ")");
   if (device != "cpu" && device != "gpu" && device != "auto")
     return Status::failure("--device must be cpu, gpu or auto (got '" + device + "')");
   if (!method.hasGpuPlan() && device != "cpu")
     return Status::failure("--method arap runs on the CPU only (a sparse solve per frame): drop --device " + device);
-  StagedDirectory out;
-  if (!out_dir.empty()) {
-    if (Status s = out.open(out_dir); !s) return s;
+  if (!out.staged.empty()) {
+    std::error_code ec;
+    fs::create_directories(out.staged, ec);
+    if (ec) return Status::failure(out.shown + ": cannot write (" + ec.message() + ")");
   }
   const std::string from = inputs.value("from", std::string("the initial mesh"));
   if (Status s = createMorph(pair, plan_options, method, from, r); !s) return s;
@@ -136,12 +134,11 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
       fallBack(s.message);
     }
   }
-  const FrameSink sink{&out, out_dir};
   bool gpu_failed = false;
-  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, sink, &r->frames, &gpu_failed);
+  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, out, &r->frames, &gpu_failed);
   if (!s && gpu_failed && device == "auto") {
     fallBack(s.message);
-    s = evaluateFrames(pair, r->morph, nullptr, frames, sink, &r->frames, &gpu_failed);
+    s = evaluateFrames(pair, r->morph, nullptr, frames, out, &r->frames, &gpu_failed);
   }
   if (!s) return s;
   r->device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")"
@@ -151,15 +148,11 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
   if (before_commit) {
     if (Status s = before_commit(r->morph.plan(), &r->report); !s) return s;
   }
-  if (!out_dir.empty()) {
-    std::string path;
-    if (Status s = out.stagedPath("report.json", &path); !s) return s;
-    if (Status s = writeFileAtomic(path, r->report.dump(2) + "\n"); !s)
-      return Status::failure(out_dir + "/report.json: cannot write");
-    if (Status s = checkInterrupted(); !s) return s;
-    if (Status s = out.commit(); !s) return s;
+  if (!out.staged.empty()) {
+    if (Status s = writeFileAtomic(out.staged + "/report.json", r->report.dump(2) + "\n"); !s)
+      return Status::failure(out.shown + "/report.json: cannot write");
   }
-  return Status::success();
+  return checkInterrupted();
 }
 
 }  // namespace morph::tools

@@ -19,6 +19,7 @@
 #include "morph/vk/rig.h"
 #include "interrupt.h"
 #include "output.h"
+#include "output_commit.h"
 #include "progress.h"
 
 namespace morph::tools {
@@ -83,10 +84,10 @@ double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-int fail(const std::string& message) {
+int fail(const std::string& message, int code = 1) {
   clearProgressLine();
   std::fprintf(stderr, "morph rig: %s\n", message.c_str());
-  return exitCodeAfterFailure(1);
+  return exitCodeAfterFailure(code);
 }
 
 /// The plan options and kernel of --method and --planes, and --device
@@ -167,10 +168,10 @@ Status buildRigFromFiles(const RigOptions& o, const RigInputs& in, const PlanOpt
   return Status::failure(o.neutral + ": " + (neutral_error ? s.message.substr(prefix.size()) : s.message));
 }
 
-/// Evaluates and stages every frame_NNNN.obj; adds the evaluation time to
+/// Evaluates every frame_NNNN.obj into the staging folder `out`; adds the evaluation time to
 /// `eval_total`.
 Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& weights, GpuRigFrames* gpu,
-                      StagedDirectory& out, Progress& progress, double* eval_total) {
+                      const std::string& out, Progress& progress, double* eval_total) {
   std::vector<glm::vec3> shape(rig.vertexCount());
   for (size_t f = 0; f < weights.frames.size(); ++f) {
     progress.update(f);
@@ -182,8 +183,7 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& wei
       evaluateRig(rig, weights.frames[f].data(), shape.data());
     }
     *eval_total += msSince(t1);
-    std::string path;
-    if (Status s = out.stagedPath(frameName(f), &path); !s) return s;
+    const std::string path = out + "/" + frameName(f);
     char comment[96];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
                   o.method.c_str());
@@ -222,10 +222,15 @@ int runRig(const RigOptions& o) {
   Evaluation method{};
   if (int code = rigPlanOptions(o, &plan_options, &method)) return code;
   const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> input_files = o.targets;
+  input_files.push_back(o.neutral);
+  input_files.push_back(o.weights);
+  OutputCommit outputs(input_files);
+  std::string out;
+  if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &out); !s)
+    return fail(s.message, outputs.failureCode());
   RigInputs in;
   if (Status s = readRigInputs(o, &in); !s) return fail(s.message);
-  StagedDirectory out;
-  if (Status s = out.open(o.out_dir); !s) return fail(s.message);
 
   Rig rig;
   const auto t0 = std::chrono::steady_clock::now();
@@ -245,11 +250,10 @@ int runRig(const RigOptions& o) {
     return fail(s.message);
   const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
                                                   frames, preprocess_ms, eval_total);
-  std::string path;
-  if (Status s = out.stagedPath("report.json", &path); !s) return fail(s.message);
-  if (Status s = writeFileAtomic(path, report.dump(2) + "\n"); !s) return fail(o.out_dir + "/report.json: cannot write");
+  if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
+    return fail(o.out_dir + "/report.json: cannot write");
   if (Status s = checkInterrupted(); !s) return fail(s.message);
-  if (Status s = out.commit(); !s) return fail(s.message);
+  if (Status s = outputs.commit(); !s) return fail(s.message);
   if (!o.quiet)
     std::printf("morph rig: %zu vertices, %zu targets (%zu entries); %s on %s: %zu frames and report.json in %s "
                 "(preprocessing %.0f ms, evaluation %.3f ms/frame, %.0f ms in all)\n",

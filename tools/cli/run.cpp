@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-
-#include <unistd.h>
 
 #include "morph/gltf_export.h"
 #include "morph/io.h"
 #include "interrupt.h"
+#include "output_commit.h"
 #include "progress.h"
 
 namespace morph::tools {
@@ -123,25 +120,18 @@ int checkGltfOptions(const RunOptions& o) {
   return 0;
 }
 
-/// The glTF of `morph run --gltf`: written under a hidden name beside its
-/// destination after everything else is ready, and renamed into place after
-/// the frames: a failure or an interrupt before that removes it and leaves
-/// an existing file of that name as it was.
+/// The glTF of `morph run --gltf`: exported into its staging path (an
+/// OutputCommit's, output_commit.h) after everything else is ready and
+/// committed together with the frames.
 struct GltfStage {
   GltfExportOptions options;
   GltfExportReport report;
-  std::string staged;  // the hidden name; empty without --gltf
-  bool written = false;
+  std::string staged;  // empty without --gltf
 
   explicit GltfStage(const RunOptions& o) {
     options.tolerance = o.gltf_tolerance;
     options.method = o.method.evaluation();
     options.plan_attributes = o.gltf_plan;
-    if (o.gltf.empty()) return;
-    const size_t slash = o.gltf.find_last_of('/');
-    const size_t dot = o.gltf.find_last_of('.');
-    staged = o.gltf.substr(0, slash + 1) + ".morph-partial-" + std::to_string(::getpid()) + "-" +
-             o.gltf.substr(slash + 1, dot - slash - 1) + o.gltf.substr(dot);
   }
 
   /// morphPair's BeforeCommit: exports to the hidden name and adds "gltf" to
@@ -149,11 +139,7 @@ struct GltfStage {
   BeforeCommit exporter(const RunOptions& o, const MeshPair& pair) {
     if (o.gltf.empty()) return {};
     return [this, &o, &pair](const Plan& plan, nlohmann::ordered_json* out) {
-      if (Status s = exportGltf(plan, pair.triangles, options, staged, &report); !s) {
-        if (s.message.rfind(staged, 0) == 0) s.message = o.gltf + s.message.substr(staged.size());
-        return s;
-      }
-      written = true;
+      if (Status s = exportGltf(plan, pair.triangles, options, staged, &report); !s) return s;
       (*out)["gltf"] = {{"path", o.gltf},
                         {"method", toString(options.method)},
                         {"targets", report.targets},
@@ -234,32 +220,34 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
 int runCommand(const RunOptions& o) {
   InterruptScope interrupt_scope;
   enableProgress(!o.quiet);
-  MeshPair pair;
-  if (Status s = loadPair(o, &pair); !s) {
-    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
-    return 1;
-  }
   PlanOptions plan_options;
   if (int code = runPlanOptions(o, &plan_options)) return code;
   if (int code = checkGltfOptions(o)) return code;
+  OutputCommit outputs({o.from, o.to});
+  FrameFolder frames{{}, o.out_dir};
+  GltfStage gltf(o);
+  auto fail = [&outputs](const Status& s, int code) {
+    clearProgressLine();
+    std::fprintf(stderr, "morph run: %s\n", outputs.shown(s.message).c_str());
+    return exitCodeAfterFailure(code);
+  };
+  if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &frames.staged); !s)
+    return fail(s, outputs.failureCode());
+  if (!o.gltf.empty()) {
+    if (Status s = outputs.addFile("--gltf", o.gltf, &gltf.staged); !s) return fail(s, outputs.failureCode());
+  }
+  MeshPair pair;
+  if (Status s = loadPair(o, &pair); !s) return fail(s, 1);
   nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
   MorphResult result;
-  GltfStage gltf(o);
   auto start = Clock::now();
-  if (Status s = morphPair(pair, plan_options, o.method, o.frames, o.out_dir, inputs, &result, o.device, o.vk_device,
+  if (Status s = morphPair(pair, plan_options, o.method, o.frames, frames, inputs, &result, o.device, o.vk_device,
                            gltf.exporter(o, pair));
-      !s) {
-    if (gltf.written) std::remove(gltf.staged.c_str());
-    std::fprintf(stderr, "morph run: %s\n", s.message.c_str());
-    return exitCodeAfterFailure(1);
-  }
-  if (gltf.written && std::rename(gltf.staged.c_str(), o.gltf.c_str()) != 0) {
-    std::fprintf(stderr, "morph run: %s: cannot write (%s)\n", o.gltf.c_str(), std::strerror(errno));
-    std::remove(gltf.staged.c_str());
-    return 1;
-  }
+      !s)
+    return fail(s, 1);
+  if (Status s = outputs.commit(); !s) return fail(s, 1);
   if (!o.quiet) printRunSummary(o, pair, result, gltf.report, msSince(start));
   return 0;
 }

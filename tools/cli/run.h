@@ -73,21 +73,28 @@ struct MorphResult {
 nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& result, int frames,
                                  const nlohmann::ordered_json& inputs);
 
+/// Where morphPair writes frame_NNNN.obj and report.json: into `staged`, a
+/// staging folder of an OutputCommit (output_commit.h) that the caller
+/// commits as `shown`, the name that messages and progress use. Both empty:
+/// nowhere.
+struct FrameFolder {
+  std::string staged, shown;
+};
+
 /// Builds the Morph and evaluates `frames` frames with its method and linear,
 /// measuring volumes and times; writes frame_NNNN.obj files of the method and
-/// report.json under `out_dir` when it is not empty (atomically: all or none).
+/// report.json into `out` (created if needed) unless it is empty.
 /// `device` is "cpu", "gpu" or "auto" (see RunOptions::device; `vk_device`
 /// picks the Vulkan device). Fails with "interrupted by SIGINT …" when a
 /// signal arrives inside an InterruptScope (tools/interrupt.h).
 /// `before_commit`, when given, runs after the frames and the report are built
-/// and before report.json is written and the frames are moved into place; it
-/// may add to the report, and its failure fails the whole run (nothing of
-/// `out_dir` is committed then). --method arap (CPU only: fails on "gpu"
+/// and before report.json is written; it may add to the report, and its
+/// failure fails the whole run (the caller then commits nothing). --method arap (CPU only: fails on "gpu"
 /// before any work) takes the frames from the ARAP solve and also times the
 /// arc evaluation of its midpoint plan per frame, for comparison.
 using BeforeCommit = std::function<Status(const Plan& plan, nlohmann::ordered_json* report)>;
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method, int frames,
-                 const std::string& out_dir, nlohmann::ordered_json inputs, MorphResult* result,
+                 const FrameFolder& out, nlohmann::ordered_json inputs, MorphResult* result,
                  const std::string& device = "cpu", const std::string& vk_device = {},
                  const BeforeCommit& before_commit = {});
 
