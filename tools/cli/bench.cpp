@@ -35,15 +35,19 @@
 
 #include "bench.h"
 #include "commands.h"
+#include "output_commit.h"
 
 namespace morph::tools {
 namespace {
 
 using namespace bench;
 
-int fail(const Status& s) {
-  std::fprintf(stderr, "morph bench: %s\n", s.message.c_str());
-  return 1;
+// The outputs of this run (--json, --csv): messages name them as given.
+const OutputCommit* g_outputs = nullptr;
+
+int fail(const Status& s, int code = 1) {
+  std::fprintf(stderr, "morph bench: %s\n", g_outputs ? g_outputs->shown(s.message).c_str() : s.message.c_str());
+  return code;
 }
 
 // 0, or 2 after one line on stderr when an option is out of its range.
@@ -88,8 +92,8 @@ int plans(const BenchOptions& o, vk::Context* c, const vk::Evaluator& e, Timesta
   return 0;
 }
 
-int run(const BenchOptions& o) {
-  if (int code = checkOptions(o)) return code;
+// The whole bench; the reports go to o.json and o.csv, staging paths.
+int benchInto(const BenchOptions& o) {
   vk::ContextOptions co;
   co.device = o.device;  // validation stays off: it would be timed too
   std::unique_ptr<vk::Context> context;
@@ -106,6 +110,23 @@ int run(const BenchOptions& o) {
   if (int code = findFaceDir(o, &face_dir)) return code;
   if (o.rig) return rigs(o, context.get(), *evaluator, &timer, face_dir);
   return plans(o, context.get(), *evaluator, &timer, face_dir);
+}
+
+int run(const BenchOptions& o) {
+  if (int code = checkOptions(o)) return code;
+  OutputCommit outputs;
+  BenchOptions staged = o;
+  for (auto [option, path] : {std::pair{"--json", &staged.json}, std::pair{"--csv", &staged.csv}}) {
+    if (path->empty()) continue;
+    if (Status s = outputs.addFile(option, *path, path); !s) return fail(s, outputs.failureCode());
+  }
+  g_outputs = &outputs;
+  int code = benchInto(staged);
+  if (code == 0) {
+    if (Status s = outputs.commit(); !s) code = fail(s);
+  }
+  g_outputs = nullptr;
+  return code;
 }
 
 }  // namespace

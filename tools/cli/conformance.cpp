@@ -2,6 +2,7 @@
 // (morph/vk/conformance.h) against any installed Vulkan driver.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "morph/io.h"
 #include "morph/vk/conformance.h"
 #include "morph/vk/context.h"
+#include "output_commit.h"
 
 namespace morph::tools {
 namespace {
@@ -30,7 +32,24 @@ nlohmann::json number(double v) {
   return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
 }
 
+/// The files of --cases DIR, which --json must not replace.
+std::vector<std::string> caseFiles(const std::string& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  if (!dir.empty())
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) files.push_back(e.path().string());
+  return files;
+}
+
 int run(const ConformanceCli& o) {
+  OutputCommit outputs(caseFiles(o.cases));
+  std::string json;
+  if (!o.json.empty()) {
+    if (Status s = outputs.addFile("--json", o.json, &json); !s) {
+      std::fprintf(stderr, "morph conformance: %s\n", s.message.c_str());
+      return outputs.failureCode();
+    }
+  }
   vk::ContextOptions options;
   options.device = o.device;
   options.validation = o.validation;
@@ -101,8 +120,10 @@ int run(const ConformanceCli& o) {
                        {"detail", r.detail}});
     }
     doc["cases"] = cases;
-    if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) {
-      std::fprintf(stderr, "morph conformance: %s\n", s.message.c_str());
+    Status s = writeFileAtomic(json, doc.dump(2) + "\n");
+    if (s) s = outputs.commit();
+    if (!s) {
+      std::fprintf(stderr, "morph conformance: %s\n", outputs.shown(s.message).c_str());
       return 2;
     }
   }

@@ -12,6 +12,7 @@
 #include "canvas.h"
 #include "commands.h"
 #include "options.h"
+#include "output_commit.h"
 #include "morph/morph.h"
 #include "morph/io.h"
 #include "morph/quality.h"
@@ -147,6 +148,12 @@ int runPlot(const PlotCli& o) {
   std::vector<MethodSpec> methods;
   if (Status s = parseMethodList(o.methods, &methods); !s) return fail(2, "--method: " + s.message);
 
+  OutputCommit outputs({o.pair.input.from, o.pair.input.to});
+  std::string png, svg;
+  if (Status s = outputs.addFile("-o", o.png, &png); !s) return fail(outputs.failureCode(), s.message);
+  if (!o.svg.empty()) {
+    if (Status s = outputs.addFile("--svg", o.svg, &svg); !s) return fail(outputs.failureCode(), s.message);
+  }
   MeshPair pair;
   if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
   VolumeCurves curves;
@@ -154,7 +161,9 @@ int runPlot(const PlotCli& o) {
     return fail(1, explainArapFailure(s, o.pair.input.from).message);
   std::string title = "Volume over time: " + o.pair.input.from;
   title += o.pair.input.to.empty() ? " (target " + o.pair.input.target + ")" : " -> " + o.pair.input.to;
-  if (Status s = writeChart(volumeChart(curves, title, width, height), o.png, o.svg); !s) return fail(1, s.message);
+  if (Status s = writeChart(volumeChart(curves, title, width, height), png, svg); !s)
+    return fail(1, outputs.shown(s.message));
+  if (Status s = outputs.commit(); !s) return fail(1, s.message);
 
   std::printf("morph plot: %s%s%s: %d frames, plane %s; max volume deviation", o.png.c_str(),
               o.svg.empty() ? "" : " and ", o.svg.c_str(), o.frames, curves.plane.c_str());

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@
 #include "morph/io.h"
 #include "morph/quality.h"
 #include "options.h"
+#include "output_commit.h"
 #include "progress.h"
 
 namespace morph::tools {
@@ -191,6 +193,13 @@ int runQuality(const QualityCli& o) {
   if (Status s = planOptionsFrom(o.pair, &plan_options); !s) return fail(2, s.message);
   if (!o.svg.empty() && o.png.empty()) return fail(2, "--svg needs --plot (the PNG is written with it)");
 
+  OutputCommit outputs({o.pair.input.from, o.pair.input.to, o.reference});
+  std::string png, svg, json;
+  for (auto [option, path, staged] : {std::tuple{"--plot", &o.png, &png}, std::tuple{"--svg", &o.svg, &svg},
+                                      std::tuple{"--json", &o.json, &json}}) {
+    if (path->empty()) continue;
+    if (Status s = outputs.addFile(option, *path, staged); !s) return fail(outputs.failureCode(), s.message);
+  }
   MeshPair pair;
   if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
   Mesh reference;
@@ -209,19 +218,15 @@ int runQuality(const QualityCli& o) {
     std::string title = "Quality over time: " + o.pair.input.from;
     title += o.pair.input.to.empty() ? " (target " + o.pair.input.target + ")" : " -> " + o.pair.input.to;
     if (Status s = checkInterrupted(); !s) return fail(1, s.message);
-    if (Status s = writeChart(qualityChart(results, title, width, height), o.png, o.svg); !s)
-      return fail(1, s.message);
+    if (Status s = writeChart(qualityChart(results, title, width, height), png, svg); !s)
+      return fail(1, outputs.shown(s.message));
   }
   if (!o.json.empty()) {
     const nlohmann::ordered_json doc = qualityJson(o, pair, results);
-    if (Status s = checkInterrupted(); !s) return fail(1, s.message);
-    if (Status s = writeFileAtomic(o.json, doc.dump(2) + "\n"); !s) {
-      // All or nothing: the chart written above goes again.
-      if (!o.png.empty()) std::remove(o.png.c_str());
-      if (!o.svg.empty()) std::remove(o.svg.c_str());
-      return fail(1, s.message);
-    }
+    if (Status s = writeFileAtomic(json, doc.dump(2) + "\n"); !s) return fail(1, outputs.shown(s.message));
   }
+  if (Status s = checkInterrupted(); !s) return fail(1, s.message);
+  if (Status s = outputs.commit(); !s) return fail(1, s.message);
   if (!o.quiet) printQuality(o, pair, results);
   return 0;
 }

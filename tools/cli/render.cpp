@@ -9,6 +9,7 @@
 #include "morph/vk/context.h"
 #include "interrupt.h"
 #include "options.h"
+#include "output_commit.h"
 #include "progress.h"
 #include "run.h"
 
@@ -45,9 +46,12 @@ int runRender(const RenderCli& o) {
       !s)
     return fail(2, s.message);
 
-  MeshPair pair;
-  if (Status s = loadPair(o.pair.input, &pair); !s) return fail(1, s.message);
   const RunOptions& in = o.pair.input;
+  OutputCommit outputs({in.from, in.to});
+  std::string png;
+  if (Status s = outputs.addFile("-o", o.png, &png); !s) return fail(outputs.failureCode(), s.message);
+  MeshPair pair;
+  if (Status s = loadPair(in, &pair); !s) return fail(1, s.message);
   options.title = in.from + (in.to.empty() ? " (target " + in.target + ")" : " -> " + in.to);
 
   vk::ContextOptions context_options;
@@ -69,7 +73,8 @@ int runRender(const RenderCli& o) {
     return fail(1, o.png + ": not written: " + std::to_string(context->validationMessages()) +
                        " Vulkan validation messages (printed above)");
   if (Status s = checkInterrupted(); !s) return fail(1, o.png + ": " + s.message);
-  if (Status s = writeFileAtomic(o.png, picture.png); !s) return fail(1, s.message);
+  if (Status s = writeFileAtomic(png, picture.png); !s) return fail(1, outputs.shown(s.message));
+  if (Status s = outputs.commit(); !s) return fail(1, s.message);
   if (!o.quiet)
     std::printf("morph render: %s: %dx%d, %zu rows x %d frames + superimposed, view %s, plane %s, on %s\n",
                 o.png.c_str(), picture.width, picture.height, options.methods.size(), options.frames,
