@@ -20,6 +20,10 @@ set_tests_properties(cli.per_part PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
 add_test(NAME cli.regions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regions.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.regions PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
 add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:morph>)
+# docs/outputs.md: folders replaced whole, failed commits undone, no output onto
+# an input, killed runs' staging removed, concurrent runs refused clearly.
+add_test(NAME cli.outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.outputs PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 set_tests_properties(cli.bad_input cli.run_and_demo cli.interrupt PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.gpu_run PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
