@@ -69,7 +69,7 @@ elif [ "$mem_kib" -ge $((16 * 1024 * 1024)) ]; then
       printf "f %d %d %d\nf %d %d %d\n", a, b, b + n, a, b + n, a + n } }' > huge.obj
   awk 'BEGIN { c = cos(atan2(0, -1) / 6); s = sin(atan2(0, -1) / 6) } /^v / { printf "v %.5f %.5f %s\n", $2 * c - $3 * s, $2 * s + $3 * c, $4; next } { print }' huge.obj > huge_turned.obj
   rm -rf out
-  "$morph" run huge.obj huge_turned.obj -o out -n 2 --planes 3 -q 2>stderr
+  "$morph" run huge.obj huge_turned.obj -o out -n 2 --planes 3 --method uniform -q 2>stderr
   rc=$?
   if [ $rc -eq 0 ] && grep -qE '^  "triangles": 10003864,' out/report.json && grep -qE '^  "vertices": 5004169,' out/report.json; then
     pass=$((pass + 1))
