@@ -1,7 +1,14 @@
-// io/src/detail.h — helpers the readers share (private; defined in obj.cpp).
+// io/src/detail.h — helpers the readers share (private). Reading and messages
+// are defined in input.cpp, the number and extension helpers in obj.cpp,
+// loadGltfModel in gltf.cpp.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <new>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "morph/status.h"
 
@@ -11,17 +18,61 @@ class Model;
 
 namespace morph::io_detail {
 
-/// Reads the whole file; fails with "PATH: cannot open (reason)".
-Status readWholeFile(const std::string& path, std::string* contents);
+/// The longest message a reader returns, in characters (longer ones are cut with "…").
+constexpr size_t kMaxMessage = 300;
+/// The most characters of a path shown in a message (its end, after "…").
+constexpr size_t kMaxShownPath = 120;
+
+/// Checks an input's bytes as they are read, in order: `offset` is the first
+/// byte's offset in the file; the first call sees the first 64 KiB (or the
+/// whole file when smaller). Returns why the bytes are not of the expected
+/// format ("" when they may be).
+using BlockCheck = std::function<std::string(const char* data, size_t size, uint64_t offset)>;
+
+/// Reads the whole file into *contents, at most *budget bytes (then fails
+/// with "PATH: larger than the input limit of N bytes"; *budget is reduced
+/// by what was read). A regular file's size is checked after its first block
+/// passed `check`, before the rest is read; a pipe is read until the limit.
+/// Fails with "PATH: cannot open (reason)", "PATH: cannot read (reason)" or
+/// "PATH: " + what `check` says.
+Status readInput(const std::string& path, std::string* contents, uint64_t* budget, const BlockCheck& check = {});
+/// readInput with the budget maxInputBytes() (morph/io.h).
+Status readWholeFile(const std::string& path, std::string* contents, const BlockCheck& check = {});
 /// The file name's extension, lower-case, with its dot ("" if none).
 std::string lowerExtension(const std::string& path);
-/// Parses one finite float from [begin, end); returns why not, or "".
+/// Parses one finite float from [begin, end); returns why not, or "" (the
+/// token quoted in the reason is escaped and cut by printable).
 std::string parseFloat(const char* begin, const char* end, float* out);
-/// `text` for a one-line message: bytes outside printable ASCII as \xNN, cut
-/// to `max` characters with "…" when longer.
-std::string printable(const std::string& text, size_t max);
-/// Loads a .gltf or .glb file (images skipped); fails with "PATH: reason"
-/// (defined in gltf.cpp).
+/// `text` for a one-line message, the one escaping of every reader: bytes
+/// outside printable ASCII as \xNN (except "…", kept), cut with "…" to at
+/// most `max` characters (an escape counts 4, "…" one).
+std::string printable(std::string_view text, size_t max);
+/// A path for a message: escaped as printable does, and when longer than
+/// kMaxShownPath characters, "…" and its end.
+std::string printablePath(const std::string& path);
+/// A reader's result as returned to its caller: a failure's message escaped
+/// (printable) and cut to kMaxMessage characters, its leading `path` shown by
+/// printablePath. Applying it twice changes nothing.
+Status finish(const std::string& path, Status status);
+/// "PATH: out of memory while reading WHAT", finished.
+Status outOfMemory(const std::string& path, const char* what);
+
+/// Runs a reader: its Status finished, and std::bad_alloc (or a length_error
+/// of a container asked to grow past its maximum) turned into outOfMemory.
+/// `read` must leave its outputs untouched unless it succeeds.
+template <class Read>
+Status guarded(const std::string& path, const char* what, Read&& read) {
+  try {
+    return finish(path, read());
+  } catch (const std::bad_alloc&) {
+    return outOfMemory(path, what);
+  } catch (const std::length_error&) {
+    return outOfMemory(path, what);
+  }
+}
+
+/// Loads a .gltf or .glb file and the buffers it needs (images skipped);
+/// fails with "PATH: reason" (defined in gltf.cpp).
 Status loadGltfModel(const std::string& path, tinygltf::Model* model);
 
 }  // namespace morph::io_detail

@@ -15,6 +15,7 @@
 #include "morph/rig_io.h"
 #include "detail.h"
 #include "gltf_accessor.h"
+#include "gltf_resources.h"
 
 namespace morph {
 namespace {
@@ -67,11 +68,13 @@ bool findTarget(const std::vector<std::string>& names, const std::string& target
   return *index < names.size();
 }
 
+// The targets for a message: the first 20, each name escaped and cut.
 std::string listTargets(const std::vector<std::string>& names) {
   std::string list;
   for (size_t i = 0; i < names.size(); ++i) {
     if (i > 0) list += ", ";
-    list += names[i].empty() ? std::to_string(i) : names[i];
+    if (i == 20) return list + "…";
+    list += names[i].empty() ? std::to_string(i) : io_detail::printable(names[i], 40);
   }
   return list;
 }
@@ -95,27 +98,44 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
   return true;  // images are not needed for geometry
 }
 
+// The format from the first bytes: GLB's magic, or JSON's opening brace.
+std::string checkStart(bool glb, const char* data, size_t size, uint64_t offset) {
+  if (offset > 0) return {};
+  if (glb) return size >= 4 && std::memcmp(data, "glTF", 4) == 0 ? "" : "is not valid glTF (no GLB magic 'glTF')";
+  size_t i = size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+  while (i < size && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n')) ++i;
+  return i < size && data[i] == '{' ? "" : "is not valid glTF (JSON that does not start with '{')";
+}
+
 Status loadModelImpl(const std::string& path, tinygltf::Model* model) {
   const std::string extension = io_detail::lowerExtension(path);
   if (extension != ".gltf" && extension != ".glb")
     return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
+  const bool glb = extension == ".glb";
+  uint64_t budget = maxInputBytes();  // the file and the buffers it reads, together
   std::string bytes;
-  if (Status s = io_detail::readWholeFile(path, &bytes); !s) return s;
+  const auto start = [glb](const char* data, size_t size, uint64_t offset) {
+    return checkStart(glb, data, size, offset);
+  };
+  if (Status s = io_detail::readInput(path, &bytes, &budget, start); !s) return s;
+  io_detail::GltfResources resources;
+  if (Status s = resources.prepare(path, glb, &bytes, &budget); !s) return s;
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     return Status::failure(path + ": file too large for the glTF reader");
-  const size_t slash = path.rfind('/');
-  const std::string baseDir = slash == std::string::npos ? std::string() : path.substr(0, slash);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skipImage, nullptr);
+  loader.SetFsCallbacks(resources.callbacks());
   std::string err, warn;
   bool loaded = false;
   try {
     const auto length = static_cast<unsigned int>(bytes.size());
-    loaded = extension == ".glb"
-                 ? loader.LoadBinaryFromMemory(model, &err, &warn,
-                                               reinterpret_cast<const unsigned char*>(bytes.data()), length,
-                                               baseDir)
-                 : loader.LoadASCIIFromString(model, &err, &warn, bytes.data(), length, baseDir);
+    loaded = glb ? loader.LoadBinaryFromMemory(model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                               length, resources.folder())
+                 : loader.LoadASCIIFromString(model, &err, &warn, bytes.data(), length, resources.folder());
+  } catch (const std::bad_alloc&) {
+    throw;  // io_detail::guarded reports it
+  } catch (const std::length_error&) {
+    throw;
   } catch (const std::exception& e) {
     return Status::failure(path + ": is not valid glTF (" + io_detail::printable(oneLine(e.what()), 200) + ")");
   }
@@ -168,9 +188,11 @@ Status addPrimitive(const std::string& path, const tinygltf::Model& model, Acces
                       static_cast<float>(deltas[3 * v + 2]));
     const glm::vec3 t = b + d;
     for (int c = 0; c < 3; ++c) {
-      if (!std::isfinite(b[c]) || !std::isfinite(t[c]))
-        return Status::failure(path + ": " + where + " vertex " + std::to_string(v) + " has a non-finite " +
-                               (std::isfinite(b[c]) ? "target" : "base") + " position");
+      if (std::isfinite(b[c]) && std::isfinite(t[c])) continue;
+      const std::string vertex = path + ": " + where + " vertex " + std::to_string(v);
+      if (!std::isfinite(b[c])) return Status::failure(vertex + " has a non-finite base position");
+      if (!std::isfinite(d[c])) return Status::failure(vertex + " has a non-finite target delta");
+      return Status::failure(vertex + "'s target position (base + delta) overflows the float range");
     }
     base->positions.push_back(b);
     moved->positions.push_back(t);
@@ -238,7 +260,8 @@ Status findMorphMesh(const std::string& path, const tinygltf::Model& model, Morp
   }
   const tinygltf::Mesh* mesh = out->mesh;
   if (mesh == nullptr) return Status::failure(path + ": no mesh has morph targets");
-  out->name = "mesh " + std::to_string(meshIndex) + (mesh->name.empty() ? "" : " '" + mesh->name + "'");
+  out->name = "mesh " + std::to_string(meshIndex) +
+              (mesh->name.empty() ? "" : " '" + io_detail::printable(mesh->name, 60) + "'");
   const size_t targetCount = mesh->primitives.front().targets.size();
   for (size_t p = 0; p < mesh->primitives.size(); ++p) {
     if (mesh->primitives[p].targets.size() != targetCount)
@@ -270,18 +293,21 @@ Status readTarget(const std::string& path, const tinygltf::Model& model, const M
 
 }  // namespace
 
-Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
+namespace {
+
+Status readPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
   tinygltf::Model model;
   if (Status s = loadModelImpl(path, &model); !s) return s;
   MorphMesh m;
   if (Status s = findMorphMesh(path, model, &m); !s) return s;
   size_t chosen = 0;
   if (!findTarget(m.targets, target, &chosen))
-    return Status::failure(path + ": no morph target '" + target + "' (targets: " + listTargets(m.targets) + ")");
+    return Status::failure(path + ": no morph target '" + io_detail::printable(target, 60) +
+                           "' (targets: " + listTargets(m.targets) + ")");
   return readTarget(path, model, m, chosen, from, to);
 }
 
-Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets) {
+Status readRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets) {
   tinygltf::Model model;
   if (Status s = loadModelImpl(path, &model); !s) return s;
   MorphMesh m;
@@ -299,7 +325,7 @@ Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh
   return Status::success();
 }
 
-Status readGltfRigWeights(const std::string& path, RigWeights* out) {
+Status readWeightsAnimation(const std::string& path, RigWeights* out) {
   tinygltf::Model model;
   if (Status s = loadModelImpl(path, &model); !s) return s;
   MorphMesh m;
@@ -349,6 +375,20 @@ Status readGltfRigWeights(const std::string& path, RigWeights* out) {
     }
   }
   return Status::failure(path + ": no animation of the weights of " + m.name);
+}
+
+}  // namespace
+
+Status readGltfPair(const std::string& path, const std::string& target, Mesh* from, Mesh* to) {
+  return io_detail::guarded(path, "the glTF file", [&] { return readPair(path, target, from, to); });
+}
+
+Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets) {
+  return io_detail::guarded(path, "the glTF file", [&] { return readRig(path, neutral, targets); });
+}
+
+Status readGltfRigWeights(const std::string& path, RigWeights* out) {
+  return io_detail::guarded(path, "the glTF file", [&] { return readWeightsAnimation(path, out); });
 }
 
 }  // namespace morph

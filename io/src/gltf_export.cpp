@@ -336,9 +336,7 @@ Status denseAccessor(const std::string& path, const tinygltf::Model& model, int 
   return Status::success();
 }
 
-}  // namespace
-
-Status importGltfPlan(const std::string& path, Plan* out) {
+Status importPlan(const std::string& path, Plan* out) {
   tinygltf::Model model;
   if (Status s = io_detail::loadGltfModel(path, &model); !s) return s;
   const tinygltf::Mesh* mesh = nullptr;
@@ -417,6 +415,12 @@ Status importGltfPlan(const std::string& path, Plan* out) {
   plan.report.chosen = 0;
   *out = std::move(plan);
   return Status::success();
+}
+
+}  // namespace
+
+Status importGltfPlan(const std::string& path, Plan* out) {
+  return io_detail::guarded(path, "the glTF file", [&] { return importPlan(path, out); });
 }
 
 }  // namespace morph

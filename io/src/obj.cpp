@@ -1,15 +1,10 @@
-// Reading Wavefront OBJ meshes, choosing a reader by extension, and the helpers
-// the readers share (io_detail, declared in detail.h).
+// Reading Wavefront OBJ meshes, choosing a reader by extension, and the number
+// and extension helpers the readers share (io_detail, declared in detail.h).
 //
 // The parser reads the whole file into memory and walks it with pointers; it
 // keeps only `v` positions and `f` corners' vertex indices.
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -26,54 +21,8 @@
 namespace morph {
 namespace io_detail {
 
-Status readWholeFile(const std::string& path, std::string* contents) {
-  const auto cannotOpen = [&](int error) {
-    return Status::failure(path + ": cannot open (" + std::strerror(error) + ")");
-  };
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return cannotOpen(errno);
-  struct stat info {};
-  if (::fstat(fd, &info) != 0 || S_ISDIR(info.st_mode)) {
-    const int error = S_ISDIR(info.st_mode) ? EISDIR : errno;
-    ::close(fd);
-    return cannotOpen(error);
-  }
-  contents->clear();
-  if (S_ISREG(info.st_mode) && info.st_size > 0) contents->reserve(static_cast<size_t>(info.st_size));
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n == 0) break;
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
-      return Status::failure(path + ": cannot read (" + std::strerror(error) + ")");
-    }
-    contents->append(buffer, static_cast<size_t>(n));
-  }
-  ::close(fd);
-  return Status::success();
-}
-
-std::string printable(const std::string& text, size_t max) {
-  static const char* const kHex = "0123456789abcdef";
-  std::string out;
-  for (unsigned char c : text) {
-    if (out.size() >= max) return out + "…";
-    if (c >= 0x20 && c < 0x7f) {
-      out += char(c);
-    } else {
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  return out;
-}
-
 std::string parseFloat(const char* begin, const char* end, float* out) {
-  const auto quoted = [&] { return "'" + std::string(begin, end) + "'"; };
+  const auto quoted = [&] { return "'" + printable(std::string_view(begin, static_cast<size_t>(end - begin)), 40) + "'"; };
   const char* p = begin;
   if (p != end && *p == '+') ++p;  // from_chars does not take a leading '+'
   if (p == end || (p != begin && *p == '-')) return quoted() + " is not a number";
@@ -131,6 +80,11 @@ inline bool skipInteger(const char** p, const char* end) {
   return true;
 }
 
+// A token for a message: escaped, at most 40 characters.
+std::string shown(const char* begin, const char* end) {
+  return io_detail::printable(std::string_view(begin, static_cast<size_t>(end - begin)), 40);
+}
+
 struct ForwardReference {
   size_t line;
   int64_t index;
@@ -142,6 +96,7 @@ class ObjParser {
 
   Status parse(const std::string& text) {
     const char* p = text.data();
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) p += 3;  // a UTF-8 byte order mark
     const char* const end = p + text.size();
     while (p < end) {
       ++line_;
@@ -195,7 +150,7 @@ class ObjParser {
       const auto result = std::from_chars(token, tokenEnd, index);
       const char* q = result.ptr;
       if (result.ec == std::errc::result_out_of_range)
-        return error("face index '" + std::string(token, q) + "' is out of range");
+        return error("face index '" + shown(token, q) + "' is out of range");
       bool formed = result.ec == std::errc();
       if (formed && q != tokenEnd && *q == '/') {  // i/t, i//n, i/t/n
         ++q;
@@ -205,7 +160,7 @@ class ObjParser {
           formed = skipInteger(&q, tokenEnd);
         }
       }
-      if (!formed || q != tokenEnd) return error("malformed face corner '" + std::string(token, tokenEnd) + "'");
+      if (!formed || q != tokenEnd) return error("malformed face corner '" + shown(token, tokenEnd) + "'");
       if (index == 0) return error("face index 0 is invalid (OBJ indices start at 1)");
       if (index < 0) {
         if (-index > sofar)
@@ -249,26 +204,34 @@ class ObjParser {
 }  // namespace
 
 Status readObj(const std::string& path, Mesh* out) {
-  std::string text;
-  if (Status s = io_detail::readWholeFile(path, &text); !s) return s;
-  // OBJ is text: a NUL byte means binary data (a wrong file or a wrong name).
-  if (const size_t nul = text.find('\0'); nul != std::string::npos)
-    return Status::failure(path + ": binary data (a NUL byte at offset " + std::to_string(nul) +
-                           "): not an OBJ text file");
-  Mesh mesh;
-  // A rough guess that avoids most regrowth.
-  mesh.positions.reserve(text.size() / 80);
-  mesh.triangles.reserve(text.size() / 80);
-  if (Status s = ObjParser(path, &mesh).parse(text); !s) return s;
-  *out = std::move(mesh);
-  return Status::success();
+  return io_detail::guarded(path, "the OBJ file", [&]() -> Status {
+    // OBJ is text: a NUL byte means binary data (a wrong file or a wrong name),
+    // found as the file is read.
+    const auto text_only = [](const char* data, size_t size, uint64_t offset) -> std::string {
+      const void* nul = std::memchr(data, 0, size);
+      if (nul == nullptr) return {};
+      return "binary data (a NUL byte at offset " +
+             std::to_string(offset + static_cast<uint64_t>(static_cast<const char*>(nul) - data)) +
+             "): not an OBJ text file";
+    };
+    std::string text;
+    if (Status s = io_detail::readWholeFile(path, &text, text_only); !s) return s;
+    Mesh mesh;
+    // A rough guess that avoids most regrowth.
+    mesh.positions.reserve(text.size() / 80);
+    mesh.triangles.reserve(text.size() / 80);
+    if (Status s = ObjParser(path, &mesh).parse(text); !s) return s;
+    *out = std::move(mesh);
+    return Status::success();
+  });
 }
 
 Status readMesh(const std::string& path, Mesh* out) {
   const std::string extension = io_detail::lowerExtension(path);
   if (extension == ".obj") return readObj(path, out);
   if (extension == ".ply") return readPly(path, out);
-  return Status::failure(path + ": unknown mesh format '" + extension + "' (expected .obj or .ply)");
+  return io_detail::finish(path, Status::failure(path + ": unknown mesh format '" + extension +
+                                                 "' (expected .obj or .ply)"));
 }
 
 }  // namespace morph

@@ -123,7 +123,7 @@ class AsciiBody {
     const char* q = p_;
     while (q != end_ && (*q == ' ' || *q == '\t' || *q == '\r')) ++q;
     if (q == end_ || *q == '\n') return true;
-    *why = at() + element + " " + std::to_string(index) + " has more values on its line than the header's " +
+    *why = at() + io_detail::printable(element, 40) + " " + std::to_string(index) + " has more values on its line than the header's " +
            std::to_string(properties) + " propert" + (properties == 1 ? "y" : "ies");
     return false;
   }
@@ -220,12 +220,26 @@ bool parseCount(const std::string& word, uint64_t* count) {
   return result.ec == std::errc() && result.ptr == word.data() + word.size();
 }
 
+// The bytes a PLY file starts with: an optional UTF-8 byte order mark, then
+// the magic line "ply" (LF or CRLF). Returns the offset of "ply", or npos.
+size_t magicOffset(const char* data, size_t size) {
+  const size_t start = size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+  const size_t n = size - start;
+  const char* p = data + start;
+  if (n < 4 || std::memcmp(p, "ply", 3) != 0) return std::string::npos;
+  if (p[3] == '\n' || (p[3] == '\r' && n > 4 && p[4] == '\n')) return start;
+  return std::string::npos;
+}
+
+constexpr const char* kNotPly = "not a PLY file";
+
+// A word of the header for a message: escaped, at most 40 characters.
+std::string shown(const std::string& word) { return io_detail::printable(word, 40); }
+
 Status parseHeader(const std::string& path, const std::string& text, Header* header) {
-  const auto notPly = [&] { return Status::failure(path + ": not a PLY file"); };
-  if (text.compare(0, 3, "ply") != 0 || text.size() < 4 ||
-      (text[3] != '\n' && !(text[3] == '\r' && text.size() > 4 && text[4] == '\n')))
-    return notPly();
-  size_t pos = text.find('\n') + 1;
+  const size_t start = magicOffset(text.data(), text.size());
+  if (start == std::string::npos) return Status::failure(path + ": " + kNotPly);
+  size_t pos = text.find('\n', start) + 1;
   size_t line = 1;
   bool haveFormat = false;
   for (;;) {
@@ -253,7 +267,7 @@ Status parseHeader(const std::string& path, const std::string& text, Header* hea
       if (words[1] == "ascii") header->format = Format::Ascii;
       else if (words[1] == "binary_little_endian") header->format = Format::BinaryLittleEndian;
       else if (words[1] == "binary_big_endian") header->format = Format::BinaryBigEndian;
-      else return error("unknown format '" + words[1] + "'");
+      else return error("unknown format '" + shown(words[1]) + "'");
       haveFormat = true;
     } else if (keyword == "element") {
       Element element;
@@ -270,15 +284,15 @@ Status parseHeader(const std::string& path, const std::string& text, Header* hea
                           : "property needs a type and a name");
       property.list = list;
       if (list && !typeFromName(words[2], &property.countType))
-        return error("unknown property type '" + words[2] + "'");
+        return error("unknown property type '" + shown(words[2]) + "'");
       if (list && !isInteger(property.countType))
-        return error("list count type '" + words[2] + "' is not an integer type");
+        return error("list count type '" + shown(words[2]) + "' is not an integer type");
       const std::string& typeName = words[list ? 3 : 1];
-      if (!typeFromName(typeName, &property.type)) return error("unknown property type '" + typeName + "'");
+      if (!typeFromName(typeName, &property.type)) return error("unknown property type '" + shown(typeName) + "'");
       property.name = words.back();
       header->elements.back().properties.push_back(std::move(property));
     } else {
-      return error("unknown header line '" + io_detail::printable(keyword, 40) + "'");
+      return error("unknown header line '" + shown(keyword) + "'");
     }
   }
 }
@@ -322,7 +336,7 @@ class BodyReader {
   static std::string plural(const Element& element) {
     if (element.name == "vertex") return "vertices";
     if (element.name == "face") return "faces";
-    return "'" + element.name + "' elements";
+    return "'" + shown(element.name) + "' elements";
   }
 
   Status truncated(const Element& element, uint64_t done) const {
@@ -346,8 +360,8 @@ class BodyReader {
     Value value;
     if (!body_->read(property.countType, &value, &why_)) return false;
     if (value.i < 0) {
-      why_ = path_ + ": " + element.name + " " + std::to_string(index) + " has a negative " +
-             property.name + " length " + std::to_string(value.i);
+      why_ = path_ + ": " + shown(element.name) + " " + std::to_string(index) + " has a negative " +
+             shown(property.name) + " length " + std::to_string(value.i);
       return false;
     }
     *count = static_cast<uint64_t>(value.i);
@@ -403,7 +417,7 @@ class BodyReader {
     if (list < 0) return Status::failure(path_ + ": the face element has no vertex_indices list");
     const Property& indices = element.properties[static_cast<size_t>(list)];
     if (!indices.list || !isInteger(indices.type))
-      return Status::failure(path_ + ": face property '" + indices.name + "' is not a list of integers");
+      return Status::failure(path_ + ": face property '" + shown(indices.name) + "' is not a list of integers");
     mesh->triangles.reserve(std::min<uint64_t>(element.count, bytesLeft_ / 4 + 1));
     std::vector<uint32_t> corners;
     for (uint64_t f = 0; f < element.count; ++f) {
@@ -455,33 +469,32 @@ class BodyReader {
   std::string why_;
 };
 
-template <class Body>
-Status readBody(const std::string& path, const Header& header, Body* body, size_t bytesLeft, Mesh* mesh) {
-  return BodyReader<Body>(path, header, body, bytesLeft).read(mesh);
-}
-
 }  // namespace
 
 Status readPly(const std::string& path, Mesh* out) {
-  std::string text;
-  if (Status s = io_detail::readWholeFile(path, &text); !s) return s;
-  Header header;
-  if (Status s = parseHeader(path, text, &header); !s) return s;
-  const size_t bytesLeft = text.size() - header.bodyOffset;
-  Mesh mesh;
-  Status s;
-  if (header.format == Format::Ascii) {
-    AsciiBody body(path, text.data() + header.bodyOffset, text.data() + text.size(), header.bodyLine);
-    s = readBody(path, header, &body, bytesLeft, &mesh);
-  } else {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-    BinaryBody body(bytes + header.bodyOffset, bytes + text.size(),
-                    header.format == Format::BinaryBigEndian);
-    s = readBody(path, header, &body, bytesLeft, &mesh);
-  }
-  if (!s) return s;
-  *out = std::move(mesh);
-  return Status::success();
+  return io_detail::guarded(path, "the PLY file", [&]() -> Status {
+    const auto magic = [](const char* data, size_t size, uint64_t offset) -> std::string {
+      return offset > 0 || magicOffset(data, size) != std::string::npos ? std::string() : kNotPly;
+    };
+    std::string text;
+    if (Status s = io_detail::readWholeFile(path, &text, magic); !s) return s;
+    Header header;
+    if (Status s = parseHeader(path, text, &header); !s) return s;
+    const size_t bytesLeft = text.size() - header.bodyOffset;
+    Mesh mesh;
+    Status s;
+    if (header.format == Format::Ascii) {
+      AsciiBody body(path, text.data() + header.bodyOffset, text.data() + text.size(), header.bodyLine);
+      s = BodyReader<AsciiBody>(path, header, &body, bytesLeft).read(&mesh);
+    } else {
+      const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+      BinaryBody body(bytes + header.bodyOffset, bytes + text.size(), header.format == Format::BinaryBigEndian);
+      s = BodyReader<BinaryBody>(path, header, &body, bytesLeft).read(&mesh);
+    }
+    if (!s) return s;
+    *out = std::move(mesh);
+    return Status::success();
+  });
 }
 
 }  // namespace morph

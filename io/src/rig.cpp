@@ -29,16 +29,21 @@ std::vector<std::string> splitFields(const std::string& line) {
 
 }  // namespace
 
-Status readRigMeshes(const std::string& neutral_path, const std::vector<std::string>& target_paths, Mesh* neutral,
-                     std::vector<NamedMesh>* targets) {
+namespace {
+
+// readRigMeshes; *current names the file being read.
+Status readMeshes(const std::string& neutral_path, const std::vector<std::string>& target_paths, Mesh* neutral,
+                  std::vector<NamedMesh>* targets, const std::string** current) {
   Mesh n;
   if (Status s = readMesh(neutral_path, &n); !s) return s;
   std::vector<NamedMesh> list;
   std::map<std::string, std::string> seen;  // name → path
   for (const std::string& path : target_paths) {
+    *current = &path;
     const std::string name = std::filesystem::path(path).stem().string();
     if (auto it = seen.find(name); it != seen.end())
-      return Status::failure(path + ": target name '" + name + "' is also " + it->second + "'s");
+      return io_detail::finish(path, Status::failure(path + ": target name '" + io_detail::printable(name, 60) +
+                                                     "' is also " + io_detail::printablePath(it->second) + "'s"));
     seen[name] = path;
     NamedMesh m;
     m.name = name;
@@ -50,8 +55,22 @@ Status readRigMeshes(const std::string& neutral_path, const std::vector<std::str
   return Status::success();
 }
 
-Status parseRigWeights(const std::string& path, const std::string& text, const std::vector<std::string>& target_names,
-                       RigWeights* out) {
+}  // namespace
+
+Status readRigMeshes(const std::string& neutral_path, const std::vector<std::string>& target_paths, Mesh* neutral,
+                     std::vector<NamedMesh>* targets) {
+  const std::string* current = &neutral_path;
+  try {
+    return readMeshes(neutral_path, target_paths, neutral, targets, &current);
+  } catch (const std::bad_alloc&) {
+    return io_detail::outOfMemory(*current, "the rig's meshes");
+  }
+}
+
+namespace {
+
+Status parseWeights(const std::string& path, const std::string& text, const std::vector<std::string>& target_names,
+                    RigWeights* out) {
   std::map<std::string, size_t> index;
   for (size_t k = 0; k < target_names.size(); ++k) index[target_names[k]] = k;
   std::vector<size_t> columns;  // column → target
@@ -74,12 +93,14 @@ Status parseRigWeights(const std::string& path, const std::string& text, const s
         auto it = index.find(name);
         if (it == index.end()) {
           std::string known;
-          for (size_t k = 0; k < target_names.size() && k < 8; ++k) known += (k ? ", " : "") + target_names[k];
+          for (size_t k = 0; k < target_names.size() && k < 8; ++k)
+            known += (k ? ", " : "") + io_detail::printable(target_names[k], 40);
           if (target_names.size() > 8) known += ", …";
-          return Status::failure(where + "'" + name + "' is not a target (targets: " +
+          return Status::failure(where + "'" + io_detail::printable(name, 60) + "' is not a target (targets: " +
                                  (known.empty() ? std::string("none") : known) + ")");
         }
-        if (used[it->second]) return Status::failure(where + "target '" + name + "' is named twice");
+        if (used[it->second])
+          return Status::failure(where + "target '" + io_detail::printable(name, 60) + "' is named twice");
         used[it->second] = true;
         columns.push_back(it->second);
       }
@@ -96,7 +117,8 @@ Status parseRigWeights(const std::string& path, const std::string& text, const s
       if (std::string why = io_detail::parseFloat(f.data(), f.data() + f.size(), &value); !why.empty())
         return Status::failure(where + "column " + std::to_string(c + 1) + ": " + why);
       if (!(value >= 0.0f && value <= 1.0f))
-        return Status::failure(where + "column " + std::to_string(c + 1) + ": weight " + f + " is outside [0, 1]");
+        return Status::failure(where + "column " + std::to_string(c + 1) + ": weight " + io_detail::printable(f, 40) +
+                               " is outside [0, 1]");
       frame[columns[c]] = value;
     }
     w.frames.push_back(std::move(frame));
@@ -107,10 +129,19 @@ Status parseRigWeights(const std::string& path, const std::string& text, const s
   return Status::success();
 }
 
+}  // namespace
+
+Status parseRigWeights(const std::string& path, const std::string& text, const std::vector<std::string>& target_names,
+                       RigWeights* out) {
+  return io_detail::guarded(path, "the weights", [&] { return parseWeights(path, text, target_names, out); });
+}
+
 Status readRigWeights(const std::string& path, const std::vector<std::string>& target_names, RigWeights* out) {
-  std::string text;
-  if (Status s = io_detail::readWholeFile(path, &text); !s) return s;
-  return parseRigWeights(path, text, target_names, out);
+  return io_detail::guarded(path, "the weights", [&]() -> Status {
+    std::string text;
+    if (Status s = io_detail::readWholeFile(path, &text); !s) return s;
+    return parseWeights(path, text, target_names, out);
+  });
 }
 
 }  // namespace morph
