@@ -1,16 +1,51 @@
 // The morph command line: wires files → mesh pair → plan → frames.
+#include <cstdint>
 #include <cstdio>
 #include <map>
+#include <new>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "morph/io.h"
 #include "run.h"
 
 using namespace morph;
 using namespace morph::tools;
 
-int main(int argc, char** argv) {
+namespace {
+
+// --max-input-bytes on every subcommand that reads meshes: the readers' input
+// limit (morph/io.h setMaxInputBytes), set as soon as it is parsed, before any
+// subcommand runs. A value that is not a whole number ≥ 1 is a usage error
+// (exit 2).
+void addInputLimit(CLI::App& app) {
+  for (CLI::App* cmd : app.get_subcommands({})) {
+    const std::string name = cmd->get_name();
+    if (name != "run" && name != "plot" && name != "render" && name != "quality" && name != "rig" &&
+        name != "bench")
+      continue;
+    cmd->add_option_function<std::string>(
+           "--max-input-bytes",
+           [name](const std::string& text) {
+             uint64_t bytes = 0;
+             const bool digits = !text.empty() && text.size() <= 19 &&
+                                 text.find_first_not_of("0123456789") == std::string::npos;
+             if (digits) bytes = std::stoull(text);
+             if (!digits || bytes == 0)
+               throw CLI::ValidationError("morph " + name + ": --max-input-bytes must be a whole number of bytes, " +
+                                              "at least 1 (got '" + text + "')",
+                                          2);
+             setMaxInputBytes(bytes);
+           },
+           "the most bytes read from one input file (a glTF file and its buffers together; default 4 GiB)")
+        ->type_name("BYTES")
+        ->trigger_on_parse();
+  }
+}
+
+int morphMain(int argc, char** argv) {
   CLI::App app{"morph: morph one mesh into another along circular arcs (Ilie et al. 2011, and beyond)"};
   app.require_subcommand(1);
 
@@ -73,6 +108,7 @@ int main(int argc, char** argv) {
   registerRender(app, &exit_code);
   registerQuality(app, &exit_code);
   registerRig(app, &exit_code);
+  addInputLimit(app);
 
   try {
     app.parse(argc, argv);
@@ -93,4 +129,15 @@ int main(int argc, char** argv) {
   }
   if (demo_cmd->parsed()) return demoCommand(demo_dir, demo_quiet);
   return exit_code;  // a registered subcommand ran in its callback
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return morphMain(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("morph: out of memory\n", stderr);
+    return 1;
+  }
 }
