@@ -245,3 +245,100 @@ write("glb_truncated.glb", glb[: len(glb) // 2])
 expect("glb_truncated.glb", "a GLB cut in half", "{} --target 0", "fail: is not valid glTF")
 write("glb_garbage.glb", bytes((i * 53 + 1) % 256 for i in range(256)))
 expect("glb_garbage.glb", "binary garbage with a .glb name", "{} --target 0", "fail: is not valid glTF")
+
+# ---- Hostile input (issue 13) -----------------------------------------------
+# glTF resources stay inside the asset's folder: each of these URIs names a
+# readable file outside it (tinygltf read /etc/passwd into the frames).
+def glb_of(text):
+    chunk = text.encode() + b" " * (-len(text.encode()) % 4)
+    return struct.pack("<4sII", b"glTF", 2, 20 + len(chunk)) + struct.pack("<I4s", len(chunk), b"JSON") + chunk
+
+
+PASSWD_UP = "../" * 12 + "etc/passwd"
+for name, uri, fault in [
+        ("gltf_uri_absolute.gltf", "/etc/passwd", "is an absolute path"),
+        ("gltf_uri_climbs.gltf", PASSWD_UP, "climbs out of the asset's folder"),
+        ("gltf_uri_climbs_encoded.gltf", "%2e%2e/" * 12 + "etc/passwd", "climbs out of the asset's folder"),
+        ("gltf_uri_scheme.gltf", "file:///etc/passwd", "has a URI scheme")]:
+    write(name, gltf(uri=uri)[0])
+    expect(name, f"a buffer URI '{uri}' outside the asset's folder", "{} --target 0", "fail: " + fault)
+write("glb_uri_climbs.glb", glb_of(gltf(uri=PASSWD_UP)[0]))
+expect("glb_uri_climbs.glb", "a GLB whose buffer URI climbs to /etc/passwd", "{} --target 0",
+       "fail: climbs out of the asset's folder")
+
+
+def add_image(doc):
+    doc["images"] = [{"uri": "/etc/passwd"}]
+
+
+write("gltf_image_uri_absolute.gltf", gltf(extra_mesh=add_image)[0])
+expect("gltf_image_uri_absolute.gltf", "a valid asset whose image URI is /etc/passwd (images are never read)",
+       "{} --target 0", "fail: image 0 ('/etc/passwd') is an absolute path")
+link = os.path.join(HERE, "gltf_uri_symlink_out.bin")
+if os.path.lexists(link):
+    os.remove(link)
+os.symlink("../CMakeLists.txt", link)
+write("gltf_uri_symlink_out.gltf", gltf(uri="gltf_uri_symlink_out.bin")[0])
+expect("gltf_uri_symlink_out.gltf", "the buffer's file is a symbolic link to tests/CMakeLists.txt, outside the folder",
+       "{} --target 0", "fail: lies outside the asset's folder (through a symbolic link)")
+# The buffer's file shorter than byteLength (the message must not tell its
+# size, 60: tests/io checks that), and longer (only byteLength is read).
+write("gltf_buffer_short.bin", blob[:60])
+write("gltf_buffer_short.gltf", gltf(uri="gltf_buffer_short.bin")[0])
+expect("gltf_buffer_short.gltf", "the buffer's file has 60 of its 108 bytes", "{} --target 0",
+       f"fail: is shorter than its byteLength {len(blob)}")
+write("gltf_buffer_longer.bin", blob + b"\1" * 1000)
+write("gltf_buffer_longer.gltf", gltf(uri="gltf_buffer_longer.bin")[0])
+expect("gltf_buffer_longer.gltf", "valid: the buffer's file is 1000 bytes longer than byteLength", "{} --target 0",
+       "ok: vertices=4 triangles=4")
+
+
+# 20,000 nested arrays in extras: 40 KB that overflowed tinygltf's recursion (SIGSEGV).
+def deep_extras(doc):
+    doc["extras"] = "DEEP"
+
+
+deep = gltf(extra_mesh=deep_extras)[0].replace('"DEEP"', "[" * 20000 + "]" * 20000)
+write("gltf_deep_nesting.gltf", deep)
+expect("gltf_deep_nesting.gltf", "20,000 nested arrays in extras", "{} --target 0",
+       "fail: JSON nested deeper than 64 levels")
+write("glb_deep_nesting.glb", glb_of(deep))
+expect("glb_deep_nesting.glb", "20,000 nested arrays in the GLB's JSON chunk", "{} --target 0",
+       "fail: JSON nested deeper than 64 levels")
+write("gltf_not_json_start.gltf", bytes((i * 29 + 3) % 256 for i in range(300)))
+expect("gltf_not_json_start.gltf", "binary garbage with a .gltf name", "{} --target 0",
+       "fail: JSON that does not start with '{'")
+
+
+def terminal_names(doc):
+    doc["meshes"][0]["extras"]["targetNames"] = ["\x1b]0;pwned\x07"]
+
+
+write("gltf_target_names_escaped.gltf", gltf(extra_mesh=terminal_names)[0])
+expect("gltf_target_names_escaped.gltf", "a target name that sets the terminal's title: shown escaped",
+       "{} --target smile", "fail: (targets: \\x1b]0;pwned\\x07)")
+write("gltf_overflow.gltf", gltf(positions=TETRA_V[:3] + [(0, 0, 3e38)], deltas=((0, 0, 0),) * 3 + ((0, 0, 3e38),))[0])
+expect("gltf_overflow.gltf", "base 3e38 plus delta 3e38: finite numbers whose sum is not a float",
+       "{} --target 0", "fail: target position (base + delta) overflows the float range")
+
+# A UTF-8 byte order mark: the first vertex was lost to it, and with a fifth,
+# unused vertex the shifted faces still made a valid mesh (exit 0).
+write("obj_bom.obj", "\ufeff" + obj(TETRA_V + [(5, 5, 5)], TETRA_F))
+expect("obj_bom.obj", "valid: a byte order mark, then the tetrahedron and an unused fifth vertex", "{} {}",
+       "ok: vertices=5 isolated_vertices=1")
+write("ply_bom.ply", "\ufeff" + ply_ascii(TETRA_V, F0))
+expect("ply_bom.ply", "valid: a byte order mark, then an ascii PLY tetrahedron", "{} good.obj",
+       "ok: vertices=4 triangles=4")
+write("obj_escape_token.obj", obj(TETRA_V, TETRA_F[:3]) + "f 2 3 \x1b[2J\x07\n")
+expect("obj_escape_token.obj", "a face corner that clears the terminal and rings: shown escaped", "{} good.obj",
+       "fail: malformed face corner '\\x1b[2J\\x07'")
+write("obj_long_token.obj", obj(TETRA_V, TETRA_F[:3]) + "f 2 3 " + "x" * 100000 + "\n")
+expect("obj_long_token.obj", "a 100,000-character face corner: the message shows its start", "{} good.obj",
+       "fail: malformed face corner '" + "x" * 40 + "…'")
+write("ply_escape_element.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nelement \x1b[5m 2\nproperty int a\nend_header\n0 0 0\n")
+expect("ply_escape_element.ply", "an element named by a terminal escape (blink), then no body for it", "{} good.obj",
+       "fail: expected 2 '\\x1b[5m' elements")
+write("obj_input_limit.obj", obj(TETRA_V, TETRA_F))
+expect("obj_input_limit.obj", "a valid 64-byte OBJ read with --max-input-bytes 50", "{} good.obj --max-input-bytes 50",
+       "fail: larger than the input limit of 50 bytes")
