@@ -96,8 +96,8 @@ class ObjParser {
 
   Status parse(const std::string& text) {
     const char* p = text.data();
-    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) p += 3;  // a UTF-8 byte order mark
     const char* const end = p + text.size();
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) p += 3;  // a UTF-8 byte order mark
     while (p < end) {
       ++line_;
       const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
