@@ -13,6 +13,7 @@
 #pragma once
 
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -67,6 +68,22 @@ class Scratch {
     return path;
   }
 
+  /// Creates the folder DIR/NAME (removed at exit, after what is in it).
+  std::string folder(const std::string& name) {
+    const std::string path = dir_ + "/" + name;
+    MORPH_FUZZ_CHECK(::mkdir(path.c_str(), 0700) == 0);
+    folders_.push_back(path);
+    return path;
+  }
+
+  /// Creates DIR/NAME as a symbolic link to `target`.
+  void symlink(const std::string& target, const std::string& name) {
+    MORPH_FUZZ_CHECK(::symlink(target.c_str(), path(name).c_str()) == 0);
+  }
+
+  /// Creates DIR/NAME as a FIFO that nobody writes.
+  void fifo(const std::string& name) { MORPH_FUZZ_CHECK(::mkfifo(path(name).c_str(), 0600) == 0); }
+
  private:
   Scratch() {
     const char* tmp = std::getenv("TMPDIR");
@@ -76,6 +93,7 @@ class Scratch {
   }
   ~Scratch() {
     for (const std::string& file : files_) ::unlink(file.c_str());
+    for (auto it = folders_.rbegin(); it != folders_.rend(); ++it) ::rmdir(it->c_str());
     ::rmdir(dir_.c_str());
   }
   void remember(const std::string& path) {
@@ -86,6 +104,7 @@ class Scratch {
 
   std::string dir_;
   std::vector<std::string> files_;
+  std::vector<std::string> folders_;
 };
 
 /// A failed reader's message: one line, starting with "PATH:".
