@@ -7,3 +7,6 @@ target_link_libraries(morph_memory_bench PRIVATE morph_engine_internal morph_sha
 # One-off builds in a fresh process (README "Measured", cold and warm heap).
 add_executable(morph_first_builds first_builds.cpp)
 target_link_libraries(morph_first_builds PRIVATE morph_engine_internal morph_shapes)
+# ARAP create + three keys' shapes at 10k, 100k and 1M vertices (docs/measurements.md).
+add_executable(morph_arap_bench arap_bench.cpp)
+target_link_libraries(morph_arap_bench PRIVATE morph_engine_internal morph_shapes benchmark::benchmark)
