@@ -54,8 +54,8 @@ void BM_ArapCreateAndKeys(benchmark::State& state) {
     if (!ArapInterpolation::create(pair, &arap)) std::abort();
     const auto created = std::chrono::steady_clock::now();
     create_s += secondsSince(start);
-    std::vector<std::vector<glm::dvec3>> shapes(keys.size(), std::vector<glm::dvec3>(pair.vertexCount()));
-    for (size_t k = 0; k < keys.size(); ++k) arap.shape(keys[k], shapes[k].data());
+    std::vector<std::vector<glm::dvec3>> shapes;
+    arap.shapes(keys, &shapes);
     keys_s += secondsSince(created);
     benchmark::DoNotOptimize(shapes.data());
   }

@@ -15,4 +15,5 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/morphConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/morphConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/morphConfig.cmake ${PROJECT_BINARY_DIR}/morphConfigVersion.cmake
+  ${CMAKE_CURRENT_LIST_DIR}/morph_cholmod.cmake
   DESTINATION ${MORPH_INSTALL_CMAKEDIR})

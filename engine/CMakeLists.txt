@@ -5,6 +5,11 @@
 # methods' builders under src/, one folder per idea (stages/, paper/, axis/,
 # arap/, regions/), never installed.
 find_package(Eigen3 REQUIRED NO_MODULE)
+# CHOLMOD: the ARAP system's supernodal Cholesky (arap/system.cpp).
+include(${PROJECT_SOURCE_DIR}/cmake/morph_cholmod.cmake)
+if(NOT MORPH_CHOLMOD_FOUND)
+  message(FATAL_ERROR "CHOLMOD (SuiteSparse) not found: on Debian, apt-get install libsuitesparse-dev (packages.txt)")
+endif()
 
 file(GLOB_RECURSE MORPH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(morph_engine STATIC ${MORPH_ENGINE_SOURCES})
@@ -14,7 +19,8 @@ target_include_directories(morph_engine
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE Threads::Threads
-  $<BUILD_INTERFACE:Eigen3::Eigen>)  # header-only: nothing for consumers to link
+  $<BUILD_INTERFACE:Eigen3::Eigen>  # header-only: nothing for consumers to link
+  SuiteSparse::CHOLMOD)             # linked by consumers of the static library too (morphConfig.cmake)
 
 # The internal stages, for this project's own tests, benchmarks, fuzzers and
 # conformance suite: the engine plus its src/ include path. Not installed.
@@ -29,9 +35,14 @@ set_target_properties(morph_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # fuse differently); sqrt without errno and no trapping-math, so that the
 # branch-free lane loops have no control flow and GCC vectorises them. None of
 # the three changes a computed value.
+# The ARAP right-hand sides and triangular solves (arap/keys.cpp,
+# arap/system.cpp) must give the same bits for one key and for several: no FMA
+# contraction there either.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/evaluate.cpp PROPERTIES
     COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+  set_source_files_properties(src/arap/keys.cpp src/arap/system.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
 endif()
 
 if(MORPH_INSTALL)

@@ -138,7 +138,7 @@ Status Morph::create(const MeshPair& pair, const MethodSpec& method, const PlanO
   auto plan = std::make_shared<Plan>();
   if (method.id == MethodId::Arap) {
     auto arap = std::make_shared<ArapInterpolation>();
-    if (Status s = ArapInterpolation::create(pair, arap.get()); !s) return s;
+    if (Status s = ArapInterpolation::create(pair, arap.get(), options.threads); !s) return s;
     if (Status s = buildMidpointPlan(pair, *arap, plan.get()); !s) return s;
     impl->arap = std::move(arap);
   } else {

@@ -87,8 +87,9 @@ const ArapStats& ArapInterpolation::stats() const { return impl_->stats; }
 const std::vector<uint32_t>& ArapInterpolation::components() const { return impl_->component; }
 
 // The steps are those of arap/arap_model.h, in its order.
-Status ArapInterpolation::create(const MeshPair& pair, ArapInterpolation* out) {
+Status ArapInterpolation::create(const MeshPair& pair, ArapInterpolation* out, unsigned threads) {
   auto m = std::make_unique<Impl>();
+  m->threads = threads;
   m->from = pair.from;
   m->to = pair.to;
   Thinnest thinnest;  // the weighted triangle with the smallest angle, for messages
@@ -99,53 +100,38 @@ Status ArapInterpolation::create(const MeshPair& pair, ArapInterpolation* out) {
   decideHalfTurns(pair, *m, &turns);
   alignTriangleTurns(turns, m.get());
   planCentroidPaths(pair, turns, m.get());
-  if (Status s = factorise(assembleStiffness(*m), rows, thinnest, m.get()); !s) return s;
+  buildIncidence(pair.vertexCount(), m.get());
+  UpperColumns k = assembleStiffness(*m, rows);
+  if (Status s = factorise(k, rows, thinnest, m.get()); !s) return s;
   out->impl_ = std::move(m);
   return Status::success();
 }
 
 void ArapInterpolation::shape(double t, glm::dvec3* out) const {
   const Impl& m = *impl_;
-  const size_t n = m.from.size();
   if (t <= 0.0 || t >= 1.0) {
     const std::vector<glm::vec3>& src = t <= 0.0 ? m.from : m.to;
-    for (size_t v = 0; v < n; ++v) out[v] = glm::dvec3(src[v]);
+    for (size_t v = 0; v < src.size(); ++v) out[v] = glm::dvec3(src[v]);
     return;
   }
-  const size_t rows = m.stats.free_vertices;
-  Eigen::MatrixX3d b = Eigen::MatrixX3d::Zero(Eigen::Index(rows), 3);
-  for (const Face& f : m.faces) {
-    const double phi = t * f.angle, c = std::cos(phi), s = std::sin(phi);
-    for (int i = 0; i < 3; ++i) {
-      const uint32_t r = m.row[f.v[i]];
-      if (r == ArapModel::kPinned) continue;
-      // A_f(t)·a∇φ_i = R(tφ)·((1 − t)·a∇φ_i + t·S·a∇φ_i)
-      b.row(r) += turn(f.axis, c, s, (1.0 - t) * f.agrad[i] + t * f.sagrad[i]).transpose();
-    }
-  }
-  Eigen::MatrixX3d x;
-  if (rows > 0) x = m.ldlt.solve(b);
-  std::vector<Vec3> shift(m.stats.components, Vec3::Zero());
-  auto position = [&](uint32_t v) -> Vec3 {
-    const uint32_t r = m.row[v];
-    return r == ArapModel::kPinned ? Vec3::Zero() : Vec3(x.row(r).transpose());
-  };
-  for (const Face& f : m.faces) {
-    const uint32_t c = m.component[f.v[0]];
-    for (int i = 0; i < 3; ++i) shift[c] += (f.area / 3.0) * position(f.v[i]);
-  }
-  for (size_t c = 0; c < shift.size(); ++c) {
-    const Vec3 want = screwPoint(m.centroid_path[c], m.centroid_from[c], m.centroid_to[c], t);
-    shift[c] = want - shift[c] / m.component_area[c];
-  }
-  for (uint32_t v = 0; v < n; ++v) {
-    if (m.row[v] == ArapModel::kLinear) {
-      out[v] = (1.0 - t) * glm::dvec3(m.from[v]) + t * glm::dvec3(m.to[v]);
+  solveKeys(m, {t}, 1, &out);
+}
+
+void ArapInterpolation::shapes(const std::vector<double>& ts, std::vector<std::vector<glm::dvec3>>* out) const {
+  const Impl& m = *impl_;
+  out->resize(ts.size());
+  std::vector<double> inner;
+  std::vector<glm::dvec3*> inner_out;
+  for (size_t k = 0; k < ts.size(); ++k) {
+    (*out)[k].resize(m.from.size());
+    if (ts[k] <= 0.0 || ts[k] >= 1.0) {
+      shape(ts[k], (*out)[k].data());
     } else {
-      const Vec3 p = position(v) + shift[m.component[v]];
-      out[v] = glm::dvec3(p.x(), p.y(), p.z());
+      inner.push_back(ts[k]);
+      inner_out.push_back((*out)[k].data());
     }
   }
+  solveKeys(m, inner, m.threads, inner_out.data());
 }
 
 void ArapInterpolation::shape(double t, glm::vec3* out) const {

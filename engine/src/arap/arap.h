@@ -61,9 +61,10 @@
 // so the normal column of A_f(t) adds the same constant to every x and only
 // A_f(t) restricted to the triangle's plane matters). The normal equations are
 // K·x = b(t) with K the cotangent stiffness matrix of the initial mesh, the
-// same for every t: it is factorised once (Eigen::SimplicialLDLT, AMD
-// ordering) and each shape costs one right-hand side (O(T)) and one pair of
-// triangular solves for the three coordinates.
+// same for every t: it is factorised once (CHOLMOD's supernodal Cholesky,
+// METIS ordering; arap/system.cpp) and each shape costs one right-hand side
+// (O(T)) and one pair of triangular solves for the three coordinates; shapes()
+// solves several keys' right-hand sides in one pass over the factor.
 //
 // Translation is not in the energy (Alexa et al.): it is fixed per connected
 // component. The component's area-weighted surface centroid (weights: the
@@ -129,23 +130,39 @@ class ArapInterpolation {
   ArapInterpolation& operator=(ArapInterpolation&&) noexcept;
 
   /// Computes the per-triangle maps and their polar decompositions and
-  /// factorises the system matrix. O(T) plus the sparse Cholesky
-  /// factorisation. Fails (with a one-line message, "arap: the system matrix
-  /// is not positive definite in floating point (…)", naming the vertex whose
-  /// pivot is not positive and the thinnest weighted triangle) only when the
-  /// factorisation does: every pivot of the LDLT must be positive and finite.
+  /// factorises the system matrix, on `threads` threads (0: one per core;
+  /// the triangles' maps and the matrix's columns are split among them, the
+  /// factorisation runs on the calling thread). The result, and every shape
+  /// from it, is bit-identical for every `threads`. O(T) plus the sparse
+  /// Cholesky factorisation. Fails (with a one-line message, "arap: the
+  /// system matrix is not positive definite in floating point (…)", naming
+  /// the vertex whose pivot is not positive and the thinnest weighted
+  /// triangle) only when the factorisation does: every pivot of the Cholesky
+  /// factor must be positive and finite (or, with another one-line message,
+  /// when CHOLMOD runs out of memory).
   /// In exact arithmetic the matrix always is (every component has a pinned
   /// vertex); in floating point a triangle whose smallest angle has a sine
   /// near the 1e-8 of "degenerate" loses its stiffness to rounding (a pivot
   /// of relative size sine² ≈ 1e-16, the double epsilon) — a triangle just
   /// above the threshold. Writes nothing to *out on failure.
-  static Status create(const MeshPair& pair, ArapInterpolation* out);
+  static Status create(const MeshPair& pair, ArapInterpolation* out, unsigned threads = 0);
 
   /// The shape at time t, in double precision: writes vertexCount() positions
   /// to `out` (caller-owned). t ≤ 0: the initial positions, t ≥ 1: the target
   /// positions, exactly (converted from float). Must not be called on a
   /// default-constructed object.
   void shape(double t, glm::dvec3* out) const;
+
+  /// The shapes at every time of `ts` at once: (*out)[k] is resized to
+  /// vertexCount() positions and receives shape(ts[k]) bit for bit. The
+  /// right-hand sides of all the keys are built together (split over the
+  /// vertices on create()'s threads) and solved in one multi-column pass over
+  /// the factorisation, so K keys cost much less than K calls of shape();
+  /// what is left per key (the centroid rule) runs on those threads too.
+  /// Memory: about 16·(3 + 2·T/V) bytes per vertex per key besides *out (the
+  /// right-hand sides, and a cosine and sine per triangle). The keyed method
+  /// calls it with its 2K − 1 interior keys t = j/(2K).
+  void shapes(const std::vector<double>& ts, std::vector<std::vector<glm::dvec3>>* out) const;
 
   /// The same rounded to float, as frames are written (t ≤ 0 and t ≥ 1 copy
   /// the pair's float positions bit for bit).

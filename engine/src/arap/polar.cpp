@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "arap/arap_model.h"
+#include "stages/parallel.h"
 
 // GCC 12 inlines Eigen's 3×3 JacobiSVD into buildFaces and then warns that
 // its singular values may be used uninitialised (they are always computed):
@@ -52,46 +53,70 @@ void polarDecompose(const Mat3& a, Face* f, ArapStats* st) {
   if (f->angle > kPi - kArapHalfTurn) ++st->half_turns;
 }
 
+// Triangle ti's weighted face into *f, or false for a degenerate one (counted
+// in st->skipped_triangles); keeps the thinnest in *thinnest.
+bool buildFace(const MeshPair& pair, size_t ti, Face* f, ArapStats* st, Thinnest* thinnest) {
+  const Triangle& tri = pair.triangles[ti];
+  if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+    ++st->skipped_triangles;
+    return false;
+  }
+  const Vec3 p0 = eig(pair.from[tri[0]]), p1 = eig(pair.from[tri[1]]), p2 = eig(pair.from[tri[2]]);
+  const Vec3 e1 = p1 - p0, e2 = p2 - p0, nrm = e1.cross(e2);
+  const double nl = nrm.norm();
+  if (!(nl > kDegenerateSine * e1.norm() * e2.norm())) {
+    ++st->skipped_triangles;
+    return false;
+  }
+  // The smallest angle is opposite the shortest edge: its sine is twice the
+  // area over the two longer edges.
+  const double l[3] = {e1.norm(), e2.norm(), (p2 - p1).norm()};
+  const double shortest = std::min({l[0], l[1], l[2]});
+  const double sine = nl * shortest / (l[0] * l[1] * l[2]);
+  if (sine < thinnest->sine) thinnest->sine = sine, thinnest->triangle = ti;
+  std::copy(tri.begin(), tri.end(), f->v);
+  f->area = 0.5 * nl;
+  // Gradients of the hat functions: ∇φ_i = n × (opposite edge) / |n|², the
+  // opposite edge taken counter-clockwise.
+  const Vec3 nn = nrm / (nl * nl);
+  f->grad[0] = nn.cross(p2 - p1);
+  f->grad[1] = nn.cross(p0 - p2);
+  f->grad[2] = nn.cross(p1 - p0);
+  polarDecompose(triangleMap(pair, tri, e1, e2, nrm, nl), f, st);
+  return true;
+}
+
 }  // namespace
 
 void buildFaces(const MeshPair& pair, ArapModel* m, Thinnest* thinnest) {
+  // Every triangle into its own slot, in chunks on m->threads threads; then
+  // the weighted ones moved to the front in triangle order. Per chunk its
+  // counts and thinnest triangle, combined in chunk order (the first of equal
+  // sines wins, as in one pass).
+  constexpr size_t kChunk = 4096;
+  const size_t count = pair.triangles.size(), chunks = (count + kChunk - 1) / kChunk;
+  m->faces.resize(count);
+  std::vector<uint8_t> weighted(count, 0);
+  std::vector<ArapStats> chunk_stats(chunks);
+  std::vector<Thinnest> chunk_thinnest(chunks);
+  detail::ChunkQueue queue(count, kChunk);
+  detail::runWorkers(detail::workersFor(m->threads, count, kChunk, 1), [&](unsigned) {
+    size_t begin, end;
+    while (queue.take(&begin, &end))
+      for (size_t ti = begin; ti < end; ++ti)
+        weighted[ti] = buildFace(pair, ti, &m->faces[ti], &chunk_stats[begin / kChunk], &chunk_thinnest[begin / kChunk]);
+  });
   ArapStats& st = m->stats;
-  m->faces.reserve(pair.triangles.size());
-  for (size_t ti = 0; ti < pair.triangles.size(); ++ti) {
-    const Triangle& tri = pair.triangles[ti];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
-      ++st.skipped_triangles;
-      continue;
-    }
-    const Vec3 p0 = eig(pair.from[tri[0]]), p1 = eig(pair.from[tri[1]]), p2 = eig(pair.from[tri[2]]);
-    const Vec3 e1 = p1 - p0, e2 = p2 - p0, nrm = e1.cross(e2);
-    const double nl = nrm.norm();
-    if (!(nl > kDegenerateSine * e1.norm() * e2.norm())) {
-      ++st.skipped_triangles;
-      continue;
-    }
-    // The smallest angle is opposite the shortest edge: its sine is twice the
-    // area over the two longer edges.
-    const double l[3] = {e1.norm(), e2.norm(), (p2 - p1).norm()};
-    const double shortest = std::min({l[0], l[1], l[2]});
-    const double sine = nl * shortest / (l[0] * l[1] * l[2]);
-    if (sine < thinnest->sine) thinnest->sine = sine, thinnest->triangle = ti;
-    Face f;
-    std::copy(tri.begin(), tri.end(), f.v);
-    f.area = 0.5 * nl;
-    // Gradients of the hat functions: ∇φ_i = n × (opposite edge) / |n|², the
-    // opposite edge taken counter-clockwise.
-    const Vec3 nn = nrm / (nl * nl);
-    f.grad[0] = nn.cross(p2 - p1);
-    f.grad[1] = nn.cross(p0 - p2);
-    f.grad[2] = nn.cross(p1 - p0);
-    polarDecompose(triangleMap(pair, tri, e1, e2, nrm, nl), &f, &st);
-    for (int i = 0; i < 3; ++i) {
-      f.agrad[i] = f.area * f.grad[i];
-      f.sagrad[i] = f.s * f.agrad[i];
-    }
-    m->faces.push_back(f);
+  for (size_t c = 0; c < chunks; ++c) {
+    st.skipped_triangles += chunk_stats[c].skipped_triangles;
+    st.singular_triangles += chunk_stats[c].singular_triangles;
+    st.half_turns += chunk_stats[c].half_turns;
+    if (chunk_thinnest[c].sine < thinnest->sine) *thinnest = chunk_thinnest[c];
   }
+  size_t kept = 0;
+  for (size_t ti = 0; ti < count; ++ti)
+    if (weighted[ti]) m->faces[kept++] = m->faces[ti];
+  m->faces.resize(kept);
 }
 
 }  // namespace morph::arap_detail
