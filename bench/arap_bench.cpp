@@ -7,7 +7,9 @@
 //
 // Meshes: closed capsules bent by 90° of sides·(2·cap + rings − 2) + 2 =
 // 10,002, 100,002 and 1,000,002 vertices. One iteration each (the 1M case
-// takes seconds); the counters split the wall time into create_s and keys_s.
+// takes seconds); wall time, with the CPU time of the whole process (all its
+// threads) beside it; the counters split the wall time into create_s and
+// keys_s.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -65,7 +67,7 @@ void BM_ArapCreateAndKeys(benchmark::State& state) {
 }
 BENCHMARK(BM_ArapCreateAndKeys)
     ->ArgName("vertices")->Arg(10002)->Arg(100002)->Arg(1000002)
-    ->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Iterations(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 

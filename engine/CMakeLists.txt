@@ -20,7 +20,8 @@ target_include_directories(morph_engine
 find_package(Threads REQUIRED)
 target_link_libraries(morph_engine PUBLIC glm::glm PRIVATE Threads::Threads
   $<BUILD_INTERFACE:Eigen3::Eigen>  # header-only: nothing for consumers to link
-  SuiteSparse::CHOLMOD)             # linked by consumers of the static library too (morphConfig.cmake)
+  SuiteSparse::CHOLMOD              # linked by consumers of the static library too (morphConfig.cmake)
+  ${CMAKE_DL_LIBS})                 # dlsym: CHOLMOD's OpenMP runtime (arap/system.cpp)
 
 # The internal stages, for this project's own tests, benchmarks, fuzzers and
 # conformance suite: the engine plus its src/ include path. Not installed.

@@ -15,9 +15,11 @@
 // order whatever the number of columns, whichever BLAS is installed, which is
 // what makes ArapInterpolation::shapes() equal shape() bit for bit.
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <thread>
 #include <utility>
 
 #include "arap/arap_model.h"
@@ -50,6 +52,32 @@ void SparseFactor::release() {
 }
 
 namespace {
+
+// CHOLMOD 3's OpenMP loops (scattering and copying within the numeric
+// factorisation) each ask for CHOLMOD_OMP_NUM_THREADS = 4 threads, whatever
+// the cores and whatever threads the caller runs. So `work` runs on a thread
+// of its own whose OpenMP max-active-levels is 0: every parallel region
+// started from it runs on that one thread (the value is per thread since
+// OpenMP 5.0, libgomp 11; it never leaks to the caller's threads). The
+// runtime is the one CHOLMOD loaded, looked up by name: there is nothing to
+// bound when there is none.
+template <typename Work>
+void onOneThread(Work work) {
+  using SetLevels = void (*)(int);
+  static const SetLevels set_levels = [] {
+    void* f = dlsym(RTLD_DEFAULT, "omp_set_max_active_levels");
+    if (void* gomp = f ? nullptr : dlopen("libgomp.so.1", RTLD_LAZY | RTLD_NOLOAD)) {
+      f = dlsym(gomp, "omp_set_max_active_levels");
+      dlclose(gomp);  // still loaded: CHOLMOD needs it
+    }
+    return reinterpret_cast<SetLevels>(f);
+  }();
+  std::thread thread([&] {
+    if (set_levels) set_levels(0);
+    work();
+  });
+  thread.join();
+}
 
 // The first column of the supernodal factor `l` whose diagonal is not a
 // positive finite number, or −1.
@@ -98,8 +126,12 @@ bool SparseFactor::factorise(size_t rows, const std::vector<int64_t>& start, con
   a.dtype = CHOLMOD_DOUBLE;
   a.sorted = 1;
   a.packed = 1;
-  cholmod_factor* l = cholmod_l_analyze(&a, &c);
-  bool ok = l && cholmod_l_factorize(&a, l, &c) && c.status == CHOLMOD_OK && l->is_super;
+  cholmod_factor* l = nullptr;
+  bool ok = false;
+  onOneThread([&] {
+    l = cholmod_l_analyze(&a, &c);
+    ok = l && cholmod_l_factorize(&a, l, &c) && c.status == CHOLMOD_OK && l->is_super;
+  });
   *status = c.status;
   if (l) {
     const int64_t column = ok ? firstBadPivot(*l) : int64_t(l->minor);
