@@ -23,6 +23,7 @@
 #include <memory>
 #include <string>
 
+#include "arap/arap.h"
 #include "morph/evaluate.h"
 #include "morph/morph.h"
 #include "morph/plan.h"
@@ -145,6 +146,23 @@ void BM_MemoryPreprocess(benchmark::State& state) {
       });
 }
 
+void BM_MemoryArapCreateAndKeys(benchmark::State& state) {
+  // ArapInterpolation::create (maps, polar decompositions, the stiffness
+  // matrix and its CHOLMOD factor) and the shapes of the keyed method's three
+  // interior keys t = 1/4, 1/2, 3/4 (the shapes themselves, 72 bytes per
+  // vertex, are retained).
+  MeshPair pair;
+  ArapInterpolation arap;
+  std::vector<std::vector<glm::dvec3>> keys;
+  measure(
+      state, [&] { pair = makePair1M(); return pair.vertexCount(); },
+      [&] {
+        if (!ArapInterpolation::create(pair, &arap)) return false;
+        arap.shapes({0.25, 0.5, 0.75}, &keys);
+        return true;
+      });
+}
+
 void BM_MemoryEvaluateCpu(benchmark::State& state) {
   Plan plan;
   std::vector<glm::vec3> out;
@@ -189,6 +207,7 @@ void BM_MemoryGpu(benchmark::State& state) {
 
 BENCHMARK(BM_MemoryMeshPair)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryPreprocess)->ArgNames({"planes"})->Arg(3)->Arg(12)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryArapCreateAndKeys)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryEvaluateCpu)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryGpu)->Iterations(1)->Unit(benchmark::kMillisecond);
 

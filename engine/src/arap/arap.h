@@ -97,7 +97,14 @@
 // bit. The result is equivariant under moving, turning and uniformly scaling
 // both meshes together (it uses only edge vectors, rotations fitted to them,
 // and centroids). Cost: create O(T) plus the factorisation; shape O(T) plus
-// the solves, whatever t.
+// the solves, whatever t; shapes() for K keys one O(K·T) pass of right-hand
+// sides and one pass of solves over the factor. The factorisation dominates
+// at scale: the factor of a surface mesh grows like V·log V and its flops
+// like V^1.5 (AMD: 8.5e7 entries and 8.4e10 flops at 1M vertices). On the
+// project's 2-core VM (docs/measurements.md, "ARAP at character and scan
+// scale", shared with other builds) create + shapes() of 3 keys took 0.2 s
+// at 10k vertices, 1.2–1.5 s at 100k and 15–18 s at 1M, at a peak of 1.7 KB
+// per vertex (the factor about 0.7 KB of it, the triangles 0.4 KB).
 #pragma once
 
 #include <cstddef>
@@ -159,7 +166,7 @@ class ArapInterpolation {
   /// vertices on create()'s threads) and solved in one multi-column pass over
   /// the factorisation, so K keys cost much less than K calls of shape();
   /// what is left per key (the centroid rule) runs on those threads too.
-  /// Memory: about 16·(3 + 2·T/V) bytes per vertex per key besides *out (the
+  /// Memory: about 8·(3 + 2·T/V) bytes per vertex per key besides *out (the
   /// right-hand sides, and a cosine and sine per triangle). The keyed method
   /// calls it with its 2K − 1 interior keys t = j/(2K).
   void shapes(const std::vector<double>& ts, std::vector<std::vector<glm::dvec3>>* out) const;
