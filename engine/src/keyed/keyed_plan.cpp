@@ -23,22 +23,19 @@ double angleAbout(const glm::dvec3& n, const glm::dvec3& x, const glm::dvec3& y)
 double clampTiming(double f) { return std::clamp(f, kKeyedTimingMin, 1.0 - kKeyedTimingMin); }
 
 // The keys X_j, j = 0 … 2K: the pair's own positions at the ends, the ARAP
-// solves in between (each key on whichever worker takes it: every solve is
-// independent, so the keys do not depend on the thread count).
-std::vector<std::vector<glm::dvec3>> solveKeys(const MeshPair& pair, const ArapInterpolation& arap, uint32_t segments,
-                                               unsigned threads) {
-  const size_t n = pair.vertexCount();
+// solves in between (one multi-column solve of the factorisation,
+// ArapInterpolation::shapes, bit for bit shape() at each key).
+std::vector<std::vector<glm::dvec3>> solveKeys(const MeshPair& pair, const ArapInterpolation& arap,
+                                               uint32_t segments) {
   const uint32_t count = 2 * segments + 1;
+  std::vector<double> inner_ts;
+  for (uint32_t j = 1; j + 1 < count; ++j) inner_ts.push_back(double(j) / double(count - 1));
+  std::vector<std::vector<glm::dvec3>> inner;
+  arap.shapes(inner_ts, &inner);
   std::vector<std::vector<glm::dvec3>> keys(count);
   keys.front().assign(pair.from.begin(), pair.from.end());
   keys.back().assign(pair.to.begin(), pair.to.end());
-  const uint32_t inner = count - 2;
-  const unsigned workers = unsigned(std::min<size_t>(detail::threadCount(threads), inner));
-  for (uint32_t j = 1; j + 1 < count; ++j) keys[j].resize(n);
-  detail::runWorkers(workers, [&](unsigned w) {
-    for (uint32_t j = 1 + w; j + 1 < count; j += workers)
-      arap.shape(double(j) / double(count - 1), keys[j].data());
-  });
+  for (uint32_t j = 1; j + 1 < count; ++j) keys[j] = std::move(inner[j - 1]);
   return keys;
 }
 
@@ -133,7 +130,7 @@ Status buildKeyedPlan(const MeshPair& pair, const ArapInterpolation& arap, uint3
                            std::to_string(kMaxKeyedSegments));
   const size_t n = pair.vertexCount();
   if (arap.vertexCount() != n) return Status::failure("arap: the interpolation was built for another mesh pair");
-  const std::vector<std::vector<glm::dvec3>> keys = solveKeys(pair, arap, segments, threads);
+  const std::vector<std::vector<glm::dvec3>> keys = solveKeys(pair, arap, segments);
   const double tiny = 1e-12 * std::max(boundingDiagonal(pair), 1e-300);
   Plan plan;
   plan.segments = segments;
@@ -170,7 +167,7 @@ Status buildKeyedPlan(const MeshPair& pair, const ArapInterpolation& arap, uint3
 
 Status buildKeyedPlan(const MeshPair& pair, uint32_t segments, unsigned threads, Plan* out) {
   ArapInterpolation arap;
-  if (Status s = ArapInterpolation::create(pair, &arap); !s) return s;
+  if (Status s = ArapInterpolation::create(pair, &arap, threads); !s) return s;
   return buildKeyedPlan(pair, arap, segments, threads, out);
 }
 

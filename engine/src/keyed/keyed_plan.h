@@ -6,7 +6,8 @@
 // ARAP between the ends. Here the path is keyed instead:
 //  1. the ARAP interpolation (arap/arap.h) gives the shapes X_j at
 //     t = j/(2K), j = 0 … 2K (X_0 = the initial and X_2K = the target mesh,
-//     exactly; 2K − 1 solves of the one factorisation, in parallel);
+//     exactly; 2K − 1 right-hand sides of the one factorisation, solved
+//     together by ArapInterpolation::shapes);
 //  2. segment k (t in [k/K, (k+1)/K]) of vertex v is the circle through its
 //     keys A = X_2k, B = X_2k+1 and C = X_2k+2 (in that order along the arc),
 //     with the timing f = (angle A→B)/(angle A→C) in the record
@@ -54,8 +55,7 @@ constexpr double kKeyedTimingMin = 0x1p-20;
 Arc keyedArc(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double tiny, double* timing);
 
 /// Builds the keyed plan of `segments` (1 … kMaxKeyedSegments) segments from
-/// an ARAP interpolation of `pair`, with `threads` threads for the solves and
-/// the packing (0: one per core; the plan is the same for every value).
+/// an ARAP interpolation of `pair`, with `threads` threads for the packing (0: one per core; the plan is the same for every value).
 /// Fails on a segment count out of range or an interpolation of another pair.
 Status buildKeyedPlan(const MeshPair& pair, const ArapInterpolation& arap, uint32_t segments, unsigned threads,
                       Plan* out);
