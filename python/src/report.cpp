@@ -79,6 +79,16 @@ void addGroups(const PlanReport& report, py::dict* out) {
   }
 }
 
+// What the ARAP preprocessing found, as report.json gives it.
+void addArapStats(const ArapStats& a, py::dict* d) {
+  (*d)["arap_components"] = a.components;
+  (*d)["arap_linear_vertices"] = a.linear_vertices;
+  (*d)["arap_skipped_triangles"] = a.skipped_triangles;
+  (*d)["arap_singular_triangles"] = a.singular_triangles;
+  (*d)["arap_half_turn_triangles"] = a.half_turns;
+  (*d)["arap_max_angle_degrees"] = degrees(a.max_angle);
+}
+
 py::dict midpoint(const MeshPair& pair, const MidpointFit& fit) {
   const double diagonal = boundingDiagonal(pair);
   py::dict d;
@@ -86,12 +96,17 @@ py::dict midpoint(const MeshPair& pair, const MidpointFit& fit) {
   d["residual_mean"] = fit.residual_mean;
   d["residual_max_over_diagonal"] = diagonal > 0.0 ? fit.residual_max / diagonal : 0.0;
   d["clamped"] = fit.clamped;
-  d["arap_components"] = fit.arap.components;
-  d["arap_linear_vertices"] = fit.arap.linear_vertices;
-  d["arap_skipped_triangles"] = fit.arap.skipped_triangles;
-  d["arap_singular_triangles"] = fit.arap.singular_triangles;
-  d["arap_half_turn_triangles"] = fit.arap.half_turns;
-  d["arap_max_angle_degrees"] = degrees(fit.arap.max_angle);
+  addArapStats(fit.arap, &d);
+  return d;
+}
+
+py::dict keyed(const MeshPair& pair, const KeyedFit& fit) {
+  const double diagonal = boundingDiagonal(pair);
+  py::dict d;
+  d["segments"] = fit.segments;
+  d["key_error_max"] = fit.key_error_max;
+  d["key_error_max_over_diagonal"] = diagonal > 0.0 ? fit.key_error_max / diagonal : 0.0;
+  addArapStats(fit.arap, &d);
   return d;
 }
 
@@ -122,6 +137,7 @@ py::dict planReport(const MeshPair& pair, const Morph& morph, const ReportExtras
   d["counts"] = counts(grouped ? report.part_counts : report.chosenTrial().counts, n);
   addGroups(report, &d);
   if (report.midpoint.used) d["midpoint"] = midpoint(pair, report.midpoint);
+  if (report.keyed.used) d["keyed"] = keyed(pair, report.keyed);
   py::dict timing;
   timing["preprocess"] = extras.preprocess_ms;
   d["timing_ms"] = std::move(timing);

@@ -66,7 +66,7 @@ def plan_fields(report):
     return {k: v for k, v in report.items() if k not in ("timing_ms",)}
 
 
-@pytest.mark.parametrize("method", ["uniform", "midpoint"])
+@pytest.mark.parametrize("method", ["uniform", "midpoint", "keyed"])
 def test_report_equals_report_json(tmp_path, method):
     v0, v1, t = meshes.bent_pair()
     _, report = morph_run(tmp_path, v0, v1, t, 3, "--method", method)
@@ -75,6 +75,7 @@ def test_report_equals_report_json(tmp_path, method):
     for key, value in mine.items():
         assert report[key] == value, key
     assert ("midpoint" in mine) == (method == "midpoint")
+    assert ("keyed" in mine) == (method == "keyed")
 
 
 @pytest.mark.parametrize("scope,flag,key", [("parts", "--per-part-planes", "per_part_planes"),

@@ -21,7 +21,7 @@ check "PNG, 1280x860 by default, RGB 8 bits" 'is_png r.png && [ "$(u32 r.png 16)
 check "--size, -n, --view, --method" '"$morph" render a.obj b.obj -o s.png --size 700x300 -n 3 --view front --method linear,uniform --validation -q 2>stderr && [ ! -s stderr ] && is_png s.png && [ "$(u32 s.png 16)" -eq 700 ] && [ "$(u32 s.png 20)" -eq 300 ]'
 check "every view" '(for v in front side top iso; do "$morph" render a.obj b.obj -o v.png --view $v -q --size 640x400 || exit 1; done)'
 check "nothing else written" '[ "$(ls -A | sort | tr "\n" " ")" = "a.obj b.obj r.png s.png stderr stdout v.png " ]'
-check "help lists options with defaults" '"$morph" render --help > help && grep -q -- "--size TEXT=1280x860" help && grep -q -- "-n,--frames INT=5" help && grep -q -- "--view TEXT=iso" help && grep -q -- "--method TEXT=linear,paper,uniform,axis" help'
+check "help lists options with defaults" '"$morph" render --help > help && grep -q -- "--size TEXT=1280x860" help && grep -q -- "-n,--frames INT=5" help && grep -q -- "--view TEXT=iso" help && grep -q -- "--method TEXT=linear,paper,keyed,arap" help'
 check "demo draws render.png per case" '"$morph" demo -q -o demo >/dev/null && (for c in rod cube tilted tongue; do is_png demo/$c/render.png && [ "$(u32 demo/$c/render.png 16)" -eq 960 ] || exit 1; done)'
 rm -rf demo
 

@@ -37,7 +37,7 @@ check "report names the plane XOY" 'grep -q "\"chosen_plane\": \"XOY\"" out/repo
 check "report has per-frame volumes" '[ "$(grep -c "\"linear\":" out/report.json)" -ge 5 ]'
 check "one-line summary" '[ "$(wc -l < stdout)" -eq 2 ] && grep -q "plane XOY" stdout'
 check "rerun replaces" '"$morph" run a.obj b.obj -o out -n 5 --method paper -q && grep -q "\"method\": \"paper\"" out/report.json'
-check "demo runs" '"$morph" demo -o demo >demo.txt 2>&1 && grep -q "^rod " demo.txt && grep -q "^cube " demo.txt && grep -q "^tongue " demo.txt && grep -q "^tilted " demo.txt'
+check "demo runs" '"$morph" demo -o demo >demo.txt 2>&1 && grep -q "^rod " demo.txt && grep -q "^cube " demo.txt && grep -q "^tongue " demo.txt && grep -q "^tilted " demo.txt && grep -q "^limb " demo.txt && [ -f demo/limb/keyed/frame_0029.obj ]'
 check "demo frames" '[ -f demo/tongue/uniform/frame_0029.obj ] && [ -f demo/cube/linear/report.json ] && [ -f demo/tilted/axis/report.json ]'
 check "run --method axis" '"$morph" run a.obj b.obj -o axis -n 3 --method axis -q && grep -q "\"method\": \"axis\"" axis/report.json'
 check "run --method midpoint" '"$morph" run a.obj b.obj -o mid -n 3 --method midpoint -q && grep -q "\"method\": \"midpoint\"" mid/report.json && grep -q "\"residual_max\"" mid/report.json'

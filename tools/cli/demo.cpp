@@ -34,6 +34,10 @@ std::vector<DemoCase> demoCases() {
                    rotated(cube, {1, 2, 3}, 2.0 * kPi / 3.0)});
   const Mesh tongue = capsuleMesh(16, 34, 6, 0.3, 3.0);
   cases.push_back({"tongue", "capsule bent by 90° in XOZ (Fig. 7)", tongue, bent(tongue, kPi / 2, 0.5, 3.0)});
+  // An articulated case: a limb folded by 150° above its lower third, where a
+  // single plane tears and straight lines shrink the fold.
+  const Mesh limb = capsuleMesh(16, 48, 6, 0.25, 4.0);
+  cases.push_back({"limb", "limb folded by 150° in XOZ", limb, bent(limb, 150.0 * kPi / 180.0, 1.4, 4.0)});
   return cases;
 }
 
@@ -42,8 +46,8 @@ Status writeRender(vk::Context& context, const DemoCase& c, const MeshPair& pair
   FilmstripOptions options;
   options.width = 960;
   options.height = 650;
-  // The tongue bends in XOZ: seen along y, the bend is in the picture's plane.
-  options.view = std::string(c.name) == "tongue" ? View::Top : View::Iso;
+  // The tongue and the limb bend in XOZ: seen along y, the bend is in the picture's plane.
+  options.view = std::string(c.name) == "tongue" || std::string(c.name) == "limb" ? View::Top : View::Iso;
   options.title = std::string(c.name) + ": " + c.what;
   Filmstrip picture;
   if (Status s = renderFilmstrip(context, pair, PlanOptions{}, options, &picture); !s)
@@ -70,7 +74,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     return outputs.failureCode();
   }
   std::printf("morph demo: maximum volume deviation over t, |V(t) − lerp(V0, V1, t)| / mean volume\n\n");
-  std::printf("%-7s %-38s %9s %-8s", "case", "what", "triangles", "plane");
+  std::printf("%-7s %-38s %9s %-11s", "case", "what", "triangles", "plane");
   for (const MethodSpec& method : allMethods()) std::printf(" %9s", method.name());
   std::printf("\n");
   // The pictures of the morphs need a Vulkan device; without one the rest still runs.
@@ -99,7 +103,7 @@ int demoCommand(const std::string& out_dir, bool quiet) {
       deviation[m] = result.frames.method.max_volume_deviation;
       if (method.usesPlanes()) plane = result.morph.plan().report.chosenTrial().plane.name;
     }
-    std::printf("%-7s %-38s %9zu %-8s", c.name, c.what, pair.triangles.size(), plane.c_str());
+    std::printf("%-7s %-38s %9zu %-11s", c.name, c.what, pair.triangles.size(), plane.c_str());
     for (double d : deviation) std::printf(" %8.2f%%", 100 * d);
     std::printf("\n");
 
@@ -134,8 +138,8 @@ int demoCommand(const std::string& out_dir, bool quiet) {
     std::printf("\nframes: %s/<case>/<method>/frame_0000.obj … frame_0029.obj, with report.json beside them\n",
                 out_dir.c_str());
   if (!quiet)
-    std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of linear, paper, uniform and "
-                "axis (%d frames)\n",
+    std::printf("pictures: %s/<case>/volume.png and volume.svg, the volume over t of linear, paper, keyed and "
+                "arap (%d frames)\n",
                 out_dir.c_str(), kPlotFrames);
   if (!quiet && context)
     std::printf("          %s/<case>/render.png, the morph drawn on %s: one row per method, 5 frames and all "

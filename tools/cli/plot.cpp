@@ -93,6 +93,7 @@ PlotChart volumeChart(const VolumeCurves& c, const std::string& title, int width
                           {"uniform", {44, 160, 44}, 5.0},
                           {"axis", {110, 40, 160}, 2.5},
                           {"midpoint", {255, 127, 14}, 1.75},
+                          {"keyed", {230, 171, 2}, 3.5},
                           {"arap", {140, 86, 75}, 1.5}};
   for (const auto& curve : c.curves) {
     PlotSeries series;
@@ -122,7 +123,7 @@ namespace {
 
 struct PlotCli {
   PairCli pair;
-  std::string png, svg, size = "960x600", methods = "linear,paper,uniform,axis";
+  std::string png, svg, size = "960x600", methods = "linear,paper,keyed,arap";
   int frames = 61;
 };
 
@@ -179,16 +180,15 @@ void registerPlot(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<PlotCli>();
   CLI::App* cmd = app.add_subcommand(
       "plot",
-      "chart the capped volume over t of each method (default: linear, paper, uniform and axis) against "
+      "chart the capped volume over t of each method (default: linear, paper, keyed and arap) against "
       "lerp(V0, V1, t), in % of the mean of V0 and V1 (the paper's Fig. 4), as PNG and optionally SVG");
   addPairOptions(cmd, &o->pair);
   cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
   cmd->add_option("--svg", o->svg, "also write the chart as SVG to this file");
   cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
   cmd->add_option("--method", o->methods,
-                  "comma-separated curves, one each, in this order: linear, paper, uniform, axis, midpoint "
-                  "(arcs through the as-rigid-as-possible t = 0.5 shape), arap (as-rigid-as-possible "
-                  "interpolation, one sparse solve per frame)")
+                  "comma-separated curves, one each, of " + methodNames() +
+                      " (arap: one sparse solve per frame)")
       ->capture_default_str();
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
   cmd->callback([o, exit_code] { *exit_code = runPlot(*o); });

@@ -18,7 +18,7 @@ namespace {
 
 struct RenderCli {
   PairCli pair;
-  std::string png, methods = "linear,paper,uniform,axis", view = "iso", size = "1280x860";
+  std::string png, methods = "linear,paper,keyed,arap", view = "iso", size = "1280x860";
   std::string vk_device;
   int frames = 5;
   bool validation = false, quiet = false;
@@ -92,7 +92,7 @@ void registerRender(CLI::App& app, int* exit_code) {
       "across, and all frames superimposed in a last column; positions from the CPU reference evaluator");
   addPairOptions(cmd, &o->pair);
   cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
-  cmd->add_option("--method", o->methods, "rows: comma-separated list of linear, paper, uniform, axis")
+  cmd->add_option("--method", o->methods, "rows: comma-separated list of " + methodNames())
       ->capture_default_str();
   cmd->add_option("-n,--frames", o->frames, "frames per row (2 to 16), t = k/(N-1)")->capture_default_str();
   cmd->add_option("--view", o->view, "camera direction: front (along -z), side (along -x), top (along -y), iso")

@@ -35,7 +35,7 @@ nlohmann::ordered_json planesJson(const Plan& plan, size_t vertices) {
   return planes;
 }
 
-// The plans of parts and regions, the midpoint fit: what the plan has of them.
+// The plans of parts and regions, the midpoint and keyed fits: what the plan has of them.
 void addPlanDetails(const MeshPair& pair, const Plan& plan, nlohmann::ordered_json* report) {
   if (!plan.report.part_planes.empty()) {
     // The packed plan uses these; "chosen_plane" stays the best single plane.
@@ -67,6 +67,19 @@ void addPlanDetails(const MeshPair& pair, const Plan& plan, nlohmann::ordered_js
                              {"arap_singular_triangles", a.singular_triangles},
                              {"arap_half_turn_triangles", a.half_turns},
                              {"arap_max_angle_degrees", degrees(a.max_angle)}};
+  }
+  if (plan.report.keyed.used) {
+    const double diagonal = boundingDiagonal(pair);
+    const KeyedFit& k = plan.report.keyed;
+    (*report)["keyed"] = {{"segments", k.segments},
+                          {"key_error_max", k.key_error_max},
+                          {"key_error_max_over_diagonal", diagonal > 0.0 ? k.key_error_max / diagonal : 0.0},
+                          {"arap_components", k.arap.components},
+                          {"arap_linear_vertices", k.arap.linear_vertices},
+                          {"arap_skipped_triangles", k.arap.skipped_triangles},
+                          {"arap_singular_triangles", k.arap.singular_triangles},
+                          {"arap_half_turn_triangles", k.arap.half_turns},
+                          {"arap_max_angle_degrees", degrees(k.arap.max_angle)}};
   }
 }
 

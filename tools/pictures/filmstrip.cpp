@@ -28,7 +28,7 @@ std::string tLabel(double t) {
 
 std::vector<MethodSpec> defaultMethods() {
   std::vector<MethodSpec> out;
-  for (const char* name : {"linear", "paper", "uniform", "axis"}) {
+  for (const char* name : {"linear", "paper", "keyed", "arap"}) {
     MethodSpec m;
     parseMethod(name, &m);
     out.push_back(m);

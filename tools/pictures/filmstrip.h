@@ -32,7 +32,8 @@ namespace morph::tools {
 /// box fills 1 − kFilmstripMargin of the cell's half-width from the centre.
 constexpr double kFilmstripMargin = 0.04;
 
-/// The default rows: linear, paper, uniform, axis (the columns of `morph demo`).
+/// The default rows: linear (the baseline), paper (the yardstick), keyed (the
+/// default method) and arap (the reference it follows).
 std::vector<MethodSpec> defaultMethods();
 
 struct FilmstripOptions {
