@@ -42,7 +42,7 @@ check "-n 1" '[ $rc -ne 0 ] && grep -q "at least 2\|between 2" err.txt'
 # The bad-input corpus's sliver, whose ARAP system is singular in floating
 # point: one line naming it and what is wrong, with the hint; nothing written.
 rm -f q3.json
-for m in arap midpoint; do
+for m in arap midpoint keyed; do
   "$morph" quality "$sliver" "$sliver" --method linear,$m --json q3.json >out.txt 2>err.txt
   rc=$?
   check "ARAP failure under --method $m: one line naming the file, nothing written" '[ $rc -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "obj_arap_sliver.obj: ARAP preprocessing (--method keyed, midpoint, arap): the system matrix is not positive definite in floating point (.*); try --method axis or uniform" err.txt && [ ! -e q3.json ] && [ ! -s out.txt ]'

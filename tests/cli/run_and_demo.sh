@@ -3,6 +3,7 @@
 # runs from nothing and prints its table.
 set -u
 morph=$1
+sliver="$(cd "$(dirname "$0")/../bad_input" && pwd)/obj_arap_sliver.obj"  # before the cd into the work folder
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -48,6 +49,12 @@ for m in mid arap; do
   check "$m: frame 2 is the target" 'diff <(grep "^v " $m/frame_0002.obj) <(awk "/^v /{printf \"v %.9g %.9g %.9g\\n\", \$2, \$3, \$4}" b.obj)'
 done
 check "help lists options" '"$morph" run --help | grep -q -- "--planes"'
+# The default method (keyed) solves ARAP: a pair it cannot solve gets arap's
+# one line, exit 1, and no output folder.
+"$morph" run "$sliver" "$sliver" -o sliver_out >out.txt 2>err.txt
+rc=$?
+check "default method on an unsolvable pair: one line, nothing written" '[ $rc -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "obj_arap_sliver.obj: ARAP preprocessing (--method keyed, midpoint, arap): the system matrix is not positive definite" err.txt && [ ! -e sliver_out ] && [ ! -s out.txt ]'
+check "--segments out of range is a usage error" '"$morph" run a.obj b.obj -o seg -n 3 --segments 9 2>err.txt; [ $? -eq 2 ] && grep -q "segments must be between 1 and 8 (got 9)" err.txt && [ ! -e seg ]'
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
