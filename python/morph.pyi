@@ -35,7 +35,7 @@ class Morph:
         normals: str = "paper",
         scope: str = "mesh",
         threads: int = 0,
-        segments: int = 2,
+        segments: int = 4,
     ) -> None: ...
     def frame(self, t: float, out: npt.NDArray[np.float32] | None = None) -> npt.NDArray[np.float32]:
         """The (V, 3) float32 shape at t (rounded to float32), new or in `out`."""

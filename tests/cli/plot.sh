@@ -18,23 +18,23 @@ check "PNG is 960x600 by default" '[ "$(u32 v.png 16)" -eq 960 ] && [ "$(u32 v.p
 check "PNG is RGB, 8 bits" '[ "$(bytes v.png 24 2)" = "8 2" ]'
 check "SVG is an svg" 'head -2 v.svg | grep -q "<svg "'
 check "SVG: one polyline per series (4 methods + lerp)" '[ "$(grep -c "<polyline" v.svg)" -eq 5 ]'
-check "SVG: every method in the legend" '(for m in linear paper uniform axis "lerp(V0, V1, t)"; do grep -q ">$m<" v.svg || exit 1; done)'
+check "SVG: every method in the legend" '(for m in linear paper keyed arap "lerp(V0, V1, t)"; do grep -q ">$m<" v.svg || exit 1; done)'
 check "SVG: axis labels" 'grep -q ">t</text>" v.svg && grep -q ">volume, % of (V0 + V1)/2</text>" v.svg'
 check "SVG: tick numbers" 'grep -q ">0.5</text>" v.svg && grep -q ">100</text>" v.svg'
-check "linear loses half the volume, the circular methods none" 'grep -q "linear 50.00 %, paper 0.00 %, uniform 0.00 %, axis 0.00 %" stdout'
+check "linear loses half the volume, the circular methods none" 'grep -q "linear 50.00 %, paper 0.00 %, keyed 0.00 %, arap 0.00 %" stdout'
 check "nothing else written" '[ "$(ls -A | sort | tr "\n" " ")" = "a.obj b.obj stderr stdout v.png v.svg " ]'
 
 # --method: one polyline per method asked for (plus lerp), in the legend, and
 # on stdout in that order. The cube turns rigidly, which midpoint and arap
 # follow exactly (engine/src/arap/midpoint.h, arap.h): no volume lost.
-check "--method all six" '"$morph" plot a.obj b.obj -o all.png --svg all.svg -n 11 --method linear,paper,uniform,axis,midpoint,arap >all.out 2>all.err && [ ! -s all.err ]'
-check "--method all six: 6 + 1 polylines" '[ "$(grep -c "<polyline" all.svg)" -eq 7 ]'
-check "--method all six: every method in the legend" '(for m in linear paper uniform axis midpoint arap; do grep -q ">$m<" all.svg || exit 1; done)'
-check "--method all six: midpoint and arap keep the volume" 'grep -q "linear 50.00 %, paper 0.00 %, uniform 0.00 %, axis 0.00 %, midpoint 0.00 %, arap 0.00 %" all.out'
+check "--method all seven" '"$morph" plot a.obj b.obj -o all.png --svg all.svg -n 11 --method linear,paper,uniform,axis,midpoint,keyed,arap >all.out 2>all.err && [ ! -s all.err ]'
+check "--method all seven: 7 + 1 polylines" '[ "$(grep -c "<polyline" all.svg)" -eq 8 ]'
+check "--method all seven: every method in the legend" '(for m in linear paper uniform axis midpoint keyed arap; do grep -q ">$m<" all.svg || exit 1; done)'
+check "--method all seven: midpoint and arap keep the volume" 'grep -q "linear 50.00 %, paper 0.00 %, uniform 0.00 %, axis 0.00 %, midpoint 0.00 %, keyed 0.00 %, arap 0.00 %" all.out'
 check "--method arap,midpoint: two curves in that order" '"$morph" plot a.obj b.obj -o two.png --svg two.svg -n 5 --method arap,midpoint >two.out && [ "$(grep -c "<polyline" two.svg)" -eq 3 ] && grep -q "deviation arap 0.00 %, midpoint 0.00 %$" two.out && ! grep -q ">linear<" two.svg'
 check "--method arap alone: no plane" '"$morph" plot a.obj b.obj -o one.png --svg one.svg -n 3 --method arap >one.out && [ "$(grep -c "<polyline" one.svg)" -eq 2 ] && grep -q "plane none" one.out'
 rm -f all.* two.* one.*
-check "help lists --method with its default" '"$morph" plot --help | grep -q -- "--method TEXT=linear,paper,uniform,axis"'
+check "help lists --method with its default" '"$morph" plot --help | grep -q -- "--method TEXT=linear,paper,keyed,arap"'
 
 check "--size" '"$morph" plot a.obj b.obj -o small.png --size 640x400 -n 5 >/dev/null && is_png small.png && [ "$(u32 small.png 16)" -eq 640 ] && [ "$(u32 small.png 20)" -eq 400 ] && [ ! -e small.svg ]'
 check "help lists options with defaults" '"$morph" plot --help | grep -q -- "--size TEXT=960x600" && "$morph" plot --help | grep -q -- "-n,--frames INT=61"'

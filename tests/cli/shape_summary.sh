@@ -26,8 +26,8 @@ field() {  # report.json FIELD KEY: the number
 check "uniform runs" '[ $? -eq 0 ] && [ -f uniform/report.json ]'
 check "summary gives edges, volume and area" \
   'grep -q "^morph run: max over t, uniform / linear: edge-length distortion [0-9.]* % / [0-9.]* %, volume deviation [0-9.]* % / [0-9.]* %, area deviation" uniform.txt'
-check "uniform is said to stretch edges more than linear, midpoint named" \
-  'grep -q "^morph run: uniform stretches edges more than linear does (.*): try --method midpoint" uniform.txt'
+check "uniform is said to stretch edges more than linear, keyed named" \
+  'grep -q "^morph run: uniform stretches edges more than linear does (.*): try --method keyed" uniform.txt'
 read -r um ul <<< "$(field uniform/report.json max_edge_distortion)"
 check "report.json: uniform's edges stretch more than linear's" 'awk -v m="$um" -v l="$ul" "BEGIN { exit !(m > 1.5 * l && l > 0.05) }"'
 read -r vm vl <<< "$(field uniform/report.json max_volume_deviation)"
@@ -38,6 +38,10 @@ check "report.json: area deviation of both" '[ -n "$(field uniform/report.json m
 check "midpoint: no such line" '! grep -q "stretches edges" midpoint.txt'
 read -r mm ml <<< "$(field midpoint/report.json max_edge_distortion)"
 check "midpoint stretches edges less than linear" 'awk -v m="$mm" -v l="$ml" "BEGIN { exit !(m < 0.5 * l) }"'
+"$morph" run a.obj b.obj -o keyed -n 21 > keyed.txt 2> err.txt
+check "the default (keyed): no such line" '[ -f keyed/report.json ] && grep -q "^morph run: max over t, keyed / linear" keyed.txt && ! grep -q "stretches edges" keyed.txt'
+read -r km kl <<< "$(field keyed/report.json max_edge_distortion)"
+check "keyed stretches edges less than a fifth of linear" 'awk -v m="$km" -v l="$kl" "BEGIN { exit !(m < 0.2 * l) }"'
 "$morph" run a.obj b.obj -o linear -n 21 --method linear > linear.txt 2> err.txt
 check "linear: never compared with itself" '! grep -q "stretches edges" linear.txt'
 "$morph" run a.obj b.obj -o quiet -n 5 -q > quiet.txt 2> err.txt

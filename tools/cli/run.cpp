@@ -183,9 +183,9 @@ bool stretchesMoreThanLinear(const FrameMeasures& f) {
 /// What to try instead of a method that stretches edges more than linear.
 const char* betterMethod(const MethodSpec& method) {
   switch (method.id) {
-    case MethodId::Midpoint: return "--method arap (a solve per frame, CPU)";
+    case MethodId::Keyed: return "--segments 4 (closer to the as-rigid-as-possible path) or --method arap";
     case MethodId::Arap: return nullptr;  // the reference itself
-    default: return "--method midpoint (arcs through the as-rigid-as-possible middle, GPU) or arap";
+    default: return "--method keyed (arcs along the as-rigid-as-possible path, GPU) or arap";
   }
 }
 

@@ -46,7 +46,7 @@ struct RunOptions {
   /// (PlanOptions::region_planes; paper, uniform and linear only).
   bool region_planes = false;
   /// `--segments K`: arc segments per vertex (PlanOptions::segments; keyed only).
-  int segments = 2;
+  int segments = 4;
 };
 
 /// --segments: K in 1 … 8 into plan_options->segments; fails with a one-line

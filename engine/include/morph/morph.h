@@ -132,8 +132,8 @@ struct PlanOptions {
   RegionOptions regions;
   /// Centres::ArapKeys only: the number K of arc segments per vertex, 1 … 8
   /// (buildPlan fails outside). The plan holds K records per vertex; a frame
-  /// reads one segment's. Default chosen by measurement (docs/methods.md).
-  uint32_t segments = 2;
+  /// reads one segment's. Default 4, chosen by measurement (docs/measurements.md).
+  uint32_t segments = 4;
 };
 
 /// The plan of `options.centres` for `pair`: the paper's pipeline (Planes), the
