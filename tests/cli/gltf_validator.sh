@@ -54,7 +54,7 @@ check "run --gltf writes a GLB" '"$morph" run rod.obj rod_twisted.obj -o out -n 
 check "the summary names the file" '[ "$(wc -l < stdout)" -eq 2 ] && grep -q "rod.glb with [0-9]* morph targets" stdout'
 check "report.json has the glTF section" 'grep -q "\"gltf\":" out/report.json && grep -q "\"targets\":" out/report.json'
 check "a .gltf with the plan attributes and a finer tolerance" \
-  '"$morph" run rod.obj rod_twisted.obj -o out2 -n 3 --gltf rod.gltf --gltf-plan --gltf-tolerance 1e-4 -q && grep -q _MORPH_AXIS rod.gltf'
+  '"$morph" run rod.obj rod_twisted.obj -o out2 -n 3 --method uniform --gltf rod.gltf --gltf-plan --gltf-tolerance 1e-4 -q && grep -q _MORPH_AXIS rod.gltf'
 check "the paper method" '"$morph" run rod.obj rod_twisted.obj -o out3 -n 3 --method paper --gltf rod_paper.glb -q'
 check "the axis method" '"$morph" run rod.obj rod_twisted.obj -o out4 -n 3 --method axis --gltf rod_axis.glb -q'
 check "the linear method: one target" \
