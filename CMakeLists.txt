@@ -30,10 +30,10 @@ find_package(glm REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(io)
+# The generated meshes: the demo's, the tests' and the benchmarks' inputs, and
+# the keyed plans of vk/'s conformance suite (morph_vk_util, always built).
+add_subdirectory(tools/shapes)
 add_subdirectory(vk)
-if(MORPH_BUILD_TOOLS OR MORPH_BUILD_TESTS OR MORPH_BUILD_BENCH)
-  add_subdirectory(tools/shapes)
-endif()
 if(MORPH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

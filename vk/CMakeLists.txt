@@ -72,11 +72,12 @@ target_compile_options(morph_vk PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -We
 set_target_properties(morph_vk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_path(VOLK_INCLUDE_DIR volk.h volk.c REQUIRED)
-add_library(morph_vk_util STATIC util/src/context.cpp util/src/conformance.cpp util/src/case_file.cpp
-  ${VOLK_INCLUDE_DIR}/volk.c)
+add_library(morph_vk_util STATIC util/src/context.cpp util/src/conformance.cpp util/src/conformance_keyed.cpp
+  util/src/case_file.cpp ${VOLK_INCLUDE_DIR}/volk.c)
 target_include_directories(morph_vk_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util/include)
+# morph_shapes: the conformance suite's keyed plans are built on a generated capsule.
 target_link_libraries(morph_vk_util PUBLIC morph_vk Vulkan::Headers ${CMAKE_DL_LIBS}
-  PRIVATE morph_engine_internal)
+  PRIVATE morph_engine_internal morph_shapes)
 
 if(MORPH_INSTALL)
 # Install: the embeddable library (exported as morph::vk) and its headers. The

@@ -1,5 +1,6 @@
 // The conformance suite (morph/vk/conformance.h) on the edge corpus
-// tests/cases/*.json and 10^5 random records per method, on lavapipe (or
+// tests/cases/*.json (keyed_edges.json among them), the bent capsule's keyed
+// plans and 10^5 random records per method, on lavapipe (or
 // MORPH_DEVICE) with the validation layer and synchronisation validation on:
 // every case must pass and the layer must stay silent. Without a Vulkan
 // device the test skips, unless MORPH_REQUIRE_GPU is set (CI), when it fails.
@@ -39,6 +40,13 @@ TEST(Conformance, EveryCasePassesOnTheDevice) {
     size_t rows = 0;
     for (const vk::CaseResult& r : results) rows += r.name == family;
     EXPECT_EQ(rows, 3u) << family;
+  }
+  // The keyed cases, each with the keyed method alone.
+  for (const char* family : {"keyed_edges", "keyed_capsule_K1", "keyed_capsule_K2", "keyed_capsule_K3",
+                             "keyed_capsule_K8"}) {
+    size_t rows = 0;
+    for (const vk::CaseResult& r : results) rows += r.name == family && r.method == std::string("keyed");
+    EXPECT_EQ(rows, 1u) << family;
   }
   size_t invocations = 0;
   for (const vk::CaseResult& r : results) {

@@ -14,6 +14,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "conformance_keyed.h"
 #include "stages/circle.h"
 #include "stages/pack.h"
 #include "morph/evaluate.h"
@@ -103,14 +104,16 @@ struct Problems {
   }
 };
 
-// One case: its name, plan and interior times, and per record its note and
-// whether it expects a non-finite CPU reference (either may be null).
+// One case: its name, plan and interior times, per record its note and
+// whether it expects a non-finite CPU reference (either may be null), and
+// whether the plan is keyed (evaluated with Evaluation::Keyed alone).
 struct Case {
   const std::string& name;
   const Plan& plan;
   const std::vector<float>& ts;
   const std::vector<std::string>* notes;
   const std::vector<uint8_t>* expect_nonfinite;
+  bool keyed = false;
 
   // "vertex i", with the record's note when it has one.
   std::string label(size_t i) const {
@@ -122,16 +125,23 @@ struct Case {
 
 // The GPU's vertices at an interior t (`first`, n vec4) against the CPU
 // reference with method m: records expected non-finite, non-finite
-// references, errors over the bound; r's worst vertex where `compared`.
+// references, errors over the bound; r's worst vertex where `compared`. A
+// keyed plan is compared with the records of t's segment, and at a segment's
+// start (local time 0) the GPU must give the segment's P exactly (as floats:
+// P + 0·v may turn −0 into +0).
 void compareWithReference(const Case& c, const std::vector<float>& first, float t, Evaluation m, const std::string& at,
                           bool* compared, CaseResult* r, Problems* problem) {
   const Plan& plan = c.plan;
   const size_t n = plan.vertexCount();
   const std::vector<glm::vec3> want = evaluate(plan, t, m);
+  const bool keyed = m == Evaluation::Keyed;
+  const uint32_t segment = keyed ? gpu::morphKeyedSegment(t, plan.segments) : 0;
+  const bool segment_start = keyed && gpu::morphKeyedLocal(t, plan.segments, segment) == 0.0f;
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3 got(first[4 * i], first[4 * i + 1], first[4 * i + 2]);
+    const gpu::MorphArcRecord& record = plan.records[size_t(segment) * n + i];
     const bool expected_nonfinite = c.expect_nonfinite && (*c.expect_nonfinite)[i] && m != Evaluation::Linear &&
-                                    plan.records[i].origin_angle.w > 0.0f;
+                                    record.origin_angle.w > 0.0f;
     if (expected_nonfinite) {
       if (t == c.ts.front()) ++r->expected_nonfinite;
       if (finite(want[i]))
@@ -143,8 +153,11 @@ void compareWithReference(const Case& c, const std::vector<float>& first, float 
       (*problem)(c.label(i) + at + ": the CPU reference is not finite");
       continue;
     }
+    if (segment_start && !(got == glm::vec3(record.origin_angle)))
+      (*problem)(c.label(i) + at + ": at the start of segment " + std::to_string(segment) +
+                 " the GPU does not give the segment's P exactly");
     const double err = glm::length(glm::dvec3(got) - glm::dvec3(want[i]));
-    const double bound = gpuTolerance(plan.records[i], plan.targets[i], m, t);
+    const double bound = gpuTolerance(record, plan.targets[i], m, t);
     const double ratio = std::isfinite(err) ? err / bound : std::numeric_limits<double>::infinity();
     if (!*compared || ratio > r->max_ratio) {
       r->max_ratio = ratio;
@@ -181,19 +194,22 @@ class Runner {
  public:
   Runner(Context& context, const Evaluator& evaluator) : ctx_(context), ev_(evaluator) {}
 
-  // One case (a plan and its interior times) with every method.
+  // One case (a plan and its interior times) with every method, or a keyed
+  // plan with Evaluation::Keyed.
   Status runCase(const std::string& name, const Plan& plan, const std::vector<float>& ts,
                  const std::vector<std::string>* notes, const std::vector<uint8_t>* expect_nonfinite,
-                 std::vector<CaseResult>* out) {
+                 std::vector<CaseResult>* out, bool keyed = false) {
     std::unique_ptr<GpuPlan> gp;
     if (Status s = ev_.upload(plan, &gp); !s) return s;
     const size_t n = plan.vertexCount();
     HostBuffer buf;
     if (Status s = ctx_.createHostBuffer((n + 2 * kPad) * 16, &buf); !s) return s;
-    const Case c{name, plan, ts, notes, expect_nonfinite};
+    const Case c{name, plan, ts, notes, expect_nonfinite, keyed};
     Status status;
-    for (Evaluation m : kMethods)
-      if (status = runMethod(c, m, *gp, buf, out); !status) break;
+    if (keyed) status = runMethod(c, Evaluation::Keyed, *gp, buf, out);
+    else
+      for (Evaluation m : kMethods)
+        if (status = runMethod(c, m, *gp, buf, out); !status) break;
     ctx_.destroyHostBuffer(&buf);
     return status;
   }
@@ -374,7 +390,16 @@ Status runConformance(Context& context, const ConformanceOptions& options, std::
   for (const std::string& path : files) {
     CaseFile c;
     if (Status s = loadCaseFile(path, &c); !s) return s;
-    if (Status s = runner.runCase(c.family, c.plan, c.t, &c.notes, &c.expect_nonfinite, out); !s) return s;
+    const std::vector<float> ts = c.keyed ? detail::keyedTimes(c.plan.segments, c.t) : c.t;
+    if (Status s = runner.runCase(c.family, c.plan, ts, &c.notes, &c.expect_nonfinite, out, c.keyed); !s) return s;
+  }
+  if (options.keyed_capsules) {
+    std::vector<detail::KeyedPlanCase> keyed;
+    if (Status s = detail::keyedCapsuleCases(&keyed); !s) return s;
+    for (const detail::KeyedPlanCase& k : keyed) {
+      const std::vector<float> ts = detail::keyedTimes(k.plan.segments, {});
+      if (Status s = runner.runCase(k.name, k.plan, ts, nullptr, nullptr, out, true); !s) return s;
+    }
   }
   return runner.runInvocations(std::max<size_t>(options.random_records, 1), options.seed, out);
 }

@@ -14,13 +14,23 @@
 // - one case per file `cases_dir/*.json` (the edge corpus, tests/cases/): a
 //   family of records described by their geometry, packed with morph::packArc
 //   (CaseFile below describes the format).
-// Each case runs once per method (paper, uniform, linear) and checks:
+// - keyed plans (Evaluation::Keyed, morph/plan_layout.h "Keyed plans"): the
+//   bent capsule's real plans of buildKeyedPlan for K = 1, 2, 3 and 8
+//   ("keyed_capsule_K1" …; its 1,298 vertices are not a multiple of 64, so
+//   later segments are bound with a skew), and the case files with
+//   "segments" (tests/cases/keyed_edges.json: hand-made records at the
+//   format's limits); each at the file's times plus the keys j/(2K), the
+//   floats either side of every segment boundary, and 64 times spread over
+//   (0, 1).
+// Each case runs once per method (paper, uniform, linear; keyed plans: keyed
+// only) and checks:
 // - at every interior t of the case, |GPU − CPU| ≤ vk::gpuTolerance for every
 //   vertex (morph/vk/tolerance.h derives it), and a finite CPU reference —
 //   except records marked "expect": "nonfinite", whose reference must be
 //   non-finite for the arc methods (a documented range limit of the engine;
 //   the GPU is not compared there);
-// - t = 0 and t = 1: P and P' bit for bit;
+// - t = 0 and t = 1: P and P' bit for bit; a keyed plan's segment start
+//   (local time 0): the segment's P exactly;
 // - every output vec4 has w = 1, and sentinel words before and after the
 //   output range are untouched;
 // - a second run at each t gives the same bits;
@@ -67,6 +77,9 @@ struct ConformanceOptions {
   std::string cases_dir;
   size_t random_records = 100000;
   uint32_t seed = 1;
+  /// The bent capsule's keyed plans (an ARAP interpolation and four keyed
+  /// plans of 1,298 vertices: a fraction of a second).
+  bool keyed_capsules = true;
 };
 
 /// Runs every case above on `context`'s device and appends one CaseResult per
@@ -99,10 +112,20 @@ Status runConformance(Context& context, const ConformanceOptions& options, std::
 ///                                         inf/NaN here (a range limit of the engine,
 ///                                         see morph/vk/tolerance.h): checked, and the
 ///                                         GPU is not compared at interior t
+/// A keyed case (Evaluation::Keyed only) has "segments": K (1 … 8) at the top
+/// and K·N records, segment-major (record k·N + v: vertex v's segment k),
+/// each with
+///       "timing": f,                      0 < f < 1 in float (default 0.5): the
+///                                         fraction of the turn at the segment's middle
+/// and "theta" in [0, 2π) ("axial" not allowed: a keyed arc has none); a
+/// record's "target" (or the arc's end) is its segment's end, and P' of
+/// vertex v that of its last segment's record. Keyed arcs are packed as
+/// buildKeyedPlan packs them (packArc, then θ and f written in).
 /// Arcs are packed by morph::packArc exactly as buildPlan packs them (so a P on
 /// the axis, or θ = 0, becomes a line there).
 struct CaseFile {
   std::string family;
+  bool keyed = false;  ///< "segments" given: plan.segments of them, Evaluation::Keyed
   std::string description;
   std::vector<float> t;                   ///< the interior times to check
   Plan plan;                              ///< records, axis words and targets

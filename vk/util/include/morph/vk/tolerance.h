@@ -57,6 +57,31 @@
 //   (1 − t)·P + t·P', one fusable add per component):
 //                         ≤ u(|t·e1ᵢ| + 2|outᵢ|) ≤ 8u·M per component,
 //                         so 14u·M, taken as 16u·M = 2^-20·M.
+// Keyed (morphArcKeyed, local time s, timing f, 0 ≤ θ < 2π, no axial part;
+// the host computes s = morphKeyedLocal and the segment, so both sides start
+// from the same s and the same record):
+//   g = s·f / (s·f + (1 − s)(1 − f)): 1 − s, 1 − f and s·f are identical; the
+//     denominator d is fusable (either product into the add): δd ≤ 3u·d; the
+//     division then δg ≤ g·3u + 6u·g = 9u·g
+//   x = 0.25·g·θ ≤ π/2 (θ < 2π: morphSinCos's domain): δx ≤ 9u·x ≤ 14.2u
+//   morphSinCos(x): δsin x ≤ 4.0u + cos x·δx, δcos x ≤ 3.8u + sin x·δx
+//   sh = 2 sin x cos x: δsh ≤ 2(cos x·δsin x + sin x·δcos x) ≤ 39.3u;
+//   ch = 1 − 2 sin²x (fusable): δch ≤ 4 sin x·δsin x + u(2 sin²x + 2|ch|)
+//   v = ch·e2 − sh·e1 (fusable), |v| = r, with the frame's
+//     |δe2| ≤ r·(76√2 + 8 + 8 + 19)u ≤ 143u·r (b1, b2, sin ψ, cos ψ, r)
+//   out = P + 2sh·v (fusable): 2|sh|·|δv| + 2r·δsh + u(2r + 2|out|)
+// The maximum over the half angle gθ/2 in [0, π) of all but the last term is
+// 306u·r (at gθ/2 ≈ 2.25: the double angle doubles the sine's error and the
+// division's 9u grows with the angle, both where uniform's half angle never
+// goes); the last adds at most u(6r + 2√3·M). So 316u·M, taken as
+//   keyed arc:            512u·M        = 2^-15·M,
+// with M = max(|P|∞, |e1|) (f is a time, not a length, and the segment's
+// end lies within 2r of P: the vertex's final P' plays no part), and
+//   keyed line (θ == 0, P + g·(end − P)): |e1|·9u (g) + u(3|e1| + 2|P|)
+//                         ≤ 15.5u·M, taken as 32u·M = 2^-19·M.
+// A flushed s·f (s below about 2^-106) makes g = 0: the vertex moves by less
+// than 2π·2^-106·r there, far inside either bound. The denormal terms below
+// are those of uniform (the same frame and squares).
 // Flushed denormals: a flushed value is off by less than 2^-126. Where that
 // value is a length (P, t·e1, …) the output moves by a few 2^-126: 2^-120 is
 // added to every bound. Where it is a product of two lengths — the components
@@ -70,7 +95,13 @@
 // (-mfma -ffp-contract=fast: a conforming implementation that fuses, which
 // lavapipe does not) stays within 0.25 of these bounds on the corpus and
 // 10^5 random records, and with flush-to-zero on as well, within them except
-// for the records the section below excludes.
+// for the records the section below excludes. For keyed (2026-12-17), the
+// same fused build with every division of morphFrame and morphKeyedTiming
+// also made 2 ULP off (in a pseudo-random direction) against the plain one,
+// on 2·10^6 evaluations of random keyed records (θ up to 2π, f at 2^-20,
+// 1/2, 1 − 2^-20 and random, e1 along ±x, ±y, ±z and 10^-9 off the xy
+// plane, one in eight a line, s from 2^-24 to 1): 0.10 of the arc bound,
+// 0.22 of the line bound.
 // (The previous form of this bound, 2^-17·M from "40 operations × 3 ULP × 4M",
 // did not follow from its own numbers — 40·3·4·2^-24 is 2^-15.1, not under
 // 2^-17 — and ignored how the unit-vector errors are multiplied by r; its
@@ -79,7 +110,8 @@
 //
 // ## Not covered
 // - t ≤ 0 and t ≥ 1: both sides copy P and P', the bound there is 0 (the
-//   conformance suite compares them bit for bit).
+//   conformance suite compares them bit for bit). So is a keyed segment's
+//   start (s == 0: g = 0 and sin 0 = 0 exactly, so both give its P).
 // - Records outside float's range for morphFrame: |e1|² must be a normal float
 //   (about 1.1e-19 ≤ |e1| ≤ 1.8e19), else the CPU gets inf or NaN, or a
 //   flushing GPU does where the CPU used a denormal; and e1.z/|e1| must not be
@@ -99,7 +131,9 @@ namespace morph::vk {
 
 /// The largest |GPU − CPU reference| (Euclidean) a conforming implementation
 /// may produce for this record, method and 0 < t < 1 (see above). The
-/// default t = 0.5 is the worst case over t.
+/// default t = 0.5 is the worst case over t. For Evaluation::Keyed, `r` is
+/// the record of t's segment (record morphKeyedSegment(t, K)·N + vertex);
+/// the bound does not depend on t there.
 inline double gpuTolerance(const gpu::MorphArcRecord& r, const glm::vec3& target, Evaluation m, float t = 0.5f) {
   const glm::dvec3 p(glm::vec3(r.origin_angle));
   const glm::dvec3 e1(glm::vec3(r.radius_axial));
@@ -108,6 +142,12 @@ inline double gpuTolerance(const gpu::MorphArcRecord& r, const glm::vec3& target
                            std::abs(double(target.x)), std::abs(double(target.y)), std::abs(double(target.z))});
   constexpr double kDenormals = 0x1p-120;
   const double theta = r.origin_angle.w;
+  if (m == Evaluation::Keyed) {
+    // radius_axial.w is the timing f, not a length; P' is not read.
+    scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), radius});
+    if (!(theta > 0.0)) return std::ldexp(scale, -19) + kDenormals;
+    return std::ldexp(scale, -15) + 0x1p-122 / radius + kDenormals;
+  }
   if (m == Evaluation::Linear || !(theta > 0.0)) return std::ldexp(scale, -20) + kDenormals;
   const double arc = std::ldexp(scale, -16);
   const double squares = 0x1p-122 / radius;  // packArc stores arcs with e1 != 0 only
