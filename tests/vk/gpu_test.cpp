@@ -69,14 +69,17 @@ Plan randomPlan(size_t n, uint32_t seed) {
   return plan;
 }
 
+// Every vertex within vk::gpuTolerance of the CPU reference (for a keyed
+// plan, that of the record of t's segment).
 void expectWithinTolerance(const Plan& plan, const std::vector<glm::vec3>& got, float t, Evaluation m) {
   const std::vector<glm::vec3> want = evaluate(plan, t, m);
   ASSERT_EQ(got.size(), want.size());
+  const size_t first = m == Evaluation::Keyed ? gpu::morphKeyedSegment(t, plan.segments) * got.size() : 0;
   double worst_ratio = 0.0;
   size_t failures = 0;
   for (size_t i = 0; i < got.size(); ++i) {
     const double err = glm::length(glm::dvec3(got[i]) - glm::dvec3(want[i]));
-    const double bound = vk::gpuTolerance(plan.records[i], plan.targets[i], m, t);
+    const double bound = vk::gpuTolerance(plan.records[first + i], plan.targets[i], m, t);
     worst_ratio = std::max(worst_ratio, bound > 0 ? err / bound : (err > 0 ? 1e30 : 0.0));
     if (!(err <= bound) && failures++ < 5)
       ADD_FAILURE() << toString(m) << " t=" << t << " vertex " << i << ": error " << err << " > bound " << bound;
@@ -250,6 +253,57 @@ TEST_F(Gpu, RealPlanMatchesTheCpuReference) {
   ASSERT_TRUE(buildPlan(pair, PlanOptions{}, &plan).ok());
   for (Evaluation m : {Evaluation::Projection, Evaluation::Uniform, Evaluation::Linear})
     for (float t : {0.1f, 0.5f, 0.9f}) expectWithinTolerance(plan, run(plan, t, m), t, m);
+}
+
+TEST_F(Gpu, KeyedSegmentsThroughSmallBindingsMatchTheCpuReference) {
+  // A real keyed plan of 3 segments on 1,298 vertices (not a multiple of 64):
+  // segment k starts at record 1298·k, 18·k entries past a 64-entry block
+  // (k = 1, 2: skews 18 and 36). Bindings capped at 8 KiB (256 records: 192
+  // vertices per chunk, a block kept free for the skew) make 7 chunks per
+  // frame, and 1 or 2 workgroups per dispatch split each chunk further. At
+  // times in every segment (its start, middle, the floats next to its ends)
+  // every vertex is within the keyed bound of the CPU reference, the same
+  // frame bit for bit as one binding, and the endpoints are P and P'.
+  const Mesh rod = capsuleMesh(24, 40, 8, 0.3, 4.0);
+  MeshPair pair;
+  ASSERT_TRUE(validatePair(rod, bent(twisted(rod, 1.0, 4.0), kPi / 2, 1.0, 4.0), &pair).ok());
+  PlanOptions options;
+  options.centres = Centres::ArapKeys;
+  options.segments = 3;
+  Plan plan;
+  ASSERT_TRUE(buildPlan(pair, options, &plan).ok());
+  ASSERT_EQ(plan.segments, 3u);
+  const size_t n = plan.vertexCount();
+  ASSERT_EQ(n, 1298u);
+  ASSERT_NE(n % 64, 0u);
+  std::vector<float> ts;
+  for (uint32_t k = 0; k < 3; ++k) {
+    const float start = float(k / 3.0), end = float((k + 1) / 3.0);
+    ts.push_back(k ? start : 0x1p-24f);
+    ts.push_back(std::nextafter(start, 1.0f));
+    ts.push_back(float((2 * k + 1) / 6.0));
+    ts.push_back(std::nextafter(end, 0.0f));
+  }
+  for (float t : ts) {
+    const uint32_t k = gpu::morphKeyedSegment(t, 3);
+    const std::vector<glm::vec3> one = run(plan, t, Evaluation::Keyed);
+    expectWithinTolerance(plan, one, t, Evaluation::Keyed);
+    for (uint32_t groups : {0u, 1u, 2u}) {
+      const std::vector<glm::vec3> chunked = run(plan, t, Evaluation::Keyed, groups, 4, 8192);
+      ASSERT_EQ(chunked.size(), n);
+      EXPECT_EQ(std::memcmp(chunked.data(), one.data(), n * sizeof(glm::vec3)), 0)
+          << "t=" << t << " (segment " << k << "), " << groups << " workgroups per dispatch";
+      expectWithinTolerance(plan, chunked, t, Evaluation::Keyed);
+    }
+  }
+  for (float t : {0.0f, 1.0f}) {
+    const std::vector<glm::vec3> got = run(plan, t, Evaluation::Keyed, 1, 4, 8192);
+    for (size_t i = 0; i < n; ++i) {
+      const void* want = t == 0.0f ? static_cast<const void*>(&plan.records[i].origin_angle)
+                                   : static_cast<const void*>(&plan.targets[i]);
+      ASSERT_EQ(std::memcmp(&got[i], want, 12), 0) << "t=" << t << " vertex " << i;
+    }
+  }
 }
 
 }  // namespace
