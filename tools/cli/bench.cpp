@@ -1,7 +1,8 @@
 // tools/cli/bench.cpp — `morph bench`: GPU kernel timings against each other and the CPU.
 //
 // For each mesh size, one run times, on the same device:
-//   - the arc kernel (methods uniform and paper), the linear-lerp kernel and a
+//   - the arc kernel (methods uniform and paper, and keyed on the same arcs
+//     as a 2-segment keyed plan: keyedBenchPlan), the linear-lerp kernel and a
 //     plain copy kernel, by a timestamp query pair around each cmdEvaluate
 //     (ticks masked to the queue family's timestampValidBits, × timestampPeriod);
 //     one record → submit → wait per frame; `warmup` frames discarded, then

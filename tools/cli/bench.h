@@ -38,6 +38,7 @@ constexpr uint32_t kOutputBytes = 16;  // vec4 positions
 constexpr size_t kTargetVertices = 1000000;
 constexpr double kArcOverLerpMax = 1.25;
 constexpr double kArcOverCopyMin = 0.85;
+constexpr double kKeyedOverUniformMax = 1.1;  // issue 12: the keyed kernel's time
 
 /// The targets of the generated rig.
 constexpr size_t kRigTargets = 55;
@@ -62,7 +63,7 @@ struct Stats {
 };
 
 struct KernelResult {
-  std::string kernel;  // arc-uniform, arc-paper, lerp, copy, cpu-uniform
+  std::string kernel;  // arc-uniform, arc-paper, arc-keyed, lerp, copy, cpu-uniform
   std::string clock;   // gpu-timestamp or cpu-chrono
   uint32_t bytes_read = 0, bytes_written = 0;
   std::vector<double> samples_ms;
@@ -78,6 +79,7 @@ struct MeshResult {
   std::vector<KernelResult> kernels;
   double arc_over_lerp = 0;      // time of arc-uniform / time of lerp
   double arc_over_copy_gbs = 0;  // GB/s of arc-uniform / GB/s of copy
+  double keyed_over_uniform = 0; // time of arc-keyed / time of arc-uniform
 
   /// The kernel named `k`, or null.
   const KernelResult* find(const std::string& k) const;
@@ -91,8 +93,8 @@ struct OverheadResult {
 
 struct Targets {
   bool any = false;  // some size ≥ 1M was measured
-  bool arc_vs_lerp = true, arc_vs_copy = true;
-  double worst_arc_vs_lerp = 0, worst_arc_vs_copy = 1e300;
+  bool arc_vs_lerp = true, arc_vs_copy = true, keyed_vs_uniform = true;
+  double worst_arc_vs_lerp = 0, worst_arc_vs_copy = 1e300, worst_keyed_vs_uniform = 0;
 };
 
 /// The device as the plan report describes it.
@@ -202,6 +204,16 @@ Status capsulePair(size_t target, MeshPair* out);
 
 /// The first `n` vertices of a plan: enough for the GPU (records, axes, targets).
 Plan slicePlan(const Plan& plan, size_t n);
+
+/// A keyed plan of 2 segments (Evaluation::Keyed) made of `plan`'s records
+/// for the arc-keyed kernel: in each segment every vertex keeps its arc (θ,
+/// e1, axis word; lines stay lines) with the timing f in place of h (1/2 in
+/// segment 0, 1/4 in segment 1). The keyed kernel then reads and computes per
+/// vertex what it does for a plan of buildKeyedPlan (one segment's 36 bytes,
+/// the timing's division, the quarter angle), on the same mix of arcs and
+/// lines as arc-uniform, without an ARAP solve per size (about 15 s and
+/// 1.6 kB per vertex at 1M vertices).
+Plan keyedBenchPlan(const Plan& plan);
 
 /// The ICT face kit's folder under --data, else $MORPH_SHARED_DATA, else
 /// ../shared/data, into *dir ("" without --data when it is not there, or with

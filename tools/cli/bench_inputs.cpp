@@ -55,6 +55,25 @@ Plan slicePlan(const Plan& plan, size_t n) {
   return p;
 }
 
+Plan keyedBenchPlan(const Plan& plan) {
+  const size_t n = plan.vertexCount();
+  Plan p;
+  p.segments = 2;
+  p.records.resize(2 * n);
+  p.axes.resize(2 * n);
+  p.targets.assign(plan.targets.begin(), plan.targets.begin() + n);
+  const float timing[2] = {0.5f, 0.25f};
+  for (size_t k = 0; k < 2; ++k) {
+    for (size_t v = 0; v < n; ++v) {
+      gpu::MorphArcRecord r = plan.records[v];
+      r.radius_axial.w = timing[k];
+      p.records[k * n + v] = r;
+      p.axes[k * n + v] = plan.axes[v];
+    }
+  }
+  return p;
+}
+
 int findFaceDir(const BenchOptions& o, std::string* face_dir) {
   face_dir->clear();
   if (o.no_face) return 0;

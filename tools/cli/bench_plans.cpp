@@ -1,6 +1,6 @@
 // tools/cli/bench_plans.cpp — `morph bench` (without --rig): the plan kernels'
 // runs. For each mesh, frame by frame, the arc kernel (methods uniform and
-// paper), the lerp and the copy kernel, each timed by a timestamp pair around
+// paper, and keyed on keyedBenchPlan's 2 segments), the lerp and the copy kernel, each timed by a timestamp pair around
 // its cmdEvaluate with one submit and wait per frame, then the CPU reference
 // by the steady clock; and, once, the wall clock of a whole record + submit +
 // wait of the arc kernel on slices of 1 and 1,000 vertices.
@@ -31,6 +31,7 @@ struct KernelSpec {
 constexpr KernelSpec kSpecs[] = {
     {"arc-uniform", vk::Kernel::Arc, Evaluation::Uniform, kRecordBytes + kAxisBytes},
     {"arc-paper", vk::Kernel::Arc, Evaluation::Projection, kRecordBytes + kAxisBytes},
+    {"arc-keyed", vk::Kernel::Arc, Evaluation::Keyed, kRecordBytes + kAxisBytes},  // one segment's records
     {"lerp", vk::Kernel::Lerp, Evaluation::Linear, 2 * 16},
     {"copy", vk::Kernel::Copy, Evaluation::Linear, 16},
 };
@@ -85,8 +86,9 @@ class Bench {
   Status runPlan(const Plan& plan, MeshResult* out) {
     const size_t n = plan.vertexCount();
     progress("morph bench: %s, %zu vertices: timing\n", out->mesh, n);
-    std::unique_ptr<vk::GpuPlan> gpu;
+    std::unique_ptr<vk::GpuPlan> gpu, keyed;
     if (Status s = e_->upload(plan, &gpu, /*baselines=*/true); !s) return s;
+    if (Status s = e_->upload(keyedBenchPlan(plan), &keyed); !s) return s;
     if (Status s = output_.create(VkDeviceSize(n) * kOutputBytes); !s) return s;
     // Frame by frame, every kernel once (one submit each), then the CPU
     // reference: a slow spell of a shared machine hits them all alike.
@@ -97,9 +99,10 @@ class Bench {
       const float t = frameT(k);
       for (size_t i = 0; i < kGpuKernels; ++i) {
         const KernelSpec& spec = kSpecs[i];
+        const vk::GpuPlan& g = spec.method == Evaluation::Keyed ? *keyed : *gpu;
         double ms = 0;
         Status s = timer_->time(
-            [&](VkCommandBuffer cmd) { e_->cmdEvaluate(cmd, *gpu, t, spec.method, output_.buffer(), 0, spec.kernel); },
+            [&](VkCommandBuffer cmd) { e_->cmdEvaluate(cmd, g, t, spec.method, output_.buffer(), 0, spec.kernel); },
             &ms);
         if (!s) return s;
         if (k >= o_.warmup) rs[i].samples_ms.push_back(ms);
@@ -112,6 +115,7 @@ class Bench {
     volatile float sink = positions.empty() ? 0.0f : positions[n / 2].x;
     (void)sink;
     gpu.reset();
+    keyed.reset();
     output_.release();
     for (KernelResult& r : rs) {
       finish(&r, n);
@@ -123,6 +127,8 @@ class Bench {
     const KernelResult* copy = out->find("copy");
     if (lerp->stats.median > 0) out->arc_over_lerp = arc->stats.median / lerp->stats.median;
     if (copy->gb_per_s > 0) out->arc_over_copy_gbs = arc->gb_per_s / copy->gb_per_s;
+    const KernelResult* arc_keyed = out->find("arc-keyed");
+    if (arc->stats.median > 0) out->keyed_over_uniform = arc_keyed->stats.median / arc->stats.median;
     return Status::success();
   }
 
@@ -245,6 +251,8 @@ Targets checkTargets(const std::vector<MeshResult>& results) {
     t.worst_arc_vs_copy = std::min(t.worst_arc_vs_copy, r.arc_over_copy_gbs);
     t.arc_vs_lerp = t.arc_vs_lerp && r.arc_over_lerp <= kArcOverLerpMax;
     t.arc_vs_copy = t.arc_vs_copy && r.arc_over_copy_gbs >= kArcOverCopyMin;
+    t.worst_keyed_vs_uniform = std::max(t.worst_keyed_vs_uniform, r.keyed_over_uniform);
+    t.keyed_vs_uniform = t.keyed_vs_uniform && r.keyed_over_uniform <= kKeyedOverUniformMax;
   }
   return t;
 }

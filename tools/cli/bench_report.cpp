@@ -75,7 +75,8 @@ J meshesJson(const std::vector<MeshResult>& results) {
                       {"preprocess_ms", r.preprocess_ms},
                       {"kernels", std::move(kernels)},
                       {"arc_uniform_over_lerp_time", r.arc_over_lerp},
-                      {"arc_uniform_over_copy_gb_per_s", r.arc_over_copy_gbs}});
+                      {"arc_uniform_over_copy_gb_per_s", r.arc_over_copy_gbs},
+                      {"arc_keyed_over_arc_uniform_time", r.keyed_over_uniform}});
   }
   return meshes;
 }
@@ -108,6 +109,12 @@ void printPlans(const BenchOptions& o, const PlanBench& b) {
                 r.vertices >= kTargetVertices ? (r.arc_over_lerp <= kArcOverLerpMax ? " (<= 1.25x: met)" : " (<= 1.25x: NOT met)") : "",
                 100.0 * r.arc_over_copy_gbs,
                 r.vertices >= kTargetVertices ? (r.arc_over_copy_gbs >= kArcOverCopyMin ? " (>= 85%: met)" : " (>= 85%: NOT met)") : "");
+  for (const MeshResult& r : b.meshes)
+    std::printf("%s %zu vertices: arc-keyed / arc-uniform time %.2fx%s\n", r.mesh.c_str(), r.vertices,
+                r.keyed_over_uniform,
+                r.vertices >= kTargetVertices
+                    ? (r.keyed_over_uniform <= kKeyedOverUniformMax ? " (<= 1.1x: met)" : " (<= 1.1x: NOT met)")
+                    : "");
   for (const OverheadResult& r : b.overheads)
     std::printf("overhead: record + submit + wait of the arc kernel, %zu vertex(es), wall clock: min %.3f, median %.3f, "
                 "p95 %.3f, max %.3f ms\n",
@@ -118,6 +125,9 @@ void printPlans(const BenchOptions& o, const PlanBench& b) {
                 "arc >= 85%% of copy GB/s: %s (worst %.0f%%)\n",
                 t.arc_vs_lerp ? "met" : "NOT met", t.worst_arc_vs_lerp, t.arc_vs_copy ? "met" : "NOT met",
                 100.0 * t.worst_arc_vs_copy);
+  if (t.any)
+    std::printf("target at >= 1M vertices: arc-keyed <= 1.1x arc-uniform time: %s (worst %.2fx)\n",
+                t.keyed_vs_uniform ? "met" : "NOT met", t.worst_keyed_vs_uniform);
   else
     std::printf("targets: no size of >= 1M vertices was measured\n");
 }
@@ -156,7 +166,9 @@ Status writePlansJson(const BenchOptions& o, const PlanBench& b) {
         {"arc_over_lerp_time_max", kArcOverLerpMax},
         {"arc_over_lerp_time_met", t.any ? J(t.arc_vs_lerp) : J(nullptr)},
         {"arc_over_copy_gb_per_s_min", kArcOverCopyMin},
-        {"arc_over_copy_gb_per_s_met", t.any ? J(t.arc_vs_copy) : J(nullptr)}}},
+        {"arc_over_copy_gb_per_s_met", t.any ? J(t.arc_vs_copy) : J(nullptr)},
+        {"arc_keyed_over_arc_uniform_time_max", kKeyedOverUniformMax},
+        {"arc_keyed_over_arc_uniform_time_met", t.any ? J(t.keyed_vs_uniform) : J(nullptr)}}},
   };
   return writeFileAtomic(o.json, doc.dump(2) + "\n");
 }
