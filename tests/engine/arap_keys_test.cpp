@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "arap/arap.h"
@@ -117,6 +119,44 @@ TEST(ArapKeys, MorphPlanBitIdenticalForThreadsOneAndTwo) {
                            plans[0].records.size() * sizeof(plans[0].records[0])));
   EXPECT_EQ(plans[0].axes, plans[1].axes);
   EXPECT_EQ(0, std::memcmp(frames[0].data(), frames[1].data(), frames[0].size() * sizeof(glm::vec3)));
+}
+
+}  // namespace
+}  // namespace morph
+
+namespace morph {
+namespace {
+
+// Several factorisations at once in one process (Python releases the GIL
+// while a Morph is created; a rig builds many targets): each must succeed
+// and give the bits of a factorisation made alone. The system's BLAS need
+// not be safe for concurrent calls (Debian's serial OpenBLAS is built without
+// locking), which once made such runs fail at random with "not positive
+// definite".
+TEST(ArapKeys, ConcurrentFactorisationsSucceedAndAgree) {
+  const MeshPair pair = bentCapsuleAndCube();
+  ArapInterpolation alone;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &alone, 1).ok());
+  std::vector<glm::dvec3> want(pair.vertexCount());
+  alone.shape(0.5, want.data());
+  for (int round = 0; round < 3; ++round) {
+    constexpr int kThreads = 4;
+    std::vector<std::string> failures(kThreads);
+    std::vector<std::vector<glm::dvec3>> got(kThreads, std::vector<glm::dvec3>(pair.vertexCount()));
+    std::vector<std::thread> threads;
+    for (int k = 0; k < kThreads; ++k)
+      threads.emplace_back([&, k] {
+        ArapInterpolation arap;
+        const Status s = ArapInterpolation::create(pair, &arap, 1);
+        if (!s) failures[size_t(k)] = s.message;
+        else arap.shape(0.5, got[size_t(k)].data());
+      });
+    for (std::thread& t : threads) t.join();
+    for (int k = 0; k < kThreads; ++k) {
+      EXPECT_EQ(failures[size_t(k)], "") << "round " << round << ", thread " << k;
+      if (failures[size_t(k)].empty()) EXPECT_TRUE(sameBits(got[size_t(k)], want)) << "round " << round << ", thread " << k;
+    }
+  }
 }
 
 }  // namespace

@@ -6,8 +6,12 @@
 // The factor is CHOLMOD's supernodal L·Lᵀ (SuiteSparse, through its C API:
 // the failing column, L->minor, names the vertex of a pivot that is not
 // positive, and the factor's own storage is solved in place). Its dense
-// kernels are the system's BLAS and LAPACK (Debian: the reference libblas3
-// and liblapack3, single-threaded; packages.txt); CHOLMOD 3's own OpenMP loops
+// kernels are the system's BLAS and LAPACK (packages.txt: Debian's serial
+// OpenBLAS, single-threaded). That BLAS is built without locking and is not
+// safe for concurrent calls (two factorisations at once failed at random, or
+// gave other bits: tests/engine/arap_keys_test.cpp
+// ConcurrentFactorisationsSucceedAndAgree), so one factorisation runs at a
+// time in the process (kFactorisation below); CHOLMOD 3's own OpenMP loops
 // only scatter and copy (each entry written by one thread), so the factor
 // does not depend on threads. The solves are written here rather than taken
 // from cholmod_solve, whose multi-column path is BLAS's dtrsm/dgemm: here
@@ -19,6 +23,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <mutex>
 #include <thread>
 #include <utility>
 
@@ -128,6 +133,8 @@ bool SparseFactor::factorise(size_t rows, const std::vector<int64_t>& start, con
   a.packed = 1;
   cholmod_factor* l = nullptr;
   bool ok = false;
+  static std::mutex kFactorisation;  // the BLAS is not reentrant (file comment)
+  const std::lock_guard<std::mutex> lock(kFactorisation);
   onOneThread([&] {
     l = cholmod_l_analyze(&a, &c);
     ok = l && cholmod_l_factorize(&a, l, &c) && c.status == CHOLMOD_OK && l->is_super;
