@@ -2,7 +2,8 @@
 // A face rig's frame, one invocation per vertex over its vertex-major entry
 // list (morph/rig_layout.h): no float atomics, the same operations in the same
 // order as the CPU reference (morph/rig.h evaluateRig). An inactive target
-// (w <= 0) costs reading its index and weight and a branch.
+// (w <= 0) costs reading its index and weight and a branch. A keyed rig's
+// entry has K records; the weights table says which one this frame reads.
 #extension GL_GOOGLE_include_directive : require
 #include "morph/rig_layout.h"
 #include "morph/vk/gpu_interface.h"
@@ -16,7 +17,7 @@ layout(std430, set = 0, binding = MORPH_RIG_BINDING_TARGETS) readonly buffer Tar
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_OUTPUT) writeonly buffer Output { vec4 positions[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_OFFSETS) readonly buffer Offsets { uint offsets[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_ENTRY_TARGETS) readonly buffer EntryTargets { uint entry_targets[]; };
-layout(std430, set = 0, binding = MORPH_RIG_BINDING_WEIGHTS) readonly buffer Weights { float weights[]; };
+layout(std430, set = 0, binding = MORPH_RIG_BINDING_WEIGHTS) readonly buffer Weights { MorphRigWeight weights[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_NEUTRAL) readonly buffer Neutral { vec4 neutral[]; };
 
 void main() {
@@ -29,9 +30,10 @@ void main() {
   s.any = false;
   uint end = offsets[v + 1u];
   for (uint e = offsets[v]; e < end; ++e) {
-    float w = weights[entry_targets[e]];
-    if (!(w > 0.0f)) continue;
-    s = morphRigAdd(s, p, morphRigArc(records[e], axes[e], targets[e].xyz, w, pc.method));
+    MorphRigWeight w = weights[entry_targets[e]];
+    if (!(w.w > 0.0f)) continue;
+    uint at = e * w.segments + w.segment;  // this frame's segment of the entry
+    s = morphRigAdd(s, p, morphRigArc(records[at], axes[at], targets[e].xyz, w, pc.method));
   }
   positions[v] = vec4(s.value, 1.0f);
 }

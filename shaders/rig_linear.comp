@@ -13,7 +13,7 @@ layout(std430, set = 0, binding = MORPH_RIG_BINDING_TARGETS) readonly buffer Tar
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_OUTPUT) writeonly buffer Output { vec4 positions[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_OFFSETS) readonly buffer Offsets { uint offsets[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_ENTRY_TARGETS) readonly buffer EntryTargets { uint entry_targets[]; };
-layout(std430, set = 0, binding = MORPH_RIG_BINDING_WEIGHTS) readonly buffer Weights { float weights[]; };
+layout(std430, set = 0, binding = MORPH_RIG_BINDING_WEIGHTS) readonly buffer Weights { MorphRigWeight weights[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_NEUTRAL) readonly buffer Neutral { vec4 neutral[]; };
 
 void main() {
@@ -24,7 +24,7 @@ void main() {
   vec3 sum = p;
   uint end = offsets[v + 1u];
   for (uint e = offsets[v]; e < end; ++e) {
-    float w = weights[entry_targets[e]];
+    float w = weights[entry_targets[e]].w;
     if (!(w > 0.0f)) continue;
     sum = morphRigLinearAdd(sum, p, targets[e].xyz, w);
   }

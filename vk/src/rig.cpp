@@ -44,17 +44,21 @@ enum : int { kRecords, kAxes, kTargets, kOffsets, kEntryTargets, kWeights, kNeut
 }  // namespace
 
 // Splits the rig into bindings of at most `range` bytes each (the records,
-// 32 bytes per entry, are the largest per entry; neutral and output, 16 bytes
-// per vertex, per vertex): consecutive blocks of 16 vertices (so vertex
-// offsets are multiples of 256 bytes), each chunk's entries bound from the
-// multiple of 64 entries at or below its first (so entry offsets are
-// multiples of 256 bytes too: above any minStorageBufferOffsetAlignment).
+// 32·K bytes per entry for K segments, are the largest per entry; neutral and
+// output, 16 bytes per vertex, per vertex): consecutive blocks of 16 vertices
+// (so vertex offsets are multiples of 256 bytes), each chunk's entries bound
+// from the multiple of 64 entries at or below its first (so entry offsets are
+// multiples of 256 bytes too, 256·K for the records and axis words: above any
+// minStorageBufferOffsetAlignment). An entry's K records are adjacent
+// (morph/rig_layout.h), so a chunk's entries are one range of records and a
+// keyed rig needs no skew (unlike a keyed plan's segment in embed.cpp, which
+// starts at record k·n, anywhere).
 namespace {
-Status planChunks(const std::string& device, const std::vector<uint32_t>& offsets, uint64_t range,
+Status planChunks(const std::string& device, const std::vector<uint32_t>& offsets, uint32_t segments, uint64_t range,
                   std::vector<GpuRig::Chunk>* out) {
   constexpr uint64_t kBlock = 16, kEntryAlign = 64;
   const uint64_t n = offsets.size() - 1;
-  const uint64_t max_entries = range / sizeof(gpu::MorphArcRecord);
+  const uint64_t max_entries = range / (sizeof(gpu::MorphArcRecord) * segments);
   const uint64_t max_vertices = std::max<uint64_t>(kBlock, (range / 16) / kBlock * kBlock);
   uint64_t offset_words = 0;
   for (uint64_t v0 = 0; v0 < n;) {
@@ -94,8 +98,9 @@ Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const 
     return Status::failure(m.name + ": a rig of " + std::to_string(n) + " vertices and " + std::to_string(entries) +
                            " entries has more than 2^32 − 1 of one or the other");
   RigCsr csr = rigVertexMajor(rig);
+  const uint64_t segments = csr.segments;
   std::unique_ptr<GpuRig> g(new GpuRig());
-  if (Status s = planChunks(m.name, csr.offsets, m.binding_range, &g->chunks_); !s) return s;
+  if (Status s = planChunks(m.name, csr.offsets, csr.segments, m.binding_range, &g->chunks_); !s) return s;
   // Each chunk's vertex offsets relative to its entry base, padded to 64
   // words; the entry arrays padded by 64 entries, so that every binding's
   // range (at least one element) lies inside its buffer.
@@ -105,29 +110,30 @@ Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const 
       offsets[c.offset_word + i] = uint32_t(csr.offsets[c.first_vertex + i] - c.entry_base);
   constexpr uint64_t kPadEntries = 64;
   const uint64_t padded = entries + kPadEntries;
-  csr.records.resize(padded, gpu::MorphArcRecord{});
-  csr.axes.resize(padded, 0u);
+  csr.records.resize(padded * segments, gpu::MorphArcRecord{});
+  csr.axes.resize(padded * segments, 0u);
   csr.entry_targets.resize(padded, 0u);
   std::vector<glm::vec4> targets(padded, glm::vec4(0.0f)), neutral(n);
   for (uint64_t e = 0; e < entries; ++e) targets[e] = glm::vec4(csr.targets[e], 1.0f);
   for (uint64_t v = 0; v < n; ++v) neutral[v] = glm::vec4(rig.neutral[v], 1.0f);
-  const std::vector<float> zeros(k, 0.0f);
+  const std::vector<gpu::MorphRigWeight> zeros(k, gpu::MorphRigWeight{0.0f, 0.0f, 0u, csr.segments});
   g->owner_ = this;
   g->vertices_ = uint32_t(n);
   g->targets_ = uint32_t(k);
   g->entries_ = uint32_t(entries);
   g->method_ = rig.method;
+  g->segments_ = csr.segments;
   struct Data {
     uint64_t bytes;
     const void* data;
   };
   const Data data[GpuRig::kBuffers] = {
-      {padded * sizeof(gpu::MorphArcRecord), csr.records.data()},
-      {padded * 4, csr.axes.data()},
+      {padded * segments * sizeof(gpu::MorphArcRecord), csr.records.data()},
+      {padded * segments * 4, csr.axes.data()},
       {padded * 16, targets.data()},
       {offsets.size() * 4, offsets.data()},
       {padded * 4, csr.entry_targets.data()},
-      {k * 4, zeros.data()},
+      {k * sizeof(gpu::MorphRigWeight), zeros.data()},
       {n * 16, neutral.data()},
   };
   for (int i = 0; i < GpuRig::kBuffers; ++i) {
@@ -155,7 +161,15 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     b.size = VK_WHOLE_SIZE;
     m.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
                            &b, 0, nullptr);
-    m.vkCmdUpdateBuffer(cmd, weight_buffer, 0, VkDeviceSize(rig.targets_) * 4, weights);
+    // Each target's weight, segment and local time, once per frame (rig_layout.h
+    // morphRigWeight), in pieces of vkCmdUpdateBuffer's 65536 bytes at most.
+    std::vector<gpu::MorphRigWeight> frame(rig.targets_);
+    rigFrameWeights(rig.method_, rig.segments_, weights, frame.size(), frame.data());
+    constexpr VkDeviceSize kPiece = 65536;
+    const VkDeviceSize bytes = VkDeviceSize(rig.targets_) * sizeof(gpu::MorphRigWeight);
+    for (VkDeviceSize at = 0; at < bytes; at += kPiece)
+      m.vkCmdUpdateBuffer(cmd, weight_buffer, at, std::min(kPiece, bytes - at),
+                          reinterpret_cast<const char*>(frame.data()) + at);
     // … and this frame's dispatch reads the new ones.
     b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
@@ -171,9 +185,10 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     const VkDeviceSize e = c.entry_base, ne = std::max<VkDeviceSize>(c.entries, 1);
     const VkDeviceSize v = c.first_vertex, nv = c.vertices;
     VkDescriptorBufferInfo infos[MORPH_RIG_BINDING_COUNT];
-    infos[MORPH_RIG_BINDING_RECORDS] = {rig.buffers_[kRecords], e * sizeof(gpu::MorphArcRecord),
-                                        ne * sizeof(gpu::MorphArcRecord)};
-    infos[MORPH_RIG_BINDING_AXES] = {rig.buffers_[kAxes], e * 4, ne * 4};
+    const VkDeviceSize k = rig.segments_;  // records and axis words per entry
+    infos[MORPH_RIG_BINDING_RECORDS] = {rig.buffers_[kRecords], e * k * sizeof(gpu::MorphArcRecord),
+                                        ne * k * sizeof(gpu::MorphArcRecord)};
+    infos[MORPH_RIG_BINDING_AXES] = {rig.buffers_[kAxes], e * k * 4, ne * k * 4};
     infos[MORPH_RIG_BINDING_TARGETS] = {rig.buffers_[kTargets], e * 16, ne * 16};
     infos[MORPH_RIG_BINDING_OUTPUT] = {output, offset + v * 16, nv * 16};
     infos[MORPH_RIG_BINDING_OFFSETS] = {rig.buffers_[kOffsets], c.offset_word * 4, (nv + 1) * 4};

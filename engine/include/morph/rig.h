@@ -38,7 +38,10 @@
 namespace morph {
 
 /// One target, sparse: the vertices it moves (ascending) and, for each, its
-/// plan's record, axis word and target position.
+/// plan's records, axis words and target position. A keyed rig's target
+/// (Rig::segments = K > 1) holds K records and axis words per vertex,
+/// segment-major as in its plan: record k·vertices.size() + e is entry e's
+/// in segment k.
 struct RigTarget {
   std::string name;
   std::vector<uint32_t> vertices;
@@ -50,13 +53,16 @@ struct RigTarget {
 };
 
 /// The neutral mesh and its targets. `method` is how every target's arc is
-/// evaluated (paper, uniform or linear; the `axis` method of `morph run` is
-/// Centres::VertexAxis in the plan options with Evaluation::Uniform).
+/// evaluated (paper, uniform, linear or keyed; the `axis` method of `morph
+/// run` is Centres::VertexAxis in the plan options with Evaluation::Uniform,
+/// `keyed` is Centres::ArapKeys with Evaluation::Keyed).
 struct Rig {
   std::vector<glm::vec3> neutral;
   std::vector<Triangle> triangles;
   std::vector<RigTarget> targets;
   Evaluation method = Evaluation::Uniform;
+  /// Records per entry: K (PlanOptions::segments) for a keyed rig, else 1.
+  uint32_t segments = 1;
 
   size_t vertexCount() const { return neutral.size(); }
   /// Σ over targets of the vertices each moves (the entries the GPU reads).
@@ -71,7 +77,9 @@ struct NamedMesh {
 };
 
 /// Builds every target's plan (neutral → target, buildPlan with `options`) and
-/// keeps the vertices it moves. Fails with "NAME: …" when a target does not
+/// keeps the vertices it moves. With Evaluation::Keyed (which must come with
+/// options.centres = Centres::ArapKeys, and only with it) every target gets
+/// its own ARAP interpolation and keyed plan of options.segments segments. Fails with "NAME: …" when a target does not
 /// share the neutral mesh's vertices and triangles (validatePair's message),
 /// "neutral mesh: …" when the neutral mesh is invalid, or on duplicate or empty
 /// names ("NAME: duplicate target name"). No targets is allowed (every frame is
@@ -80,7 +88,10 @@ Status buildRig(const Mesh& neutral, const std::vector<NamedMesh>& targets, cons
                 Evaluation method, Rig* out);
 
 /// The sparse form of one plan over `neutral` (plan.vertexCount() ==
-/// neutral.size()): the vertices with plan.targets[i] != neutral[i].
+/// neutral.size()): the vertices with plan.targets[i] != neutral[i] and, for
+/// a keyed plan (report.keyed.used), also those that move on the way and
+/// come back (some segment's record not the stationary one of P: origin P,
+/// θ = 0, e1 = 0), since ARAP moves vertices the target leaves in place.
 RigTarget sparseTarget(const std::string& name, const Plan& plan, const std::vector<glm::vec3>& neutral);
 
 /// The CPU reference: writes rig.vertexCount() positions to `out`
@@ -94,14 +105,22 @@ std::vector<glm::vec3> evaluateRig(const Rig& rig, const std::vector<float>& wei
 void evaluateRigLinear(const Rig& rig, const float* weights, glm::vec3* out);
 
 /// The vertex-major layout of morph/rig_layout.h, which the GPU kernel reads:
-/// per vertex its entries, one per target that moves it, targets ascending.
+/// per vertex its entries, one per target that moves it, targets ascending;
+/// per entry e its `segments` records and axis words, records[e·segments + k].
 struct RigCsr {
   std::vector<uint32_t> offsets;        ///< vertexCount() + 1
   std::vector<uint32_t> entry_targets;  ///< entryCount()
-  std::vector<gpu::MorphArcRecord> records;
-  std::vector<uint32_t> axes;
-  std::vector<glm::vec3> targets;
+  std::vector<gpu::MorphArcRecord> records;  ///< entryCount() · segments
+  std::vector<uint32_t> axes;                ///< entryCount() · segments
+  std::vector<glm::vec3> targets;            ///< entryCount()
+  uint32_t segments = 1;
 };
+
+/// The per-target weights of one frame as every rig kernel reads them:
+/// out[j] = morphRigWeight(weights[j], method, segments) (morph/rig_layout.h),
+/// j < count — once per target per frame, on the host.
+void rigFrameWeights(Evaluation method, uint32_t segments, const float* weights, size_t count,
+                     gpu::MorphRigWeight* out);
 
 /// Transposes the rig's target-major sparse data into RigCsr.
 RigCsr rigVertexMajor(const Rig& rig);

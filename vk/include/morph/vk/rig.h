@@ -16,11 +16,12 @@
 // result equals morph::evaluateRig / evaluateRigLinear within
 // morph/vk/rig_tolerance.h (bit for bit where a vertex has one active target
 // at w ≥ 1, or none).
-//   RigKernel::Arc     the rig's method (paper, uniform, linear) per target
+//   RigKernel::Arc     the rig's method (paper, uniform, linear, keyed) per target
 //   RigKernel::Linear  the baseline: classic blend shapes, P + Σ w_k (P'_k − P)
 //
 // ## Synchronisation contract of cmdEvaluate
-// - Weights: the call copies `weights` into the command buffer
+// - Weights: the call copies `weights` (as morph/rig_layout.h MorphRigWeight:
+//   with each target's segment and local time) into the command buffer
 //   (vkCmdUpdateBuffer into the GpuRig's weight buffer) when it is recorded;
 //   the caller's array may be reused at once. Around the update it records a
 //   barrier from COMPUTE_SHADER / SHADER_READ to TRANSFER / TRANSFER_WRITE (an
@@ -69,12 +70,15 @@ class GpuRig {
   uint32_t targetCount() const { return targets_; }
   uint32_t entryCount() const { return entries_; }
   Evaluation method() const { return method_; }
+  /// Records per entry: K for a keyed rig (Rig::segments), else 1.
+  uint32_t segments() const { return segments_; }
   /// Bytes the arc kernel reads per entry of an active target (record 32,
-  /// axis word 4, entry index 4; the target P' only at w ≥ 1), and the linear
-  /// kernel (P' 16, entry index 4).
+  /// axis word 4, entry index 4; one segment's of a keyed rig; the target P'
+  /// only at w ≥ 1), and the linear kernel (P' 16, entry index 4).
   static constexpr uint32_t kArcBytesPerEntry = 40;
   static constexpr uint32_t kLinearBytesPerEntry = 20;
-  /// Maximum number of targets (vkCmdUpdateBuffer copies at most 65536 bytes).
+  /// Maximum number of targets (their 16-byte weights, morph/rig_layout.h
+  /// MorphRigWeight, go in four vkCmdUpdateBuffer calls at most).
   static constexpr uint32_t kMaxTargets = 16384;
 
   /// A range of vertices bound and dispatched together: its entries, from a
@@ -97,6 +101,7 @@ class GpuRig {
   const RigEvaluator* owner_ = nullptr;
   uint32_t vertices_ = 0, targets_ = 0, entries_ = 0;
   Evaluation method_ = Evaluation::Uniform;
+  uint32_t segments_ = 1;
   static constexpr int kBuffers = 7;  // records, axes, targets, offsets, entry targets, weights, neutral
   std::vector<Chunk> chunks_;
   VkBuffer buffers_[kBuffers] = {};
@@ -113,11 +118,12 @@ class RigEvaluator {
   RigEvaluator(const RigEvaluator&) = delete;
   RigEvaluator& operator=(const RigEvaluator&) = delete;
 
-  /// Copies the rig, vertex-major (morph/rig.h rigVertexMajor), into new
-  /// device buffers through a mapping (no commands). Buffers larger than the
-  /// device's maxStorageBufferRange are bound in chunks of vertices
-  /// (GpuRig::Chunk; the records, 32 bytes per entry, are the largest: 128 MiB
-  /// on lavapipe is about 4.2 million entries). Fails, naming the device, on
+  /// Copies the rig, vertex-major (morph/rig.h rigVertexMajor: a keyed rig's
+  /// K segments of every entry, all of them), into new device buffers through
+  /// a mapping (no commands). Buffers larger than the device's
+  /// maxStorageBufferRange are bound in chunks of vertices (GpuRig::Chunk; the
+  /// records, 32·K bytes per entry, are the largest: 128 MiB on lavapipe is
+  /// about 4.2 million entries, 2.1 million for K = 2). Fails, naming the device, on
   /// an allocation the device refuses (a buffer above maxBufferSize or
   /// maxMemoryAllocationSize, or memory the device lacks), more than
   /// GpuRig::kMaxTargets targets, 2^32 − 1 or more vertices or entries, or
@@ -125,7 +131,9 @@ class RigEvaluator {
   Status upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const;
 
   /// Records one frame of `rig` for `weights` (rig.targetCount() floats; ≤ 0
-  /// or NaN inactive, ≥ 1 the whole target) into `cmd` (recording, outside a
+  /// or NaN inactive, ≥ 1 the whole target; for a keyed rig each target's
+  /// segment and local time are computed here, once per target, and travel
+  /// with the weights) into `cmd` (recording, outside a
   /// render pass, on a queue of the Evaluator's family): vertexCount() vec4
   /// positions at `output` + `offset` (a multiple of
   /// minStorageBufferOffsetAlignment and of 16). One binding set and

@@ -5,13 +5,13 @@
  * vertex-major layout the buffers hold is morph/rig_layout.h's.
  *
  * Descriptor set 0 of both rig pipelines:
- *   binding 0  readonly  MorphArcRecord records[]  per entry (32 bytes)
- *   binding 1  readonly  uint axes[]               per entry
+ *   binding 0  readonly  MorphArcRecord records[]  per entry K of them (32 bytes each)
+ *   binding 1  readonly  uint axes[]               per entry K of them
  *   binding 2  readonly  vec4 targets[]            per entry: P' (w = 1)
  *   binding 3  writeonly vec4 positions[]          per vertex: the output (xyz, w = 1)
  *   binding 4  readonly  uint offsets[]            vertex v's entries: offsets[v] … offsets[v + 1]
  *   binding 5  readonly  uint entry_targets[]      per entry: its target index
- *   binding 6  readonly  float weights[]           per target
+ *   binding 6  readonly  MorphRigWeight weights[]  per target (16 bytes, morph/rig_layout.h)
  *   binding 7  readonly  vec4 neutral[]            per vertex: P (w = 1)
  * The linear rig kernel reads bindings 2–7 only.
  */

@@ -15,6 +15,33 @@
 //   2^-21·S in length. Flushed denormals add at most 2^-120 per operation.
 // Bound: Σ_k gpuTolerance_k + (n − 1)·(2^-21·S + 2^-120). n ≤ 1: exactly the
 // single arc's bound (0 for n = 0: the neutral position is copied).
+// ## Keyed arcs (morphArcKeyed; gpuKeyedArcTolerance below)
+// The segment k and local time s come from the host (morphRigWeight), the
+// same floats on both sides. Then, with the notation of tolerance.h:
+// - g = a/(a + (1 − s)(1 − f)), a = s·f: a, 1 − s, 1 − f are identical
+//   (correctly rounded, no multiply to fuse); the product (1 − s)(1 − f) may
+//   fuse into the add: δden ≤ u(|(1 − s)(1 − f)| + 2den) ≤ 3u·den (all terms
+//   positive, each ≤ den); the division, 2.5 ULP on the GPU against 0.5 on
+//   the CPU (6u·g): δg ≤ g·3u + 6u·g = 9u·g ≤ 9u (g ≤ 1).
+// - x = 0.25·g·θ (0.25·g exact), θ < 2π: δx ≤ θ·9u·g/4 ≤ 9u·x and x < π/2,
+//   inside morphSinCos's domain (δsin ≤ 4.0u, δcos ≤ 3.8u, tolerance.h) plus
+//   the propagated δx.
+// - sh = 2·sin·cos, ch = 1 − 2·sin² (each fusable once): with |sin|, |cos|
+//   ≤ 1 and δx entering sin and cos as cos·δx and sin·δx,
+//   δsh ≤ 2(4.0u + 3.8u + δx) + 4u ≤ 48u (δx ≤ 9u·π/2 < 14.2u) and
+//   δch ≤ 4(4.0u + δx) + 3u ≤ 76u: the half angle's sine and cosine are
+//   within 76u where the uniform arc's (computed directly) are within 4u.
+// - P + 2sh·(ch·e2 − sh·e1) is the uniform arc's formula without the axial
+//   term: its frame and roundings are the uniform arc's, whose measured bound
+//   is 187u·M (tolerance.h); the sine and cosine enter it through three
+//   products with e1 or e2 (|e1| = |e2| = r ≤ M), each at most 2·|δ|·r:
+//   3·2·(76u − 4u)·M = 432u·M more. 187u + 432u < 1024u:
+//   keyed arc:     2^-14·M, M = max(|P|∞, |e1|, |P'|∞) (f, the timing, is
+//                  not a length and stays out of M);
+//   keyed line (θ == 0, P + g·e1, one fusable add per component):
+//                  |e1|·9u + u(|g·e1ᵢ| + 2|outᵢ|) ≤ 12u·M per component,
+//                  √3·12u < 32u: 2^-19·M.
+// Plus, as for every arc, 2^-122/r for flushed squares and 2^-120.
 // ## Linear kernel
 // sum = P, then sum = sum + c·(P' − P), c = min(w, 1): the difference has the
 // same inputs on both sides (identical), the multiply-add may be fused:
@@ -33,6 +60,18 @@
 
 namespace morph::vk {
 
+/// The largest |GPU − CPU reference| (Euclidean) of one keyed segment's
+/// record `r` at any local time (see above).
+inline double gpuKeyedArcTolerance(const gpu::MorphArcRecord& r, const glm::vec3& target) {
+  const glm::dvec3 p(glm::vec3(r.origin_angle)), e1(glm::vec3(r.radius_axial)), q(target);
+  const double radius = std::sqrt(e1.x * e1.x + e1.y * e1.y + e1.z * e1.z);
+  const double scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), radius, std::abs(q.x), std::abs(q.y),
+                                 std::abs(q.z)});
+  constexpr double kDenormals = 0x1p-120;
+  if (!(r.origin_angle.w > 0.0f)) return std::ldexp(scale, -19) + kDenormals;
+  return std::ldexp(scale, -14) + 0x1p-122 / radius + kDenormals;
+}
+
 /// The largest |GPU − CPU reference| (Euclidean) a conforming implementation
 /// may produce at vertex `v` of the rig (its vertex-major form `csr`, neutral
 /// position `p`) for `weights`, with the given kernel (see above).
@@ -47,9 +86,13 @@ inline double gpuRigTolerance(const RigCsr& csr, const glm::vec3& p, uint32_t v,
     if (kernel == RigKernel::Linear) {
       s += inf(std::min(w, 1.0f) * (csr.targets[e] - p));
     } else {
-      const glm::vec3 a = gpu::morphRigArc(csr.records[e], csr.axes[e], csr.targets[e], w, uint32_t(method));
+      const gpu::MorphRigWeight wt = gpu::morphRigWeight(w, uint32_t(method), csr.segments);
+      const size_t at = size_t(e) * csr.segments + wt.segment;
+      const glm::vec3 a = gpu::morphRigArc(csr.records[at], csr.axes[at], csr.targets[e], wt, uint32_t(method));
       s += n == 0 ? inf(a) : inf(a - p);
-      if (w < 1.0f) arcs += gpuTolerance(csr.records[e], csr.targets[e], method, w);
+      if (w < 1.0f)
+        arcs += method == Evaluation::Keyed ? gpuKeyedArcTolerance(csr.records[at], csr.targets[e])
+                                            : gpuTolerance(csr.records[at], csr.targets[e], method, w);
     }
     ++n;
   }
