@@ -61,10 +61,11 @@ class Rig:
         neutral: _Positions,
         targets: Mapping[str, _Positions],
         triangles: _Triangles,
-        method: str = "uniform",
+        method: str = "keyed",
         planes: _Planes = 12,
         normals: str = "paper",
         threads: int = 0,
+        segments: int = 2,
     ) -> None: ...
     def frame(
         self,
@@ -84,6 +85,9 @@ class Rig:
     @property
     def vertex_count(self) -> int:
         """V, the number of vertices."""
+    @property
+    def segments(self) -> int:
+        """Records per entry: K for keyed, else 1."""
     @property
     def entry_count(self) -> int:
         """The (target, vertex) pairs the rig stores."""

@@ -30,11 +30,12 @@ struct PyRig {
 }
 
 PyRig* createRig(const py::object& neutral, const py::dict& targets, const py::object& triangles,
-                 const std::string& method, const py::object& planes, const std::string& normals, long threads) {
+                 const std::string& method, const py::object& planes, const std::string& normals, long threads,
+                 long segments) {
   const MethodSpec spec = methodByName(method);
-  if (spec.solvesArap())
-    throw py::value_error("a rig's method must be paper, uniform, linear or axis (got '" + method + "')");
-  const PlanOptions options = planOptions(spec, planes, normals, "mesh", threads);
+  if (spec.id == MethodId::Midpoint || spec.id == MethodId::Arap)
+    throw py::value_error("a rig's method must be keyed, paper, uniform, linear or axis (got '" + method + "')");
+  const PlanOptions options = planOptions(spec, planes, normals, "mesh", threads, segments);
   Mesh base{toPositions(neutral, "neutral"), toTriangles(triangles, "triangles")};
   std::vector<NamedMesh> meshes;
   for (const auto& [key, value] : targets) {
@@ -110,25 +111,29 @@ A face rig: a neutral mesh and named targets, each morphed along its own plan
 (neutral -> target), blended per frame by one weight per target
 (morph/rig.h).
 
-Rig(neutral, targets, triangles, method="uniform", planes=12, normals="paper",
-    threads=0)
+Rig(neutral, targets, triangles, method="keyed", planes=12, normals="paper",
+    threads=0, segments=2)
 
 neutral: (V, 3) float32 array (float64 accepted, rounded).
 targets: dict name -> (V, 3) array, in the order frame()'s weight sequences use.
 triangles: (T, 3) integer array, shared by every shape.
-method: paper, uniform, linear or axis (not midpoint or arap).
-planes, normals, threads: as for morph.Morph.
+method: keyed (an ARAP interpolation per target: slower to build, K records
+per entry), paper, uniform, linear or axis (not midpoint or arap).
+planes, normals, threads, segments: as for morph.Morph.
 
 A frame with one weight w > 0 (the others 0) is that target's plan at t = w,
 bit for bit, on the vertices the target moves
-(morph.Morph(neutral, target, triangles, method).frame(w)); the vertices it
-does not move stay at their neutral positions exactly.
+(morph.Morph(neutral, target, triangles, method, segments=...).frame(w));
+the vertices it does not move stay at their neutral positions exactly. For
+keyed, "moves" includes moving on the way and coming back (ARAP bends more
+of the mesh than the target changes), so the frame is the Morph's on every
+vertex.
 Raises ValueError for bad arrays, names or weights; RuntimeError when a
 target's plan fails.
 )doc")
       .def(py::init(&createRig), py::arg("neutral"), py::arg("targets"), py::arg("triangles"),
-           py::arg("method") = "uniform", py::arg("planes") = 12, py::arg("normals") = "paper",
-           py::arg("threads") = 0)
+           py::arg("method") = "keyed", py::arg("planes") = 12, py::arg("normals") = "paper",
+           py::arg("threads") = 0, py::arg("segments") = 2)
       .def("frame", &rigFrame, py::arg("weights"), py::arg("out") = py::none(), R"doc(
 The rig's shape for `weights` as a new (V, 3) float32 array (or in `out`,
 as Morph.frame). weights: a dict name -> weight (targets not named weigh 0)
@@ -148,6 +153,8 @@ Releases the GIL.
                              "V, the number of vertices.")
       .def_property_readonly("entry_count", [](const PyRig& self) { return self.rig.entryCount(); },
                              "The (target, vertex) pairs the rig stores: the vertices each target moves, summed.")
+      .def_property_readonly("segments", [](const PyRig& self) { return self.rig.segments; },
+                             "Records per entry: K for keyed, else 1.")
       .def("__repr__", [](const PyRig& self) {
         return "<morph.Rig " + self.method + ", " + std::to_string(self.rig.vertexCount()) + " vertices, " +
                std::to_string(self.rig.targets.size()) + " targets>";

@@ -47,7 +47,7 @@ def test_jaw_open_equals_morph_run(tmp_path, face):
 
 def test_rig_single_weights_equal_each_targets_morph(face):
     neutral, tris, targets = face
-    rig = morph.Rig(neutral, targets, tris)
+    rig = morph.Rig(neutral, targets, tris, method="uniform")
     assert rig.targets == list(targets)
     for name, target in targets.items():
         still = np.all(meshes.bits(target) == meshes.bits(neutral), axis=1)

@@ -35,6 +35,22 @@ def test_single_weight_is_the_targets_plan(method):
             assert np.array_equal(meshes.bits(rig.frame({name: w})), meshes.bits(expected)), (name, w)
 
 
+@pytest.mark.parametrize("segments", [1, 2, 3])
+def test_keyed_single_weight_is_the_targets_morph_everywhere(segments):
+    # Keyed stores the vertices ARAP moves on the way too: the frame is the
+    # target's own keyed Morph's on every vertex, bit for bit.
+    v, targets, t, _ = rig_case("uniform")
+    rig = morph.Rig(v, targets, t, segments=segments)
+    assert rig.method == "keyed" and rig.segments == segments
+    moved = sum(int(np.any(target != v, axis=1).sum()) for target in targets.values())
+    assert rig.entry_count > moved  # the bend's ARAP path moves more than the bend does
+    for k, (name, target) in enumerate(targets.items()):
+        m = morph.Morph(v, target, t, method="keyed", segments=segments)
+        for w in [0.2, 0.5, np.float32(0.7), 1.0]:
+            assert np.array_equal(meshes.bits(rig.frame({name: w})), meshes.bits(m.frame(w))), (name, w)
+    assert np.array_equal(meshes.bits(rig.frame({"bend": 1.0})), meshes.bits(targets["bend"]))
+
+
 def test_zero_weights_give_the_neutral_mesh_and_one_the_target():
     v, targets, t, rig = rig_case()
     assert np.array_equal(meshes.bits(rig.frame([0, 0])), meshes.bits(v))
@@ -74,7 +90,10 @@ FIRST_USE_OF_LAST = int(np.nonzero((T == N - 1).any(axis=1))[0][0])  # the first
 # (id, a call, the message).
 BAD_RIG_CASES = [
     ("method_arap", lambda: morph.Rig(V, TARGETS, T, method="arap"),
-     "a rig's method must be paper, uniform, linear or axis (got 'arap')"),
+     "a rig's method must be keyed, paper, uniform, linear or axis (got 'arap')"),
+    ("method_midpoint", lambda: morph.Rig(V, TARGETS, T, method="midpoint"),
+     "a rig's method must be keyed, paper, uniform, linear or axis (got 'midpoint')"),
+    ("segments_zero", lambda: morph.Rig(V, TARGETS, T, segments=0), "segments must be between 1 and 8 (got 0)"),
     ("method_unknown", lambda: morph.Rig(V, TARGETS, T, method="cubic"),
      "'cubic' is not linear, paper, uniform, axis, midpoint, keyed or arap"),
     ("target_short", lambda: morph.Rig(V, {"bend": TARGETS["bend"][:-1]}, T),

@@ -28,7 +28,7 @@ awk 'BEGIN { pi = atan2(0, -1) } /^v / && $4 > 2 { t = pi / 2 * ($4 - 2) / 3; pr
 awk '/^v / && $4 < 2 { printf "v %.6f %.6f %.6f\n", $2 * 1.5, $3 * 1.5, $4 + 0.25; next } { print }' neutral.obj > shapes/lift.obj
 printf 'twist,lift\n0,0\n1,0\n0,1\n0.5,0.25\n' > w.csv
 
-check "cpu run" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o cpu -q'
+check "cpu run" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o cpu --method uniform -q'
 check "4 frames and a report" '[ -f cpu/frame_0003.obj ] && [ ! -e cpu/frame_0004.obj ] && [ -f cpu/report.json ]'
 check "zero weights: the neutral mesh" 'same cpu/frame_0000.obj neutral.obj'
 check "twist = 1: the twist target" 'same cpu/frame_0001.obj shapes/twist.obj'
@@ -60,17 +60,32 @@ one_line_no_output "target with other vertices" "shapes/broken.obj: " \
   "$morph" rig neutral.obj shapes/broken.obj --weights broken.csv
 one_line_no_output "same stem twice" "target name 'twist' is also shapes/twist.obj's" \
   "$morph" rig neutral.obj shapes/twist.obj shapes/../shapes/twist.obj --weights w.csv
-one_line_no_output "bad method" "--method must be paper, uniform, linear or axis" \
+one_line_no_output "bad method" "--method must be keyed, paper, uniform, linear or axis" \
   "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --method curvy
+one_line_no_output "midpoint is not a rig method" "--method must be keyed" \
+  "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --method midpoint
+one_line_no_output "bad segments" "--segments must be 1 to 8 (got 9)" \
+  "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --segments 9
+
+# keyed, the default: its endpoints are the targets; ARAP moves more of the
+# tube than the target does (the bottom rings bend on the way), so the report
+# counts more than the 24 vertices twist moves.
+check "keyed is the default" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o keyed -q && grep -q "\"method\": \"keyed\"" keyed/report.json && grep -q "\"segments\": 2" keyed/report.json'
+check "keyed endpoints" 'same keyed/frame_0000.obj neutral.obj && same keyed/frame_0001.obj shapes/twist.obj && same keyed/frame_0002.obj shapes/lift.obj'
+check "keyed stores what ARAP moves" '[ "$(grep -o "\"moved_vertices\": [0-9]*" keyed/report.json | head -1 | grep -o "[0-9]*$")" -gt 24 ]'
+check "keyed --segments 3" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o keyed3 --segments 3 -q && grep -q "\"segments\": 3" keyed3/report.json && same keyed3/frame_0001.obj shapes/twist.obj && ! cmp -s <(verts keyed3/frame_0003.obj) <(verts keyed/frame_0003.obj)'
 
 for method in paper linear axis; do
   check "method $method" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o m_$method --method $method -q && same m_$method/frame_0001.obj shapes/twist.obj'
 done
 
-if "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o gpu --device gpu -q 2>err.txt; then
+if "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o gpu --method uniform --device gpu -q 2>err.txt; then
   check "gpu endpoints bit-exact" 'cmp -s <(verts gpu/frame_0000.obj) <(verts cpu/frame_0000.obj) && cmp -s <(verts gpu/frame_0001.obj) <(verts cpu/frame_0001.obj) && cmp -s <(verts gpu/frame_0002.obj) <(verts cpu/frame_0002.obj)'
   check "gpu mixed frame within tolerance" 'paste -d" " <(verts cpu/frame_0003.obj) <(verts gpu/frame_0003.obj) | awk "{ for (c = 2; c <= 4; c++) { d = \$c - \$(c + 4); if (d < 0) d = -d; m = (\$c < 0 ? -\$c : \$c); if (d > 1e-5 * (1 + m)) bad = 1 } } END { exit bad }"'
   check "report names the gpu" 'grep -q "\"device\": \"gpu: " gpu/report.json'
+  check "keyed gpu run" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o kgpu --device gpu -q'
+  check "keyed gpu endpoints bit-exact" 'for f in 0 1 2; do cmp -s <(verts kgpu/frame_000$f.obj) <(verts keyed/frame_000$f.obj) || exit 1; done'
+  check "keyed gpu mixed frame within tolerance" 'paste -d" " <(verts keyed/frame_0003.obj) <(verts kgpu/frame_0003.obj) | awk "{ for (c = 2; c <= 4; c++) { d = \$c - \$(c + 4); if (d < 0) d = -d; m = (\$c < 0 ? -\$c : \$c); if (d > 1e-5 * (1 + m)) bad = 1 } } END { exit bad }"'
 elif grep -q "no Vulkan device" err.txt && [ -z "${MORPH_REQUIRE_GPU:-}" ]; then
   echo "gpu part skipped: $(cat err.txt)"
 else

@@ -29,8 +29,9 @@ struct RigOptions {
   std::string neutral;
   std::vector<std::string> targets;
   std::string weights, out_dir;
-  std::string method = "uniform";
+  std::string method = "keyed";
   int plane_count = 12;
+  int segments = 2;
   std::string device = "cpu", vk_device;
   bool quiet = false;
 };
@@ -90,18 +91,24 @@ int fail(const std::string& message, int code = 1) {
   return exitCodeAfterFailure(code);
 }
 
-/// The plan options and kernel of --method and --planes, and --device
-/// checked; prints the error and returns 2 on a bad flag, else 0.
+/// The plan options and kernel of --method, --planes and --segments, and
+/// --device checked; prints the error and returns 2 on a bad flag, else 0.
 int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* method) {
-  // A rig's targets are plans evaluated on the GPU: not midpoint or arap,
-  // whose ARAP solve per target is not wired into rigs.
+  // A rig's targets are plans evaluated on the GPU: not midpoint or arap
+  // (keyed, whose ARAP solve per target gives a plan, is).
   MethodSpec spec;
-  if (!parseMethod(o.method, &spec) || spec.solvesArap()) {
-    std::fprintf(stderr, "morph rig: --method must be paper, uniform, linear or axis (got '%s')\n", o.method.c_str());
+  if (!parseMethod(o.method, &spec) || spec.id == MethodId::Midpoint || spec.id == MethodId::Arap) {
+    std::fprintf(stderr, "morph rig: --method must be keyed, paper, uniform, linear or axis (got '%s')\n",
+                 o.method.c_str());
     return 2;
   }
   plan_options->centres = spec.centres();
   *method = spec.evaluation();
+  if (o.segments < 1 || o.segments > 8) {
+    std::fprintf(stderr, "morph rig: --segments must be 1 to 8 (got %d)\n", o.segments);
+    return 2;
+  }
+  plan_options->segments = uint32_t(o.segments);
   plan_options->planes = candidatePlanes(o.plane_count);
   if (plan_options->planes.empty()) {
     std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
@@ -205,6 +212,7 @@ nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std:
   return {
       {"inputs", {{"neutral", o.neutral}, {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}}},
       {"method", o.method},
+      {"segments", rig.segments},
       {"device", device},
       {"frames", frames},
       {"vertices", rig.vertexCount()},
@@ -280,7 +288,12 @@ void registerRig(CLI::App& app, int* exit_code) {
                   "weights in [0, 1] per frame (default for a glTF input: its weights animation, one frame per "
                   "keyframe)");
   cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json")->required();
-  cmd->add_option("--method", o->method, "every target's arcs: paper, uniform, linear or axis (as in morph run)")
+  cmd->add_option("--method", o->method,
+                  "every target's arcs: keyed (default: an ARAP interpolation per target, --segments records per "
+                  "entry; on the ICT face 8–14 s of preprocessing against 4 s for uniform), paper, uniform, linear "
+                  "or axis (as in morph run)")
+      ->capture_default_str();
+  cmd->add_option("--segments", o->segments, "with --method keyed: arc segments per target and vertex, 1 to 8")
       ->capture_default_str();
   cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target: 3, 9 or 12")
       ->capture_default_str();

@@ -9,7 +9,9 @@
 // neutral one (P' != P in float, compared exactly, component by component; an
 // exact comparison, not a threshold, so that every vertex a target does not
 // move stays bit for bit where it is — a threshold would drop real, small
-// motions and make the result depend on the mesh's scale). The price, on the
+// motions and make the result depend on the mesh's scale; a keyed target also
+// keeps the vertices its ARAP path moves and brings back, see sparseTarget).
+// The price, on the
 // ICT face kit: its 57 shapes differ from the neutral mesh at 665,454 vertex
 // entries (44 % of 57 × 26,719 vertices); 460,490 of them move by more than
 // 10^-6 of the bounding diagonal and 296,252 by more than 10^-4 — the rest is
