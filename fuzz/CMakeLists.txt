@@ -15,7 +15,7 @@ file(GLOB_RECURSE morph_fuzz_engine_sources CONFIGURE_DEPENDS
 add_library(morph_engine_fuzz STATIC ${morph_fuzz_engine_sources})
 target_include_directories(morph_engine_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/engine/include
   ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/io/include ${PROJECT_SOURCE_DIR}/tools/shapes/include)
-target_link_libraries(morph_engine_fuzz PUBLIC glm::glm
+target_link_libraries(morph_engine_fuzz PUBLIC glm::glm SuiteSparse::CHOLMOD ${CMAKE_DL_LIBS}
   PRIVATE TinyGLTF::TinyGLTF Threads::Threads Eigen3::Eigen)
 target_compile_options(morph_engine_fuzz PRIVATE -fsanitize=fuzzer-no-link ${morph_fuzz_sanitizers})
 
