@@ -35,6 +35,16 @@ nlohmann::ordered_json planesJson(const Plan& plan, size_t vertices) {
   return planes;
 }
 
+// What the ARAP preprocessing found, after a fit's own fields (midpoint, keyed).
+void addArapStats(const ArapStats& a, nlohmann::ordered_json* fit) {
+  (*fit)["arap_components"] = a.components;
+  (*fit)["arap_linear_vertices"] = a.linear_vertices;
+  (*fit)["arap_skipped_triangles"] = a.skipped_triangles;
+  (*fit)["arap_singular_triangles"] = a.singular_triangles;
+  (*fit)["arap_half_turn_triangles"] = a.half_turns;
+  (*fit)["arap_max_angle_degrees"] = degrees(a.max_angle);
+}
+
 // The plans of parts and regions, the midpoint and keyed fits: what the plan has of them.
 void addPlanDetails(const MeshPair& pair, const Plan& plan, nlohmann::ordered_json* report) {
   if (!plan.report.part_planes.empty()) {
@@ -60,26 +70,16 @@ void addPlanDetails(const MeshPair& pair, const Plan& plan, nlohmann::ordered_js
     (*report)["midpoint"] = {{"residual_max", plan.report.midpoint.residual_max},
                              {"residual_mean", plan.report.midpoint.residual_mean},
                              {"residual_max_over_diagonal", diagonal > 0.0 ? plan.report.midpoint.residual_max / diagonal : 0.0},
-                             {"clamped", plan.report.midpoint.clamped},
-                             {"arap_components", a.components},
-                             {"arap_linear_vertices", a.linear_vertices},
-                             {"arap_skipped_triangles", a.skipped_triangles},
-                             {"arap_singular_triangles", a.singular_triangles},
-                             {"arap_half_turn_triangles", a.half_turns},
-                             {"arap_max_angle_degrees", degrees(a.max_angle)}};
+                             {"clamped", plan.report.midpoint.clamped}};
+    addArapStats(a, &(*report)["midpoint"]);
   }
   if (plan.report.keyed.used) {
     const double diagonal = boundingDiagonal(pair);
     const KeyedFit& k = plan.report.keyed;
     (*report)["keyed"] = {{"segments", k.segments},
                           {"key_error_max", k.key_error_max},
-                          {"key_error_max_over_diagonal", diagonal > 0.0 ? k.key_error_max / diagonal : 0.0},
-                          {"arap_components", k.arap.components},
-                          {"arap_linear_vertices", k.arap.linear_vertices},
-                          {"arap_skipped_triangles", k.arap.skipped_triangles},
-                          {"arap_singular_triangles", k.arap.singular_triangles},
-                          {"arap_half_turn_triangles", k.arap.half_turns},
-                          {"arap_max_angle_degrees", degrees(k.arap.max_angle)}};
+                          {"key_error_max_over_diagonal", diagonal > 0.0 ? k.key_error_max / diagonal : 0.0}};
+    addArapStats(k.arap, &(*report)["keyed"]);
   }
 }
 
