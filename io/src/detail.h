@@ -1,5 +1,6 @@
 // io/src/detail.h — helpers the readers share (private). Reading and messages
-// are defined in input.cpp, the number and extension helpers in obj.cpp,
+// are defined in input.cpp, the number and extension helpers in obj.cpp, the
+// number formatting of the writers in write.cpp,
 // loadGltfModel in gltf.cpp.
 #pragma once
 
@@ -9,6 +10,9 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "morph/status.h"
 
@@ -56,6 +60,17 @@ std::string printablePath(const std::string& path);
 Status finish(const std::string& path, Status status);
 /// "PATH: out of memory while reading WHAT", finished.
 Status outOfMemory(const std::string& path, const char* what);
+
+/// Appends `value` with 9 significant digits (printf's %.9g), which
+/// round-trips a float (defined in write.cpp, as is appendIndex).
+void appendFloat(std::string* out, float value);
+/// Appends `value` in decimal.
+void appendIndex(std::string* out, uint64_t value);
+/// Appends one line per value: `keyword` (e.g. "v ") and x y z by appendFloat.
+void appendVectors(std::string* out, const char* keyword, const std::vector<glm::vec3>& values);
+/// Appends `comment` as `# ` lines, one per line of it (trailing newlines
+/// dropped; nothing when empty, one `#` line when it is only newlines), so that an OBJ stays valid.
+void appendComment(std::string* out, const std::string& comment);
 
 /// Runs a reader: its Status finished, and std::bad_alloc (or a length_error
 /// of a container asked to grow past its maximum) turned into outOfMemory.

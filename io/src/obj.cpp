@@ -2,7 +2,9 @@
 // and extension helpers the readers share (io_detail, declared in detail.h).
 //
 // The parser reads the whole file into memory and walks it with pointers; it
-// keeps only `v` positions and `f` corners' vertex indices.
+// keeps `v` positions and `f` corners' vertex indices, checks `vt`, `vn` and
+// the corners' other indices, and with an ObjLayout (morph/obj_frame.h) keeps
+// the polygons, `vt` values and statements a frame is written with.
 #include <algorithm>
 #include <cctype>
 #include <cfloat>
@@ -12,10 +14,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
 #include "morph/io.h"
+#include "morph/obj_frame.h"
 #include "detail.h"
 
 namespace morph {
@@ -71,28 +75,34 @@ inline bool nextToken(const char** p, const char* end, const char** tokenBegin, 
   return true;
 }
 
-// Optional signed integer at *p; moves *p past it.
-inline bool skipInteger(const char** p, const char* end) {
-  int64_t ignored = 0;
-  const auto result = std::from_chars(*p, end, ignored);
-  if (result.ec == std::errc::invalid_argument) return false;
-  *p = result.ptr;
-  return true;
-}
-
 // A token for a message: escaped, at most 40 characters.
 std::string shown(const char* begin, const char* end) {
   return io_detail::printable(std::string_view(begin, static_cast<size_t>(end - begin)), 40);
 }
 
+// What a face corner's index refers to, for resolving and for messages.
+enum class Kind { Vertex, Texcoord, Normal };
+
 struct ForwardReference {
   size_t line;
   int64_t index;
+  Kind kind;
 };
+
+// "face index" and "vertices" for messages, by Kind.
+constexpr const char* kIndexNames[] = {"face index", "texture coordinate index", "normal index"};
+constexpr const char* kItemsNames[] = {"vertices", "texture coordinates", "normals"};
+const char* indexName(Kind kind) { return kIndexNames[static_cast<int>(kind)]; }
+const char* itemsName(Kind kind) { return kItemsNames[static_cast<int>(kind)]; }
+
+// The statements an ObjLayout keeps (morph/obj_frame.h).
+bool isKeptStatement(std::string_view keyword) {
+  return keyword == "g" || keyword == "o" || keyword == "s" || keyword == "usemtl" || keyword == "mtllib";
+}
 
 class ObjParser {
  public:
-  ObjParser(const std::string& path, Mesh* mesh) : path_(path), mesh_(mesh) {}
+  ObjParser(const std::string& path, Mesh* mesh, ObjLayout* layout) : path_(path), mesh_(mesh), layout_(layout) {}
 
   Status parse(const std::string& text) {
     const char* p = text.data();
@@ -117,93 +127,217 @@ class ObjParser {
 
   Status parseLine(const char* p, const char* end) {
     const char *keyword, *keywordEnd;
-    if (!nextToken(&p, end, &keyword, &keywordEnd) || keywordEnd - keyword != 1) return {};
-    if (*keyword == 'v') return parseVertex(p, end);
-    if (*keyword == 'f') return parseFace(p, end);
+    if (!nextToken(&p, end, &keyword, &keywordEnd)) return {};
+    const std::string_view word(keyword, static_cast<size_t>(keywordEnd - keyword));
+    if (word == "v" || word == "f" || word == "vt" || word == "vn") seen();
+    if (word == "v") return parseVertex(p, end);
+    if (word == "f") return parseFace(p, end);
+    if (word == "vt") return parseTexcoord(p, end);
+    if (word == "vn") return parseNormal(p, end);
+    if (layout_ != nullptr && isKeptStatement(word)) keepStatement(keyword, end);
+    return {};
+  }
+
+  // Vertex data or a face: the statements so far are the layout's header.
+  void seen() {
+    if (layout_ != nullptr && !data_seen_) layout_->header_statements = layout_->statement_offsets.size();
+    data_seen_ = true;
+  }
+
+  // Checks every token of [p, end) as a finite float (failing with "WHAT
+  // 'token' is not …"), handing each to use(position, value, token, end) and
+  // counting them in *count.
+  template <class Use>
+  Status numbers(const char* p, const char* end, const char* what, int* count, Use&& use) {
+    const char *token, *tokenEnd;
+    while (nextToken(&p, end, &token, &tokenEnd)) {
+      float value = 0;
+      const std::string why = io_detail::parseFloat(token, tokenEnd, &value);
+      if (!why.empty()) return error(std::string(what) + " " + why);
+      if (Status s = use(*count, value, token, tokenEnd); !s) return s;
+      ++*count;
+    }
     return {};
   }
 
   Status parseVertex(const char* p, const char* end) {
     float xyz[3] = {0, 0, 0};
     int count = 0;
-    const char *token, *tokenEnd;
-    while (nextToken(&p, end, &token, &tokenEnd)) {
-      float value = 0;
-      // w, or the colour some tools append, is checked like x, y, z and then dropped.
-      const std::string why = io_detail::parseFloat(token, tokenEnd, &value);
-      if (!why.empty()) return error("vertex coordinate " + why);
-      if (count < 3) xyz[count] = value;
-      ++count;
-    }
+    // w, or the colour some tools append, is checked like x, y, z and then dropped.
+    Status s = numbers(p, end, "vertex coordinate", &count, [&](int i, float value, const char*, const char*) {
+      if (i < 3) xyz[i] = value;
+      return Status::success();
+    });
+    if (!s) return s;
     if (count < 3) return error("vertex has " + std::to_string(count) + " coordinates (needs 3)");
     if (mesh_->positions.size() >= UINT32_MAX) return error("too many vertices");
     mesh_->positions.emplace_back(xyz[0], xyz[1], xyz[2]);
     return {};
   }
 
+  // `vt u [v [w]]`: checked; kept as written when there is a layout.
+  Status parseTexcoord(const char* p, const char* end) {
+    int count = 0;
+    Status s = numbers(p, end, "texture coordinate", &count, [&](int i, float, const char* token, const char* stop) {
+      if (i >= 3) return error("texture coordinate has more than 3 values");
+      if (layout_ != nullptr) {
+        layout_->texcoord_lines += i == 0 ? "vt " : " ";
+        layout_->texcoord_lines.append(token, stop);
+      }
+      return Status::success();
+    });
+    if (!s) return s;
+    if (count == 0) return error("texture coordinate has no values (needs 1 to 3)");
+    if (texcoords_ >= UINT32_MAX - 1) return error("too many texture coordinates");
+    ++texcoords_;
+    if (layout_ != nullptr) layout_->texcoord_lines += '\n';
+    return {};
+  }
+
+  // `vn x y z`: checked and counted; a frame gets fresh normals instead.
+  Status parseNormal(const char* p, const char* end) {
+    int count = 0;
+    Status s = numbers(p, end, "normal coordinate", &count,
+                       [](int, float, const char*, const char*) { return Status::success(); });
+    if (!s) return s;
+    if (count != 3) return error("normal has " + std::to_string(count) + " coordinates (needs 3)");
+    if (normals_ >= UINT32_MAX - 1) return error("too many normals");
+    ++normals_;
+    return {};
+  }
+
+  // The statement from its keyword to the end of the line (comment and
+  // trailing blanks removed), before the next polygon.
+  void keepStatement(const char* keyword, const char* end) {
+    while (end != keyword && isBlank(end[-1])) --end;
+    layout_->statement_offsets.push_back(layout_->statements.size());
+    layout_->statement_faces.push_back(static_cast<uint32_t>(layout_->faceCount()));
+    layout_->statements.append(keyword, end);
+  }
+
+  // One index of a corner: 1-based, or negative counting back from the last
+  // item so far; 0-based into *out. A forward reference is checked at the end.
+  Status resolve(int64_t index, Kind kind, uint32_t* out) {
+    const int64_t sofar = kind == Kind::Vertex    ? static_cast<int64_t>(mesh_->positions.size())
+                          : kind == Kind::Texcoord ? static_cast<int64_t>(texcoords_)
+                                                   : static_cast<int64_t>(normals_);
+    if (index == 0) return error(std::string(indexName(kind)) + " 0 is invalid (OBJ indices start at 1)");
+    if (index < 0) {
+      if (-index > sofar)
+        return error(std::string(indexName(kind)) + " " + std::to_string(index) + " is out of range (" +
+                     std::to_string(sofar) + " " + itemsName(kind) + " so far)");
+      index += sofar;
+    } else {
+      if (index > sofar) forward_.push_back({line_, index, kind});  // checked at the end
+      --index;
+    }
+    *out = static_cast<uint32_t>(std::min<int64_t>(index, UINT32_MAX));
+    return {};
+  }
+
+  // `i`, `i/t`, `i//n` or `i/t/n` into *v, *t, *n (kNone where absent).
+  Status parseCorner(const char* token, const char* tokenEnd, uint32_t* v, uint32_t* t, uint32_t* n) {
+    int64_t index[3] = {0, 0, 0};
+    bool given[3] = {false, false, false};
+    int slashes = 0;
+    const char* q = token;
+    for (int part = 0; part < 3; ++part) {
+      if (part > 0) {
+        if (q == tokenEnd || *q != '/') break;
+        ++q;
+        ++slashes;
+      }
+      const auto result = std::from_chars(q, tokenEnd, index[part]);
+      if (result.ec == std::errc::result_out_of_range)
+        return error(std::string(indexName(Kind(part))) + " '" + shown(q, result.ptr) + "' is out of range");
+      given[part] = result.ec == std::errc();
+      q = result.ptr;
+    }
+    // Every slash is followed by an index, except the first of `i//n`.
+    const bool formed = given[0] && q == tokenEnd && (slashes < 1 || given[1] || slashes == 2) &&
+                        (slashes < 2 || given[2]);
+    if (!formed) return error("malformed face corner '" + shown(token, tokenEnd) + "'");
+    *t = *n = ObjLayout::kNone;
+    if (Status s = resolve(index[0], Kind::Vertex, v); !s) return s;
+    if (given[1]) {
+      if (Status s = resolve(index[1], Kind::Texcoord, t); !s) return s;
+    }
+    if (given[2]) {
+      if (Status s = resolve(index[2], Kind::Normal, n); !s) return s;
+    }
+    return {};
+  }
+
   Status parseFace(const char* p, const char* end) {
     corners_.clear();
-    const int64_t sofar = static_cast<int64_t>(mesh_->positions.size());
     const char *token, *tokenEnd;
     while (nextToken(&p, end, &token, &tokenEnd)) {
-      int64_t index = 0;
-      const auto result = std::from_chars(token, tokenEnd, index);
-      const char* q = result.ptr;
-      if (result.ec == std::errc::result_out_of_range)
-        return error("face index '" + shown(token, q) + "' is out of range");
-      bool formed = result.ec == std::errc();
-      if (formed && q != tokenEnd && *q == '/') {  // i/t, i//n, i/t/n
-        ++q;
-        formed = skipInteger(&q, tokenEnd) || (q != tokenEnd && *q == '/');
-        if (formed && q != tokenEnd && *q == '/') {
-          ++q;
-          formed = skipInteger(&q, tokenEnd);
-        }
-      }
-      if (!formed || q != tokenEnd) return error("malformed face corner '" + shown(token, tokenEnd) + "'");
-      if (index == 0) return error("face index 0 is invalid (OBJ indices start at 1)");
-      if (index < 0) {
-        if (-index > sofar)
-          return error("face index " + std::to_string(index) + " is out of range (" +
-                       std::to_string(sofar) + " vertices so far)");
-        index += sofar;
-      } else {
-        if (index > sofar) forward_.push_back({line_, index});  // checked at the end
-        --index;
-      }
-      corners_.push_back(static_cast<uint32_t>(std::min<int64_t>(index, UINT32_MAX)));
+      uint32_t v = 0, t = 0, n = 0;
+      if (Status s = parseCorner(token, tokenEnd, &v, &t, &n); !s) return s;
+      corners_.push_back(v);
+      if (layout_ != nullptr) keepCorner(v, t, n);
     }
     if (corners_.size() < 3)
       return error("face has " + std::to_string(corners_.size()) + " corners (needs at least 3)");
     for (size_t i = 1; i + 1 < corners_.size(); ++i)
       mesh_->triangles.push_back({corners_[0], corners_[i], corners_[i + 1]});
+    if (layout_ != nullptr) {
+      if (layout_->corner_vertex.size() >= UINT32_MAX) return error("too many face corners");
+      layout_->face_offsets.push_back(static_cast<uint32_t>(layout_->corner_vertex.size()));
+    }
     return {};
   }
 
+  // One corner into the layout; the texture and normal lists start when the
+  // first corner has one.
+  void keepCorner(uint32_t v, uint32_t t, uint32_t n) {
+    ObjLayout& l = *layout_;
+    l.corner_vertex.push_back(v);
+    if (t != ObjLayout::kNone || !l.corner_texcoord.empty()) {
+      if (l.corner_texcoord.empty()) l.corner_texcoord.assign(l.corner_vertex.size() - 1, ObjLayout::kNone);
+      l.corner_texcoord.push_back(t);
+    }
+    if (n != ObjLayout::kNone || !l.corner_has_normal.empty()) {
+      if (l.corner_has_normal.empty()) l.corner_has_normal.assign(l.corner_vertex.size() - 1, 0);
+      l.corner_has_normal.push_back(n != ObjLayout::kNone ? 1 : 0);
+    }
+  }
+
   Status finish() {
-    const int64_t count = static_cast<int64_t>(mesh_->positions.size());
     for (const ForwardReference& ref : forward_) {
-      if (ref.index > count) {
+      const size_t count = ref.kind == Kind::Vertex ? mesh_->positions.size()
+                           : ref.kind == Kind::Texcoord ? texcoords_ : normals_;
+      if (ref.index > static_cast<int64_t>(count)) {
         line_ = ref.line;
-        return error("face index " + std::to_string(ref.index) + " is out of range (the file has " +
-                     std::to_string(count) + " vertices)");
+        return error(std::string(indexName(ref.kind)) + " " + std::to_string(ref.index) +
+                     " is out of range (the file has " + std::to_string(count) + " " + itemsName(ref.kind) + ")");
       }
     }
     if (mesh_->positions.empty()) return Status::failure(path_ + ": no vertices");
     if (mesh_->triangles.empty()) return Status::failure(path_ + ": no faces");
+    if (layout_ != nullptr) {
+      layout_->vertex_count = mesh_->positions.size();
+      layout_->texcoord_count = texcoords_;
+      layout_->normal_count = normals_;
+    }
     return {};
   }
 
   const std::string& path_;
   Mesh* mesh_;
+  ObjLayout* layout_;  // null: positions and triangles only
   size_t line_ = 0;
+  size_t texcoords_ = 0, normals_ = 0;
+  bool data_seen_ = false;  // a v, vt, vn or f line has been read
   std::vector<uint32_t> corners_;
   std::vector<ForwardReference> forward_;
 };
 
 }  // namespace
 
-Status readObj(const std::string& path, Mesh* out) {
+namespace {
+
+Status readObjInto(const std::string& path, Mesh* out, ObjLayout* layout) {
   return io_detail::guarded(path, "the OBJ file", [&]() -> Status {
     // OBJ is text: a NUL byte means binary data (a wrong file or a wrong name),
     // found as the file is read.
@@ -220,11 +354,19 @@ Status readObj(const std::string& path, Mesh* out) {
     // A rough guess that avoids most regrowth.
     mesh.positions.reserve(text.size() / 80);
     mesh.triangles.reserve(text.size() / 80);
-    if (Status s = ObjParser(path, &mesh).parse(text); !s) return s;
+    ObjLayout kept;
+    if (Status s = ObjParser(path, &mesh, layout != nullptr ? &kept : nullptr).parse(text); !s) return s;
     *out = std::move(mesh);
+    if (layout != nullptr) *layout = std::move(kept);
     return Status::success();
   });
 }
+
+}  // namespace
+
+Status readObj(const std::string& path, Mesh* out) { return readObjInto(path, out, nullptr); }
+
+Status readObj(const std::string& path, Mesh* out, ObjLayout* layout) { return readObjInto(path, out, layout); }
 
 Status readMesh(const std::string& path, Mesh* out) {
   const std::string extension = io_detail::lowerExtension(path);

@@ -1,5 +1,5 @@
 // Writing files atomically (temporary file beside the destination + rename),
-// and writing OBJ frames.
+// writing OBJ frames, and the number formatting the writers share.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "morph/io.h"
+#include "detail.h"
 
 namespace morph {
 namespace {
@@ -31,6 +32,10 @@ std::string temporaryPathFor(const std::string& path) {
          std::to_string(counter.fetch_add(1));
 }
 
+}  // namespace
+
+namespace io_detail {
+
 void appendFloat(std::string* out, float value) {
   char buffer[32];
   // Precision 9 in general format is printf's %.9g: enough to round-trip a float.
@@ -45,7 +50,33 @@ void appendIndex(std::string* out, uint64_t value) {
   out->append(buffer, result.ptr);
 }
 
-}  // namespace
+void appendVectors(std::string* out, const char* keyword, const std::vector<glm::vec3>& values) {
+  for (const glm::vec3& p : values) {
+    *out += keyword;
+    appendFloat(out, p.x);
+    *out += ' ';
+    appendFloat(out, p.y);
+    *out += ' ';
+    appendFloat(out, p.z);
+    *out += '\n';
+  }
+}
+
+void appendComment(std::string* out, const std::string& comment) {
+  if (comment.empty()) return;
+  size_t length = comment.size();
+  while (length > 0 && (comment[length - 1] == '\n' || comment[length - 1] == '\r')) --length;
+  for (size_t start = 0; start <= length;) {
+    size_t end = comment.find('\n', start);
+    if (end == std::string::npos || end > length) end = length;
+    *out += "# ";
+    out->append(comment, start, end - start);
+    *out += '\n';
+    start = end + 1;
+  }
+}
+
+}  // namespace io_detail
 
 Status writeFileAtomic(const std::string& path, const std::string& contents) {
   if (path.empty() || path.back() == '/') return cannotWrite(path, EISDIR);
@@ -92,33 +123,13 @@ Status writeObj(const std::string& path, const std::vector<glm::vec3>& positions
 
   std::string text;
   text.reserve(positions.size() * 40 + triangles.size() * 24 + comment.size() + 16);
-  if (!comment.empty()) {
-    // One "# " line per line of the comment, so that the file stays valid OBJ.
-    size_t length = comment.size();
-    while (length > 0 && (comment[length - 1] == '\n' || comment[length - 1] == '\r')) --length;
-    for (size_t start = 0; start <= length;) {
-      size_t end = comment.find('\n', start);
-      if (end == std::string::npos || end > length) end = length;
-      text += "# ";
-      text.append(comment, start, end - start);
-      text += '\n';
-      start = end + 1;
-    }
-  }
-  for (const glm::vec3& p : positions) {
-    text += "v ";
-    appendFloat(&text, p.x);
-    text += ' ';
-    appendFloat(&text, p.y);
-    text += ' ';
-    appendFloat(&text, p.z);
-    text += '\n';
-  }
+  io_detail::appendComment(&text, comment);
+  io_detail::appendVectors(&text, "v ", positions);
   for (const Triangle& t : triangles) {
     text += 'f';
     for (uint32_t index : t) {
       text += ' ';
-      appendIndex(&text, uint64_t{index} + 1);
+      io_detail::appendIndex(&text, uint64_t{index} + 1);
     }
     text += '\n';
   }

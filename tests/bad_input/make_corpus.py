@@ -116,6 +116,45 @@ write("obj_midpoint_sliver.obj", obj(SLIVER_V, [(1, 2, 3)]))
 expect("obj_midpoint_sliver.obj", "--method midpoint starts from ARAP: the same sliver fails the same way",
        "{} {} --method midpoint", "fail: is not positive definite in floating point")
 
+# ---- OBJ structure kept in the frames (issue 14): vt, vn, statements ------
+UV = "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"
+def obj_uv(corner, extra=""):  # the tetrahedron, each corner written by corner(i)
+    s = "".join(f"v {x} {y} {z}\n" for x, y, z in TETRA_V) + UV + extra
+    return s + "".join("f " + " ".join(corner(i) for i in f) + "\n" for f in TETRA_F)
+write("obj_textured.obj", "mtllib missing.mtl\no tetra\n" + obj_uv(lambda i: f"{i}/{i}/1", "vn 0 0 1\ng all\n"
+                                                                        "usemtl none\ns 1\n"))
+expect("obj_textured.obj", "valid: vt, vn, mtllib (missing .mtl), o, g, usemtl, s and i/t/n corners",
+       "{} good.obj", "ok: vertices=4 triangles=4 closed=true")
+write("obj_quads_textured.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n" + UV +
+      "g left\nf 1/1 2/2 3/4 4/3\ng right\ns off\nf 2/1 5/2 6/4 3/3\n")
+expect("obj_quads_textured.obj", "valid: two textured quads in two groups", "{} {}",
+       "ok: vertices=6 triangles=4")
+write("obj_texcoord_out_of_range.obj", obj_uv(lambda i: f"{i}/{i + 4}"))
+expect("obj_texcoord_out_of_range.obj", "a texture coordinate index past the last vt", "{} good.obj",
+       "fail: texture coordinate index 5 is out of range (the file has 4 texture coordinates)")
+write("obj_texcoord_zero.obj", obj_uv(lambda i: f"{i}/{i - 1}"))
+expect("obj_texcoord_zero.obj", "a texture coordinate index 0", "{} good.obj",
+       "fail: texture coordinate index 0 is invalid")
+write("obj_texcoord_negative.obj", obj_uv(lambda i: f"{i}/-{i + 2}"))
+expect("obj_texcoord_negative.obj", "a relative texture coordinate index before the first vt", "{} good.obj",
+       "fail: texture coordinate index -5 is out of range (4 texture coordinates so far)")
+write("obj_texcoord_nan.obj", obj_uv(lambda i: f"{i}/{i}").replace("vt 1 1", "vt 1 nan"))
+expect("obj_texcoord_nan.obj", "a vt value NaN", "{} good.obj", "fail: texture coordinate 'nan' is not a finite number")
+write("obj_texcoord_four_values.obj", obj_uv(lambda i: f"{i}/{i}").replace("vt 1 1", "vt 1 1 0 1"))
+expect("obj_texcoord_four_values.obj", "a vt with four values", "{} good.obj",
+       "fail: texture coordinate has more than 3 values")
+write("obj_normal_out_of_range.obj", obj_uv(lambda i: f"{i}//{i}", "vn 0 0 1\n"))
+expect("obj_normal_out_of_range.obj", "normal indices past the only vn", "{} good.obj",
+       "fail: normal index 3 is out of range (the file has 1 normals)")
+write("obj_normal_short.obj", obj_uv(lambda i: f"{i}//1", "vn 0 1\n"))
+expect("obj_normal_short.obj", "a vn with two values", "{} good.obj", "fail: normal has 2 coordinates (needs 3)")
+write("obj_corner_trailing_slash.obj", obj_uv(lambda i: f"{i}/{i}/"))
+expect("obj_corner_trailing_slash.obj", "corners i/t/ with nothing after the second slash", "{} good.obj",
+       "fail: malformed face corner '1/1/'")
+write("obj_group_escape.obj", obj_uv(lambda i: f"{i}/{i}", "g \x1b[2J\x07 \x1b]0;title\x07\nusemtl \x1b[5m\n"))
+expect("obj_group_escape.obj", "valid: group and material names of terminal escapes, kept in the frames, never printed",
+       "{} good.obj", "ok: vertices=4 triangles=4")
+
 # ---- PLY ------------------------------------------------------------------
 def ply_header(fmt, nv, nf):
     return (f"ply\nformat {fmt} 1.0\nelement vertex {nv}\nproperty float x\nproperty float y\n"

@@ -31,6 +31,14 @@ add_test(NAME cli.determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determini
 set_tests_properties(cli.determinism PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME cli.device_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device_faults.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.device_faults PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# OBJ frames keep FROM's polygons, vt, groups, materials and smoothing groups,
+# with fresh normals and mtllib names that reach FROM's .mtl (the ICT face too).
+add_test(NAME cli.obj_structure COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obj_structure.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.obj_structure PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
+# Blender's OBJ importer on those frames: a UV layer, the quads, the .mtl's
+# material. Skips (77) without Blender.
+add_test(NAME cli.obj_blender COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obj_blender.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.obj_blender PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # `morph plot`: PNG (signature, size) and SVG (a polyline per series, labels); bad input leaves no picture.
 add_test(NAME cli.plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)

@@ -10,7 +10,9 @@
 
 #include "morph/evaluate.h"
 #include "morph/io.h"
+#include "morph/obj_frame.h"
 #include "morph/quality.h"
+#include "morph/smooth_normals.h"
 #include "gpu_frames.h"
 #include "interrupt.h"
 #include "output.h"
@@ -41,6 +43,10 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
   std::vector<glm::vec3> shape(pair.vertexCount()), line(pair.vertexCount());
   std::vector<glm::vec3> arcs(arcs_beside ? pair.vertexCount() : 0);
   double eval_total = 0.0, linear_total = 0.0, arc_total = 0.0;
+  // Fresh normals for frames whose layout has them (morph/obj_frame.h).
+  const bool normals_needed = sink.layout != nullptr && sink.layout->hasNormals() && !sink.staged.empty();
+  const VertexFaces faces = normals_needed ? buildVertexFaces(pair.vertexCount(), pair.triangles) : VertexFaces{};
+  std::vector<glm::vec3> normals(normals_needed ? pair.vertexCount() : 0);
   Progress progress(sink.staged.empty() ? "evaluating frames" : "writing frames to " + sink.shown, size_t(frames));
   for (int k = 0; k < frames; ++k) {
     progress.update(size_t(k));
@@ -73,7 +79,10 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
       char comment[96];
       std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.evaluation()), k,
                     frames, double(t));
-      if (Status s = writeObj(path, shape, pair.triangles, comment); !s)
+      if (normals_needed) smoothNormals(shape.data(), pair.triangles, faces, normals.data());
+      if (Status s = sink.layout != nullptr ? writeObjFrame(path, shape, normals, *sink.layout, comment)
+                                            : writeObj(path, shape, pair.triangles, comment);
+          !s)
         return Status::failure(sink.shown + "/" + frameName(size_t(k)) + ": cannot write");
     }
   }

@@ -26,9 +26,16 @@ bool endsWithGltf(const std::string& path) {
                                lower.substr(lower.size() - 4) == ".glb");
 }
 
+bool endsWithObj(const std::string& path) {
+  if (path.size() < 4) return false;
+  auto lower = path.substr(path.size() - 4);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return lower == ".obj";
+}
+
 }  // namespace
 
-Status loadPair(const RunOptions& o, MeshPair* pair) {
+Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout) {
   Mesh from, to;
   std::string from_name = o.from, to_name = o.to;
   if (endsWithGltf(o.from)) {
@@ -42,7 +49,8 @@ Status loadPair(const RunOptions& o, MeshPair* pair) {
     if (o.to.empty()) return Status::failure(o.from + ": needs a second mesh file (TO)");
     if (!o.target.empty())
       return Status::failure("--target applies to a glTF input only (" + o.from + " is not one)");
-    if (Status s = readMesh(o.from, &from); !s) return s;
+    const bool obj = layout != nullptr && endsWithObj(o.from);
+    if (Status s = obj ? readObj(o.from, &from, layout) : readMesh(o.from, &from); !s) return s;
     if (Status s = readMesh(o.to, &to); !s) return s;
   }
   if (Status s = validatePair(from, to, pair); !s) {
@@ -209,6 +217,21 @@ void printShapeSummary(const MorphResult& result) {
               better ? ": try " : "", better ? better : "");
 }
 
+/// What the frames keep of FROM's OBJ (report.json's inputs.frame_structure).
+nlohmann::ordered_json objStructureJson(const ObjLayout& layout) {
+  size_t groups = 0, materials = 0, smoothing = 0;
+  for (size_t i = 0; i < layout.statement_offsets.size(); ++i) {
+    const char first = layout.statements[layout.statement_offsets[i]];
+    const bool usemtl = layout.statements.compare(layout.statement_offsets[i], 6, "usemtl") == 0;
+    groups += first == 'g' || first == 'o';
+    materials += usemtl;
+    smoothing += first == 's';
+  }
+  return {{"polygons", layout.faceCount()}, {"corners", layout.corner_vertex.size()},
+          {"texcoords", layout.texcoord_count}, {"normals", layout.hasNormals() ? "fresh, one per vertex" : "none"},
+          {"group_statements", groups}, {"usemtl_statements", materials}, {"smoothing_statements", smoothing}};
+}
+
 /// The lines `morph run` prints on success.
 void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResult& result,
                      const GltfExportReport& gltf, double ms) {
@@ -261,10 +284,16 @@ int runCommand(const RunOptions& o) {
     if (Status s = outputs.addFile("--gltf", o.gltf, &gltf.staged); !s) return fail(s, outputs.failureCode());
   }
   MeshPair pair;
-  if (Status s = loadPair(o, &pair); !s) return fail(s, 1);
+  ObjLayout layout;
+  if (Status s = loadPair(o, &pair, &layout); !s) return fail(s, 1);
   nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
+  if (layout.faceCount() > 0) {  // the frames keep FROM's OBJ structure
+    relocateMaterialLibraries(o.from, o.out_dir, &layout);
+    frames.layout = &layout;
+    inputs["frame_structure"] = objStructureJson(layout);
+  }
   MorphResult result;
   auto start = Clock::now();
   if (Status s = morphPair(pair, plan_options, o.method, o.frames, frames, inputs, &result, o.device, o.vk_device,

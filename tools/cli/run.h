@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "morph/morph.h"
+#include "morph/obj_frame.h"
 #include "morph/quality.h"
 #include "morph/status.h"
 
@@ -82,9 +83,12 @@ nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& result
 /// Where morphPair writes frame_NNNN.obj and report.json: into `staged`, a
 /// staging folder of an OutputCommit (output_commit.h) that the caller
 /// commits as `shown`, the name that messages and progress use. Both empty:
-/// nowhere.
+/// nowhere. With a `layout` (FROM's OBJ structure) the frames are written in
+/// it (writeObjFrame, with fresh smooth normals when it has normals), else
+/// as triangles (writeObj).
 struct FrameFolder {
   std::string staged, shown;
+  const ObjLayout* layout = nullptr;
 };
 
 /// Builds the Morph and evaluates `frames` frames with its method and linear,
@@ -105,8 +109,10 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
                  const BeforeCommit& before_commit = {});
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
-/// name the file (or both files for a mismatch between them).
-Status loadPair(const RunOptions& options, MeshPair* pair);
+/// name the file (or both files for a mismatch between them). With `layout`,
+/// an OBJ FROM's structure goes there (morph/obj_frame.h); it is left empty
+/// (no faces) for other inputs.
+Status loadPair(const RunOptions& options, MeshPair* pair, ObjLayout* layout = nullptr);
 
 /// A failure of ARAP's preprocessing (arap/arap.h, messages "arap: …"),
 /// which --method arap and --method midpoint (arcs through ARAP's t = 0.5

@@ -47,11 +47,14 @@ Status readMesh(const std::string& path, Mesh* out);
 
 /// Wavefront OBJ: `v x y z [w]` and `f a b c …` lines (a, b, c may be
 /// `i`, `i/t`, `i//n`, `i/t/n`; negative indices count back from the last
-/// vertex). Other statements (vt, vn, g, o, s, usemtl, mtllib, …) are ignored,
-/// so a missing .mtl is not an error. A leading UTF-8 byte order mark is
-/// skipped. Fails on a NUL byte (binary data, checked as the file is read), a
-/// malformed number, a non-finite coordinate, an index of 0 or out of range, a
-/// face with fewer than three corners, or a file without vertices or faces.
+/// vertex, texture coordinate or normal). `vt` (1 to 3 values) and `vn` (3)
+/// are checked, not kept (readObj with an ObjLayout, morph/obj_frame.h, keeps
+/// them and the statements); other statements (g, o, s, usemtl, mtllib, …)
+/// are ignored, so a missing .mtl is not an error. A leading UTF-8 byte order
+/// mark is skipped. Fails on a NUL byte (binary data, checked as the file is
+/// read), a malformed number, a non-finite coordinate, a vertex, texture
+/// coordinate or normal index of 0 or out of range, a face with fewer than
+/// three corners, or a file without vertices or faces.
 Status readObj(const std::string& path, Mesh* out);
 
 /// PLY, ascii or binary (little or big endian): the `vertex` element's x, y, z

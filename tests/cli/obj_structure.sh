@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# OBJ frames keep FROM's structure (docs/cli.md "Input meshes"): the polygons
+# with their corners' vt, the vt lines, the groups, materials and smoothing
+# groups as written, fresh normals (one per vertex) where FROM has vn, and
+# mtllib names that reach FROM's .mtl from the frame folder. Then the ICT
+# face of ../shared/data (skipped with a message when absent): every f and vt
+# line of a frame is the neutral's own. Expected lines come from the inputs.
+set -u
+morph=$1
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib.sh"
+. "$here/textured_pair.sh"
+textured_pair
+
+# The lines a frame must repeat: f (with vt, the normal index to become the
+# vertex's), vt, and the statements, in order.
+structure() { grep -E '^(f|vt|g|o|s|usemtl) ' "$1" | sed 's/[[:space:]]*$//'; }
+structure in/a.obj | awk '/^f / { for (i = 2; i <= NF; i++) { split($i, c, "/"); $i = c[1] "/" c[2] "/" c[1] } } { print }' > want.txt
+
+"$morph" run in/a.obj in/b.obj -o runs/out -n 3 -q 2>err.txt
+check "run exits 0" '[ $? -eq 0 ]'
+for k in 0 1 2; do
+  f=runs/out/frame_000$k.obj
+  check "frame $k: f, vt and statements as FROM's" 'structure $f | cmp -s - want.txt'
+  check "frame $k: 20 v and 20 vn" '[ "$(grep -c "^v " $f)" -eq 20 ] && [ "$(grep -c "^vn " $f)" -eq 20 ]'
+  check "frame $k: fresh normals of unit length" \
+    'awk "/^vn / { l = sqrt(\$2 * \$2 + \$3 * \$3 + \$4 * \$4); if (l < 0.999999 || l > 1.000001) bad = 1 } END { exit bad }" $f'
+  name=$(sed -n 's/^mtllib //p' $f)
+  check "frame $k: its mtllib names in/flag.mtl from the frame folder" \
+    '[ "$(cd runs/out && realpath -e "$name")" = "$(realpath in/flag.mtl)" ]' "mtllib $name"
+done
+# t = 0 is the flat flag: every normal exactly +z. t = 1: rows 2 and 3 are
+# turned by 60° about x, so their quads face (0, -sin 60°, cos 60°).
+check "frame 0: normals +z" '[ "$(grep "^vn " runs/out/frame_0000.obj | sort -u)" = "vn 0 0 1" ]'
+check "frame 2: the turned top row faces (0, -0.866, 0.5)" \
+  'sed -n "/^vn /p" runs/out/frame_0002.obj | sed -n 16,20p | awk "{ if (\$2 != 0 || (\$3 + 0.8660254) ^ 2 > 1e-12 || (\$4 - 0.5) ^ 2 > 1e-12) bad = 1 } END { exit bad }"'
+check "report: 24 triangles morphed, 12 polygons and 20 vt written" \
+  'grep -q "\"triangles\": 24," runs/out/report.json && grep -q "\"polygons\": 12," runs/out/report.json && grep -q "\"texcoords\": 20," runs/out/report.json'
+
+# A PLY or triangle FROM writes triangles as before; a TO's structure is not used.
+grep -v "^vt\|^vn" in/a.obj | sed 's|/[0-9]*/1||g' > plain.obj
+"$morph" run plain.obj in/b.obj -o plain -n 2 -q 2>err.txt
+check "plain FROM: quads without vt or vn" \
+  '[ "$(grep -c "^f [0-9]* [0-9]* [0-9]* [0-9]*$" plain/frame_0001.obj)" -eq 12 ] && ! grep -q "^v[tn] " plain/frame_0001.obj'
+rm -f err.txt
+
+data=${MORPH_SHARED_DATA:-$here/../../../shared/data}/ict-facekit
+if [ -f "$data/generic_neutral_mesh.obj" ]; then
+  "$morph" run "$data/generic_neutral_mesh.obj" "$data/jawOpen.obj" -o ict -n 2 --method linear -q 2>err.txt
+  check "ICT run exits 0" '[ $? -eq 0 ]'
+  check "ICT frame: the neutral's f, vt and usemtl lines" \
+    'cmp -s <(structure ict/frame_0001.obj) <(structure "$data/generic_neutral_mesh.obj")'
+  check "ICT frame: 26384 polygons, 25836 of them quads, 28911 vt (SOURCE.md)" \
+    '[ "$(grep -c "^f " ict/frame_0001.obj)" -eq 26384 ] && [ "$(grep -cE "^f( [^ ]+){4}$" ict/frame_0001.obj)" -eq 25836 ] && [ "$(grep -c "^vt " ict/frame_0001.obj)" -eq 28911 ]'
+  name=$(sed -n 's/^mtllib //p' ict/frame_0001.obj)
+  check "ICT frame: mtllib names the neutral's ICTFaceModelMaterial.mtl" \
+    '[ "$(cd ict && realpath -m "$name")" = "$(realpath -m "$data/ICTFaceModelMaterial.mtl")" ]' "mtllib $name"
+  check "ICT report: 52220 triangles morphed, 26384 polygons written" \
+    'grep -q "\"triangles\": 52220," ict/report.json && grep -q "\"polygons\": 26384," ict/report.json'
+else
+  echo "$data absent: the ICT face checks skipped"
+fi
+finish
