@@ -1,68 +1,20 @@
 // libFuzzer target: readObj on arbitrary bytes (see fuzz_common.h for what is
-// checked), with and without an ObjLayout (morph/obj_frame.h). Seeds:
+// checked), with and without an ObjLayout (fuzz_layout.h). Seeds:
 // fuzz/corpus/obj/.
-#include "morph/obj_frame.h"
-
 #include "fuzz_common.h"
-
-namespace {
-
-using namespace morph;
-
-// The layout agrees with the mesh: its polygons fan into the triangles.
-bool layoutFansIntoTriangles(const ObjLayout& l, const Mesh& mesh) {
-  if (l.vertex_count != mesh.positions.size()) return false;
-  size_t t = 0;
-  for (size_t f = 0; f < l.faceCount(); ++f) {
-    const uint32_t first = l.face_offsets[f], end = l.face_offsets[f + 1];
-    if (end < first + 3) return false;
-    for (uint32_t c = first + 1; c + 1 < end; ++c, ++t) {
-      const Triangle want = {l.corner_vertex[first], l.corner_vertex[c], l.corner_vertex[c + 1]};
-      if (t >= mesh.triangles.size() || mesh.triangles[t] != want) return false;
-    }
-  }
-  return t == mesh.triangles.size();
-}
-
-// A frame written in the layout reads back as the same mesh and layout (the
-// normals then one per vertex).
-void checkFrameRoundTrip(const Mesh& mesh, const ObjLayout& layout) {
-  const std::string path = fuzz::Scratch::get().path("frame.obj");
-  const std::vector<glm::vec3> normals(layout.hasNormals() ? mesh.positions.size() : 0, glm::vec3(0, 0, 1));
-  MORPH_FUZZ_CHECK(writeObjFrame(path, mesh.positions, normals, layout, "fuzz").ok());
-  Mesh back;
-  ObjLayout again;
-  MORPH_FUZZ_CHECK(readObj(path, &back, &again).ok());
-  MORPH_FUZZ_CHECK(fuzz::sameMesh(mesh, back));
-  MORPH_FUZZ_CHECK(again.face_offsets == layout.face_offsets && again.corner_vertex == layout.corner_vertex &&
-                   again.corner_texcoord == layout.corner_texcoord &&
-                   again.corner_has_normal == layout.corner_has_normal &&
-                   again.texcoord_lines == layout.texcoord_lines && again.texcoord_count == layout.texcoord_count &&
-                   again.statements == layout.statements && again.statement_offsets == layout.statement_offsets &&
-                   again.statement_faces == layout.statement_faces &&
-                   again.header_statements == layout.header_statements &&
-                   again.normal_count == normals.size());
-}
-
-}  // namespace
+#include "fuzz_layout.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace morph;
   const std::string path = fuzz::Scratch::get().write("input.obj", data, size);
   Mesh mesh;
   const Status status = readObj(path, &mesh);
-  Mesh with_layout;
-  ObjLayout layout;
-  const Status kept = readObj(path, &with_layout, &layout);
-  // The layout changes what is kept, never what is accepted.
-  MORPH_FUZZ_CHECK(kept.ok() == status.ok() && kept.message == status.message);
+  fuzz::checkLayout(path, status, mesh, [](const std::string& p, Mesh* m, ObjLayout* l) { return readObj(p, m, l); });
   if (!status) {
     fuzz::checkFailure(status, path);
     return 0;
   }
   fuzz::checkAcceptedMesh(mesh);
-  MORPH_FUZZ_CHECK(fuzz::sameMesh(mesh, with_layout));
-  MORPH_FUZZ_CHECK(layoutFansIntoTriangles(layout, mesh));
-  checkFrameRoundTrip(mesh, layout);
   // readMesh picks the same reader by extension and gives the same mesh.
   Mesh again;
   MORPH_FUZZ_CHECK(readMesh(path, &again).ok());

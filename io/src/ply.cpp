@@ -1,8 +1,10 @@
 // Reading PLY meshes: ascii, binary_little_endian and binary_big_endian.
 //
-// The header is parsed into elements and properties; the body is then walked
-// element by element, keeping the vertex element's x, y, z and the face
-// element's vertex_indices (or vertex_index) list and skipping everything else.
+// The header is parsed into elements and properties (ply_body.h); the body is
+// then walked element by element, keeping the vertex element's x, y, z and the
+// face element's vertex_indices (or vertex_index) list — with an ObjLayout
+// also the polygons as listed and the vertices' texture coordinates — and
+// skipping everything else.
 #include <algorithm>
 #include <cfloat>
 #include <charconv>
@@ -14,193 +16,14 @@
 #include <vector>
 
 #include "morph/io.h"
+#include "morph/obj_frame.h"
 #include "detail.h"
+#include "ply_body.h"
 
 namespace morph {
 namespace {
 
-enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
-
-bool typeFromName(const std::string& name, Type* type) {
-  static const struct {
-    const char* name;
-    Type type;
-  } kNames[] = {{"char", Type::Int8},     {"int8", Type::Int8},       {"uchar", Type::UInt8},
-                {"uint8", Type::UInt8},   {"short", Type::Int16},     {"int16", Type::Int16},
-                {"ushort", Type::UInt16}, {"uint16", Type::UInt16},   {"int", Type::Int32},
-                {"int32", Type::Int32},   {"uint", Type::UInt32},     {"uint32", Type::UInt32},
-                {"float", Type::Float32}, {"float32", Type::Float32}, {"double", Type::Float64},
-                {"float64", Type::Float64}};
-  for (const auto& entry : kNames) {
-    if (name == entry.name) {
-      *type = entry.type;
-      return true;
-    }
-  }
-  return false;
-}
-
-size_t typeSize(Type type) {
-  switch (type) {
-    case Type::Int8:
-    case Type::UInt8: return 1;
-    case Type::Int16:
-    case Type::UInt16: return 2;
-    case Type::Int32:
-    case Type::UInt32:
-    case Type::Float32: return 4;
-    case Type::Float64: return 8;
-  }
-  return 1;
-}
-
-bool isInteger(Type type) { return type != Type::Float32 && type != Type::Float64; }
-
-struct Property {
-  std::string name;
-  bool list = false;
-  Type countType = Type::UInt8;  // lists only
-  Type type = Type::Float32;     // the value's, or a list item's
-};
-
-struct Element {
-  std::string name;
-  uint64_t count = 0;
-  std::vector<Property> properties;
-};
-
-enum class Format { Ascii, BinaryLittleEndian, BinaryBigEndian };
-
-struct Header {
-  Format format = Format::Ascii;
-  std::vector<Element> elements;
-  size_t bodyOffset = 0;  // first byte after end_header's line
-  size_t bodyLine = 0;    // line number of the first body line (ascii)
-};
-
-// A value read from the body: integers exactly, floating point as double.
-struct Value {
-  bool integer = true;
-  int64_t i = 0;
-  double d = 0;
-};
-
-// Reads values one at a time from an ascii body (blank-separated tokens).
-class AsciiBody {
- public:
-  AsciiBody(const std::string& path, const char* begin, const char* end, size_t line)
-      : path_(path), p_(begin), end_(end), line_(line) {}
-
-  // False at the end of the file (*why empty) or on a malformed token (*why set).
-  bool read(Type type, Value* out, std::string* why) {
-    if (!token()) return false;
-    if (isInteger(type)) {
-      out->integer = true;
-      const auto result = std::from_chars(token_, tokenEnd_, out->i);
-      if (result.ec != std::errc() || result.ptr != tokenEnd_) {
-        *why = at() + "'" + std::string(token_, tokenEnd_) + "' is not an integer";
-        return false;
-      }
-      return true;
-    }
-    out->integer = false;
-    float value = 0;
-    const std::string problem = io_detail::parseFloat(token_, tokenEnd_, &value);
-    if (!problem.empty()) {
-      *why = at() + "vertex coordinate " + problem;
-      return false;
-    }
-    out->d = value;
-    return true;
-  }
-
-  bool skip(Type, std::string*) { return token(); }
-
-  // An ascii element is one line: false, with *why set, when more values
-  // follow on the line of the element just read (the header's count and the
-  // body disagree, or a property is missing from the header).
-  bool endElement(const std::string& element, uint64_t index, size_t properties, std::string* why) {
-    const char* q = p_;
-    while (q != end_ && (*q == ' ' || *q == '\t' || *q == '\r')) ++q;
-    if (q == end_ || *q == '\n') return true;
-    *why = at() + io_detail::printable(element, 40) + " " + std::to_string(index) + " has more values on its line than the header's " +
-           std::to_string(properties) + " propert" + (properties == 1 ? "y" : "ies");
-    return false;
-  }
-
- private:
-  bool token() {
-    while (p_ != end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r' || *p_ == '\n')) {
-      if (*p_ == '\n') ++line_;
-      ++p_;
-    }
-    if (p_ == end_) return false;
-    token_ = p_;
-    while (p_ != end_ && *p_ != ' ' && *p_ != '\t' && *p_ != '\r' && *p_ != '\n') ++p_;
-    tokenEnd_ = p_;
-    return true;
-  }
-
-  std::string at() const { return path_ + ":" + std::to_string(line_) + ": "; }
-
-  const std::string& path_;
-  const char* p_;
-  const char* end_;
-  size_t line_;
-  const char* token_ = nullptr;
-  const char* tokenEnd_ = nullptr;
-};
-
-// Reads values from a binary body of either byte order.
-class BinaryBody {
- public:
-  BinaryBody(const unsigned char* begin, const unsigned char* end, bool bigEndian)
-      : p_(begin), end_(end), bigEndian_(bigEndian) {}
-
-  bool endElement(const std::string&, uint64_t, size_t, std::string*) { return true; }
-
-  bool read(Type type, Value* out, std::string*) {
-    const size_t size = typeSize(type);
-    if (static_cast<size_t>(end_ - p_) < size) return false;
-    unsigned char bytes[8];
-    for (size_t i = 0; i < size; ++i) bytes[i] = p_[bigEndian_ ? size - 1 - i : i];
-    p_ += size;
-    uint64_t bits = 0;
-    for (size_t i = size; i-- > 0;) bits = (bits << 8) | bytes[i];
-    out->integer = isInteger(type);
-    switch (type) {
-      case Type::Int8: out->i = static_cast<int8_t>(bits); break;
-      case Type::UInt8: out->i = static_cast<uint8_t>(bits); break;
-      case Type::Int16: out->i = static_cast<int16_t>(bits); break;
-      case Type::UInt16: out->i = static_cast<uint16_t>(bits); break;
-      case Type::Int32: out->i = static_cast<int32_t>(bits); break;
-      case Type::UInt32: out->i = static_cast<uint32_t>(bits); break;
-      case Type::Float32: {
-        const uint32_t bits32 = static_cast<uint32_t>(bits);
-        float f;
-        std::memcpy(&f, &bits32, sizeof f);
-        out->d = f;
-        break;
-      }
-      case Type::Float64: std::memcpy(&out->d, &bits, sizeof out->d); break;
-    }
-    return true;
-  }
-
-  bool skip(Type type, std::string*) {
-    const size_t size = typeSize(type);
-    if (static_cast<size_t>(end_ - p_) < size) return false;
-    p_ += size;
-    return true;
-  }
-
-  size_t remaining() const { return static_cast<size_t>(end_ - p_); }
-
- private:
-  const unsigned char* p_;
-  const unsigned char* end_;
-  bool bigEndian_;
-};
+using namespace ply_detail;
 
 bool isHeaderBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
@@ -301,8 +124,8 @@ Status parseHeader(const std::string& path, const std::string& text, Header* hea
 template <class Body>
 class BodyReader {
  public:
-  BodyReader(const std::string& path, const Header& header, Body* body, size_t bytesLeft)
-      : path_(path), header_(header), body_(body), bytesLeft_(bytesLeft) {}
+  BodyReader(const std::string& path, const Header& header, Body* body, size_t bytesLeft, ObjLayout* layout)
+      : path_(path), header_(header), body_(body), bytesLeft_(bytesLeft), layout_(layout) {}
 
   Status read(Mesh* mesh) {
     const Element* vertex = nullptr;
@@ -329,6 +152,10 @@ class BodyReader {
       if (!s) return s;
     }
     if (mesh->triangles.empty()) return Status::failure(path_ + ": no faces");
+    if (layout_ != nullptr) {
+      layout_->vertex_count = mesh->positions.size();
+      if (layout_->texcoord_count > 0) layout_->corner_texcoord = layout_->corner_vertex;  // vt k is vertex k's
+    }
     return Status::success();
   }
 
@@ -377,8 +204,23 @@ class BodyReader {
     return true;
   }
 
+  // The vertex element's scalar texture coordinate pair (u v, s t,
+  // texture_u texture_v or texture_s texture_t), or -1, -1.
+  std::pair<int, int> texcoordProperties(const Element& element) const {
+    for (const auto& [u, v] : {std::pair{"u", "v"}, std::pair{"s", "t"}, std::pair{"texture_u", "texture_v"},
+                               std::pair{"texture_s", "texture_t"}}) {
+      const int a = property(element, u), b = property(element, v);
+      if (a >= 0 && b >= 0 && !element.properties[size_t(a)].list && !element.properties[size_t(b)].list)
+        return {a, b};
+    }
+    return {-1, -1};
+  }
+
   Status readVertices(const Element& element, Mesh* mesh) {
     const int axes[3] = {property(element, "x"), property(element, "y"), property(element, "z")};
+    // Texture coordinates are checked like x, y, z, with or without a layout.
+    const auto [u, v_] = texcoordProperties(element);
+    if (u >= 0 && layout_ != nullptr) layout_->texcoord_count = element.count;
     for (int axis : axes) {
       if (axis < 0) return Status::failure(path_ + ": the vertex element has no x, y and z properties");
       if (element.properties[static_cast<size_t>(axis)].list)
@@ -387,11 +229,12 @@ class BodyReader {
     }
     mesh->positions.reserve(std::min<uint64_t>(element.count, bytesLeft_ / 3 + 1));
     for (uint64_t v = 0; v < element.count; ++v) {
-      float xyz[3] = {0, 0, 0};
+      float xyz[3] = {0, 0, 0}, uv[2] = {0, 0};
       for (size_t i = 0; i < element.properties.size(); ++i) {
         const Property& prop = element.properties[i];
         const int slot = static_cast<int>(std::find(axes, axes + 3, static_cast<int>(i)) - axes);
-        if (slot == 3) {
+        const bool texcoord = u >= 0 && (static_cast<int>(i) == u || static_cast<int>(i) == v_);
+        if (slot == 3 && !texcoord) {
           if (!skipProperty(element, prop, v)) return failed(element, v);
           continue;
         }
@@ -403,10 +246,18 @@ class BodyReader {
           return Status::failure(path_ + ": vertex " + std::to_string(v) +
                                  (std::isfinite(d) ? " has a coordinate out of float range"
                                                    : " has a non-finite coordinate"));
-        xyz[slot] = static_cast<float>(d);
+        (slot < 3 ? xyz[slot] : uv[static_cast<int>(i) == u ? 0 : 1]) = static_cast<float>(d);
       }
       if (!body_->endElement(element.name, v, element.properties.size(), &why_)) return failed(element, v);
       mesh->positions.emplace_back(xyz[0], xyz[1], xyz[2]);
+      if (u >= 0 && layout_ != nullptr) {  // "vt u v", the way writeObj writes numbers
+        std::string& lines = layout_->texcoord_lines;
+        lines += "vt ";
+        io_detail::appendFloat(&lines, uv[0]);
+        lines += ' ';
+        io_detail::appendFloat(&lines, uv[1]);
+        lines += '\n';
+      }
     }
     return Status::success();
   }
@@ -447,6 +298,12 @@ class BodyReader {
                                  std::to_string(corners.size()) + " corners (needs at least 3)");
         for (size_t k = 1; k + 1 < corners.size(); ++k)
           mesh->triangles.push_back({corners[0], corners[k], corners[k + 1]});
+        if (layout_ != nullptr) {  // the polygon as listed
+          if (layout_->corner_vertex.size() + corners.size() >= UINT32_MAX)
+            return Status::failure(path_ + ": too many face corners");
+          layout_->corner_vertex.insert(layout_->corner_vertex.end(), corners.begin(), corners.end());
+          layout_->face_offsets.push_back(static_cast<uint32_t>(layout_->corner_vertex.size()));
+        }
       }
       if (!body_->endElement(element.name, f, element.properties.size(), &why_)) return failed(element, f);
     }
@@ -465,13 +322,12 @@ class BodyReader {
   const Header& header_;
   Body* body_;
   size_t bytesLeft_;
+  ObjLayout* layout_;  // null: positions and triangles only
   uint64_t vertexCount_ = 0;
   std::string why_;
 };
 
-}  // namespace
-
-Status readPly(const std::string& path, Mesh* out) {
+Status readPlyInto(const std::string& path, Mesh* out, ObjLayout* layout) {
   return io_detail::guarded(path, "the PLY file", [&]() -> Status {
     const auto magic = [](const char* data, size_t size, uint64_t offset) -> std::string {
       return offset > 0 || magicOffset(data, size) != std::string::npos ? std::string() : kNotPly;
@@ -482,19 +338,28 @@ Status readPly(const std::string& path, Mesh* out) {
     if (Status s = parseHeader(path, text, &header); !s) return s;
     const size_t bytesLeft = text.size() - header.bodyOffset;
     Mesh mesh;
+    ObjLayout kept;
+    ObjLayout* keep = layout != nullptr ? &kept : nullptr;
     Status s;
     if (header.format == Format::Ascii) {
       AsciiBody body(path, text.data() + header.bodyOffset, text.data() + text.size(), header.bodyLine);
-      s = BodyReader<AsciiBody>(path, header, &body, bytesLeft).read(&mesh);
+      s = BodyReader<AsciiBody>(path, header, &body, bytesLeft, keep).read(&mesh);
     } else {
       const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
       BinaryBody body(bytes + header.bodyOffset, bytes + text.size(), header.format == Format::BinaryBigEndian);
-      s = BodyReader<BinaryBody>(path, header, &body, bytesLeft).read(&mesh);
+      s = BodyReader<BinaryBody>(path, header, &body, bytesLeft, keep).read(&mesh);
     }
     if (!s) return s;
     *out = std::move(mesh);
+    if (layout != nullptr) *layout = std::move(kept);
     return Status::success();
   });
 }
+
+}  // namespace
+
+Status readPly(const std::string& path, Mesh* out) { return readPlyInto(path, out, nullptr); }
+
+Status readPly(const std::string& path, Mesh* out, ObjLayout* layout) { return readPlyInto(path, out, layout); }
 
 }  // namespace morph

@@ -194,6 +194,30 @@ expect("ply_garbage.ply", "the magic word, then binary garbage (shown escaped in
 write("ply_nan.ply", ply_ascii(TETRA_V[:3] + [(0, "nan", 1)], F0))
 expect("ply_nan.ply", "a NaN coordinate", "good.obj {}", "fail: ply_nan.ply")
 
+# PLY texture coordinates, kept in the frames as vt (issue 14): checked like x, y, z.
+def ply_uv_binary(vertices, uvs, faces):
+    data = ("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+            "property float z\nproperty float u\nproperty float v\nproperty uchar red\nelement face %d\n"
+            "property list uchar int vertex_indices\nend_header\n" % (len(vertices), len(faces))).encode()
+    for v, t in zip(vertices, uvs):
+        data += struct.pack("<5fB", *v, *t, 200)
+    for f in faces:
+        data += struct.pack("<B%di" % len(f), len(f), *f)
+    return data
+
+
+TETRA_UV = [(0, 0), (1, 0), (0, 1), (1, 1)]
+write("ply_uv_textured.ply", ply_uv_binary(TETRA_V, TETRA_UV, F0))
+expect("ply_uv_textured.ply", "valid: binary PLY with u, v and a colour per vertex", "{} good.obj",
+       "ok: vertices=4 triangles=4 closed=true")
+write("ply_uv_inf.ply", ply_uv_binary(TETRA_V, TETRA_UV[:2] + [(0, float("inf"))] + TETRA_UV[3:], F0))
+expect("ply_uv_inf.ply", "a texture coordinate v of +Inf (binary)", "{} good.obj",
+       "fail: vertex 2 has a non-finite coordinate")
+write("ply_quads_uv.ply", ply_uv_binary([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (2, 0, 0), (2, 1, 0)],
+                                        [(0, 0), (0.5, 0), (0.5, 1), (0, 1), (1, 0), (1, 1)],
+                                        [(0, 1, 2, 3), (1, 4, 5, 2)]))
+expect("ply_quads_uv.ply", "valid: two quads with u, v", "{} {}", "ok: vertices=6 triangles=4")
+
 # ---- glTF -----------------------------------------------------------------
 def gltf(positions=TETRA_V, deltas=((0, 0, 0),) * 3 + ((0, 0, 1),), indices=None,
          position_type="VEC3", uri=None, sparse=None, index_count=None, extra_mesh=None):

@@ -44,6 +44,26 @@ check "plain FROM: quads without vt or vn" \
   '[ "$(grep -c "^f [0-9]* [0-9]* [0-9]* [0-9]*$" plain/frame_0001.obj)" -eq 12 ] && ! grep -q "^v[tn] " plain/frame_0001.obj'
 rm -f err.txt
 
+# A PLY FROM (the flag with u v and an extra property): its quads, and one vt
+# per vertex (its u v) named by each corner.
+to_ply() {
+  awk '/^v / { v[++nv] = $2 " " $3 " " $4 } /^vt / { t[++nt] = $2 " " $3 }
+    /^f / { line = "4"; for (i = 2; i <= 5; i++) { split($i, c, "/"); line = line " " (c[1] - 1) }; f[++nf] = line }
+    END { print "ply"; print "format ascii 1.0"; print "element vertex " nv
+      print "property float x"; print "property float y"; print "property float z"
+      print "property float u"; print "property float v"; print "property uchar alpha"
+      print "element face " nf; print "property list uchar int vertex_indices"; print "end_header"
+      for (i = 1; i <= nv; i++) print v[i], t[i], 255; for (i = 1; i <= nf; i++) print f[i] }' "$1" > "$2"
+}
+to_ply in/a.obj a.ply
+to_ply in/b.obj b.ply
+"$morph" run a.ply b.ply -o plyout -n 2 -q 2>err.txt
+check "PLY FROM: 12 quads, corners k/k" \
+  '[ "$(grep -cE "^f ([0-9]+)/\1 ([0-9]+)/\2 ([0-9]+)/\3 ([0-9]+)/\4$" plyout/frame_0001.obj)" -eq 12 ]'
+check "PLY FROM: the vt of each vertex its u v" \
+  'paste <(grep "^vt " in/a.obj) <(grep "^vt " plyout/frame_0001.obj) | awk "{ if ((\$2 - \$5) ^ 2 + (\$3 - \$6) ^ 2 > 1e-12) bad = 1 } END { exit bad || NR != 20 }"'
+rm -f err.txt
+
 data=${MORPH_SHARED_DATA:-$here/../../../shared/data}/ict-facekit
 if [ -f "$data/generic_neutral_mesh.obj" ]; then
   "$morph" run "$data/generic_neutral_mesh.obj" "$data/jawOpen.obj" -o ict -n 2 --method linear -q 2>err.txt

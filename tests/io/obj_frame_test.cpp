@@ -198,6 +198,69 @@ TEST_F(IoTest, MaterialLibrariesNameTheSameFilesFromTheFrameFolder) {
   EXPECT_TRUE(fs::exists(path("runs/out/frames") + "/../../../in/a.mtl"));
 }
 
+// Two unit quads side by side, with u v, a colour and a quality per vertex;
+// and a triangle list of faces with an extra property before the list.
+const char* const kPlyHeader =
+    "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+    "property uchar red\nproperty float u\nproperty float quality\nproperty float v\n"
+    "element face 2\nproperty uchar flags\nproperty list uchar int vertex_indices\nend_header\n";
+const char* const kPlyBody =
+    "0 0 0 255 0 9 0\n1 0 0 255 0.5 9 0\n2 0 0 255 1 9 0\n0 1 0 255 0 9 1\n1 1 0 255 0.5 9 1\n2 1 0 255 1 9 1\n"
+    "7 4 0 1 4 3\n7 4 1 2 5 4\n";
+
+TEST_F(IoTest, PlyLayoutKeepsPolygonsAndTexcoords) {
+  Mesh mesh;
+  ObjLayout l;
+  const Status s = readPly(write("q.ply", std::string(kPlyHeader) + kPlyBody), &mesh, &l);
+  ASSERT_TRUE(s) << s.message;
+  EXPECT_EQ(mesh.triangles, tris({{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}}));
+  EXPECT_EQ(l.vertex_count, 6u);
+  EXPECT_EQ(l.face_offsets, (std::vector<uint32_t>{0, 4, 8}));
+  EXPECT_EQ(l.corner_vertex, (std::vector<uint32_t>{0, 1, 4, 3, 1, 2, 5, 4}));
+  EXPECT_EQ(l.corner_texcoord, l.corner_vertex);
+  EXPECT_EQ(l.texcoord_count, 6u);
+  EXPECT_EQ(l.texcoord_lines, "vt 0 0\nvt 0.5 0\nvt 1 0\nvt 0 1\nvt 0.5 1\nvt 1 1\n");
+  EXPECT_FALSE(l.hasNormals());
+  ASSERT_TRUE(writeObjFrame(path("f.obj"), mesh.positions, {}, l));
+  EXPECT_EQ(slurp(path("f.obj")),
+            "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\n"
+            "vt 0 0\nvt 0.5 0\nvt 1 0\nvt 0 1\nvt 0.5 1\nvt 1 1\n"
+            "f 1/1 2/2 5/5 4/4\nf 2/2 3/3 6/6 5/5\n");
+  // Without u and v: the polygons only.
+  Mesh plain;
+  ObjLayout p;
+  std::string header = kPlyHeader;
+  header.replace(header.find("property float u\n"), 17, "property float w\n");
+  ASSERT_TRUE(readPly(write("w.ply", header + kPlyBody), &plain, &p));
+  EXPECT_EQ(p.corner_vertex, l.corner_vertex);
+  EXPECT_TRUE(p.corner_texcoord.empty());
+  EXPECT_EQ(p.texcoord_count, 0u);
+  // A u of NaN fails like a coordinate, with or without a layout, and leaves the layout alone.
+  std::string body = kPlyBody;
+  body.replace(body.find("255 0.5"), 7, "255 nan");
+  ObjLayout untouched;
+  untouched.vertex_count = 77;
+  EXPECT_EQ(readPly(write("nan.ply", std::string(kPlyHeader) + body), &plain, &untouched).message,
+            path("nan.ply") + ":16: vertex coordinate 'nan' is not a finite number");
+  EXPECT_EQ(untouched.vertex_count, 77u);
+  // Binary: the value itself is checked (in ascii the token already fails).
+  test::Bytes b;
+  for (int k = 0; k < 6; ++k) {
+    b.put<float>(float(k % 3)).put<float>(float(k / 3)).put<float>(0).put<uint8_t>(255);
+    b.put<float>(k == 2 ? INFINITY : 0.5f).put<float>(9).put<float>(0);
+  }
+  for (int f = 0; f < 2; ++f) {
+    b.put<uint8_t>(7).put<uint8_t>(4);
+    for (int c : {f, f + 1, f + 4, f + 3}) b.put<int32_t>(c);
+  }
+  header = kPlyHeader;
+  header.replace(header.find("ascii"), 5, "binary_little_endian");
+  const std::string inf = write("inf.ply", header + b.data);
+  EXPECT_EQ(readPly(inf, &plain, &untouched).message, inf + ": vertex 2 has a non-finite coordinate");
+  EXPECT_EQ(readPly(inf, &plain).message, inf + ": vertex 2 has a non-finite coordinate");
+  EXPECT_EQ(untouched.vertex_count, 77u);
+}
+
 // The ICT face (../shared/data, skipped when absent): 26,384 polygons (25,836
 // quads, 548 triangles) and 28,911 vt per its SOURCE.md; a frame's vt and f
 // lines are the input file's own, line for line.

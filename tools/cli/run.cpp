@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "morph/gltf_export.h"
 #include "morph/io.h"
@@ -19,18 +20,22 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-bool endsWithGltf(const std::string& path) {
-  auto lower = path;
+// Whether `path` ends with `extension` (".obj"), in any case.
+bool endsWith(const std::string& path, const char* extension) {
+  const size_t n = std::strlen(extension);
+  if (path.size() < n) return false;
+  auto lower = path.substr(path.size() - n);
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return lower.size() >= 5 && (lower.substr(lower.size() - 5) == ".gltf" ||
-                               lower.substr(lower.size() - 4) == ".glb");
+  return lower == extension;
 }
 
-bool endsWithObj(const std::string& path) {
-  if (path.size() < 4) return false;
-  auto lower = path.substr(path.size() - 4);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return lower == ".obj";
+bool endsWithGltf(const std::string& path) { return endsWith(path, ".gltf") || endsWith(path, ".glb"); }
+
+// FROM read with its structure into *layout where it has one to keep (OBJ, PLY).
+Status readWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout) {
+  if (layout != nullptr && endsWith(path, ".obj")) return readObj(path, mesh, layout);
+  if (layout != nullptr && endsWith(path, ".ply")) return readPly(path, mesh, layout);
+  return readMesh(path, mesh);
 }
 
 }  // namespace
@@ -49,8 +54,7 @@ Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout) {
     if (o.to.empty()) return Status::failure(o.from + ": needs a second mesh file (TO)");
     if (!o.target.empty())
       return Status::failure("--target applies to a glTF input only (" + o.from + " is not one)");
-    const bool obj = layout != nullptr && endsWithObj(o.from);
-    if (Status s = obj ? readObj(o.from, &from, layout) : readMesh(o.from, &from); !s) return s;
+    if (Status s = readWithLayout(o.from, &from, layout); !s) return s;
     if (Status s = readMesh(o.to, &to); !s) return s;
   }
   if (Status s = validatePair(from, to, pair); !s) {
@@ -217,7 +221,7 @@ void printShapeSummary(const MorphResult& result) {
               better ? ": try " : "", better ? better : "");
 }
 
-/// What the frames keep of FROM's OBJ (report.json's inputs.frame_structure).
+/// What the frames keep of FROM's OBJ or PLY (report.json's inputs.frame_structure).
 nlohmann::ordered_json objStructureJson(const ObjLayout& layout) {
   size_t groups = 0, materials = 0, smoothing = 0;
   for (size_t i = 0; i < layout.statement_offsets.size(); ++i) {
@@ -289,7 +293,7 @@ int runCommand(const RunOptions& o) {
   nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
-  if (layout.faceCount() > 0) {  // the frames keep FROM's OBJ structure
+  if (layout.faceCount() > 0) {  // the frames keep FROM's OBJ or PLY structure
     relocateMaterialLibraries(o.from, o.out_dir, &layout);
     frames.layout = &layout;
     inputs["frame_structure"] = objStructureJson(layout);

@@ -83,7 +83,7 @@ nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& result
 /// Where morphPair writes frame_NNNN.obj and report.json: into `staged`, a
 /// staging folder of an OutputCommit (output_commit.h) that the caller
 /// commits as `shown`, the name that messages and progress use. Both empty:
-/// nowhere. With a `layout` (FROM's OBJ structure) the frames are written in
+/// nowhere. With a `layout` (FROM's OBJ or PLY structure) the frames are written in
 /// it (writeObjFrame, with fresh smooth normals when it has normals), else
 /// as triangles (writeObj).
 struct FrameFolder {
@@ -110,8 +110,8 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them). With `layout`,
-/// an OBJ FROM's structure goes there (morph/obj_frame.h); it is left empty
-/// (no faces) for other inputs.
+/// an OBJ or PLY FROM's structure goes there (morph/obj_frame.h); it is left
+/// empty (no faces) for a glTF input.
 Status loadPair(const RunOptions& options, MeshPair* pair, ObjLayout* layout = nullptr);
 
 /// A failure of ARAP's preprocessing (arap/arap.h, messages "arap: …"),

@@ -59,7 +59,10 @@ Status readObj(const std::string& path, Mesh* out);
 
 /// PLY, ascii or binary (little or big endian): the `vertex` element's x, y, z
 /// (any numeric type) and the `face` element's `vertex_indices` or
-/// `vertex_index` list. Other elements and properties are skipped. A leading
+/// `vertex_index` list. A scalar texture coordinate pair (u v, s t,
+/// texture_u texture_v, texture_s texture_t) is checked like x, y, z (finite,
+/// in float range) but not kept (readPly with an ObjLayout, morph/obj_frame.h,
+/// keeps it). Other elements and properties are skipped. A leading
 /// UTF-8 byte order mark is skipped; a file that does not start with the
 /// `ply` line fails before the rest is read.
 Status readPly(const std::string& path, Mesh* out);

@@ -64,6 +64,15 @@ struct ObjLayout {
 /// range. Neither output is touched on failure.
 Status readObj(const std::string& path, Mesh* out, ObjLayout* layout);
 
+/// readPly (morph/io.h) that also fills `layout` with what an OBJ frame can
+/// carry of a PLY: the face element's polygons, corners as listed, and when
+/// the vertex element has a scalar pair u v (or s t, texture_u texture_v,
+/// texture_s texture_t) one `vt` per vertex (9 significant digits), every
+/// corner naming its vertex's. Other properties (colours, normals, …) and
+/// elements are not kept. The same checks as readPly; neither output is
+/// touched on failure.
+Status readPly(const std::string& path, Mesh* out, ObjLayout* layout);
+
 /// Rewrites the layout's relative `mtllib` names, which name files beside
 /// `obj_path`, so that they name the same files from `frame_folder`: a path
 /// relative to that folder ("../data/face.mtl"), both folders taken with
