@@ -2,7 +2,8 @@
 # OBJ frames keep FROM's structure (docs/cli.md "Input meshes"): the polygons
 # with their corners' vt, the vt lines, the groups, materials and smoothing
 # groups as written, fresh normals (one per vertex) where FROM has vn, and
-# mtllib names that reach FROM's .mtl from the frame folder. Then the ICT
+# mtllib names that reach FROM's .mtl from the frame folder; `morph rig`'s
+# frames the same; a PLY FROM's quads and u v as vt. Then the ICT
 # face of ../shared/data (skipped with a message when absent): every f and vt
 # line of a frame is the neutral's own. Expected lines come from the inputs.
 set -u
@@ -37,7 +38,21 @@ check "frame 2: the turned top row faces (0, -0.866, 0.5)" \
 check "report: 24 triangles morphed, 12 polygons and 20 vt written" \
   'grep -q "\"triangles\": 24," runs/out/report.json && grep -q "\"polygons\": 12," runs/out/report.json && grep -q "\"texcoords\": 20," runs/out/report.json'
 
-# A PLY or triangle FROM writes triangles as before; a TO's structure is not used.
+# `morph rig` keeps the neutral's structure the same way.
+printf 'b\n0\n0.5\n1\n' > w.csv
+"$morph" rig in/a.obj in/b.obj --weights w.csv -o rigs/out -q 2>err.txt
+check "rig exits 0" '[ $? -eq 0 ]'
+for k in 0 2; do
+  f=rigs/out/frame_000$k.obj
+  check "rig frame $k: f, vt and statements as the neutral's" 'structure $f | cmp -s - want.txt'
+  check "rig frame $k: 20 vn" '[ "$(grep -c "^vn " $f)" -eq 20 ]'
+  name=$(sed -n 's/^mtllib //p' $f)
+  check "rig frame $k: its mtllib names in/flag.mtl" \
+    '[ "$(cd rigs/out && realpath -e "$name")" = "$(realpath in/flag.mtl)" ]' "mtllib $name"
+done
+check "rig report: 12 polygons written" 'grep -q "\"polygons\": 12," rigs/out/report.json'
+
+# A FROM without vt or vn: its quads, and no vt or vn lines.
 grep -v "^vt\|^vn" in/a.obj | sed 's|/[0-9]*/1||g' > plain.obj
 "$morph" run plain.obj in/b.obj -o plain -n 2 -q 2>err.txt
 check "plain FROM: quads without vt or vn" \
@@ -77,6 +92,11 @@ if [ -f "$data/generic_neutral_mesh.obj" ]; then
     '[ "$(cd ict && realpath -m "$name")" = "$(realpath -m "$data/ICTFaceModelMaterial.mtl")" ]' "mtllib $name"
   check "ICT report: 52220 triangles morphed, 26384 polygons written" \
     'grep -q "\"triangles\": 52220," ict/report.json && grep -q "\"polygons\": 26384," ict/report.json'
+  printf 'jawOpen\n0.5\n' > ict.csv
+  "$morph" rig "$data/generic_neutral_mesh.obj" "$data/jawOpen.obj" --weights ict.csv -o ictrig --method linear -q \
+    2>err.txt
+  check "ICT rig frame: the neutral's f, vt and usemtl lines" \
+    'cmp -s <(structure ictrig/frame_0000.obj) <(structure "$data/generic_neutral_mesh.obj")'
 else
   echo "$data absent: the ICT face checks skipped"
 fi

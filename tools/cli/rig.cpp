@@ -21,6 +21,8 @@
 #include "output.h"
 #include "output_commit.h"
 #include "progress.h"
+#include "run.h"
+#include "morph/smooth_normals.h"
 
 namespace morph::tools {
 namespace {
@@ -128,7 +130,20 @@ struct RigInputs {
   std::vector<NamedMesh> targets;
   std::vector<std::string> target_files;
   RigWeights weights;
+  ObjLayout layout;  ///< the neutral's OBJ or PLY structure, which the frames keep (none for glTF)
 };
+
+/// The neutral read again with its structure (readMeshWithLayout), its
+/// mtllib names relocated to the frame folder; it must still be the mesh
+/// the rig was read from.
+Status readNeutralLayout(const RigOptions& o, const Mesh& neutral, ObjLayout* layout) {
+  Mesh again;
+  if (Status s = readMeshWithLayout(o.neutral, &again, layout); !s) return s;
+  if (again.positions.size() != neutral.positions.size() || again.triangles != neutral.triangles)
+    return Status::failure(o.neutral + ": changed while it was being read");
+  relocateMaterialLibraries(o.neutral, o.out_dir, layout);
+  return Status::success();
+}
 
 /// Reads the meshes (one glTF file, or NEUTRAL and TARGETS), then the
 /// weights (--weights, else a glTF's animation): before the plans, so that a
@@ -146,6 +161,7 @@ Status readRigInputs(const RigOptions& o, RigInputs* in) {
     if (o.targets.empty())
       return Status::failure(o.neutral + ": needs target mesh files (TARGETS), or give one glTF file");
     if (Status s = readRigMeshes(o.neutral, o.targets, &in->neutral, &in->targets); !s) return s;
+    if (Status s = readNeutralLayout(o, in->neutral, &in->layout); !s) return s;
   }
   std::vector<std::string> names;
   for (const NamedMesh& t : in->targets) names.push_back(t.name);
@@ -175,11 +191,15 @@ Status buildRigFromFiles(const RigOptions& o, const RigInputs& in, const PlanOpt
   return Status::failure(o.neutral + ": " + (neutral_error ? s.message.substr(prefix.size()) : s.message));
 }
 
-/// Evaluates every frame_NNNN.obj into the staging folder `out`; adds the evaluation time to
-/// `eval_total`.
-Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& weights, GpuRigFrames* gpu,
+/// Evaluates every frame_NNNN.obj into the staging folder `out`, in the
+/// neutral's structure where it has one (with fresh normals when it has
+/// normals); adds the evaluation time to `eval_total`.
+Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigInputs& in, GpuRigFrames* gpu,
                       const std::string& out, Progress& progress, double* eval_total) {
-  std::vector<glm::vec3> shape(rig.vertexCount());
+  const RigWeights& weights = in.weights;
+  const bool structured = in.layout.faceCount() > 0, normals_needed = structured && in.layout.hasNormals();
+  const VertexFaces faces = normals_needed ? buildVertexFaces(rig.vertexCount(), rig.triangles) : VertexFaces{};
+  std::vector<glm::vec3> shape(rig.vertexCount()), normals(normals_needed ? rig.vertexCount() : 0);
   for (size_t f = 0; f < weights.frames.size(); ++f) {
     progress.update(f);
     if (Status s = checkInterrupted(); !s) return s;
@@ -194,7 +214,10 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& wei
     char comment[96];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
                   o.method.c_str());
-    if (Status s = writeObj(path, shape, rig.triangles, comment); !s)
+    if (normals_needed) smoothNormals(shape.data(), rig.triangles, faces, normals.data());
+    if (Status s = structured ? writeObjFrame(path, shape, normals, in.layout, comment)
+                              : writeObj(path, shape, rig.triangles, comment);
+        !s)
       return Status::failure(o.out_dir + "/" + frameName(f) + ": cannot write");
   }
   return Status::success();
@@ -254,10 +277,11 @@ int runRig(const RigOptions& o) {
   const size_t frames = in.weights.frames.size();
   double eval_total = 0.0;
   auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
-  if (Status s = writeRigFrames(o, rig, in.weights, gpu.get(), out, *progress, &eval_total); !s)
+  if (Status s = writeRigFrames(o, rig, in, gpu.get(), out, *progress, &eval_total); !s)
     return fail(s.message);
-  const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
-                                                  frames, preprocess_ms, eval_total);
+  nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
+                                            frames, preprocess_ms, eval_total);
+  if (in.layout.faceCount() > 0) report["inputs"]["frame_structure"] = objStructureJson(in.layout);
   if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
     return fail(o.out_dir + "/report.json: cannot write");
   if (Status s = checkInterrupted(); !s) return fail(s.message);

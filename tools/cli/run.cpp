@@ -31,14 +31,13 @@ bool endsWith(const std::string& path, const char* extension) {
 
 bool endsWithGltf(const std::string& path) { return endsWith(path, ".gltf") || endsWith(path, ".glb"); }
 
-// FROM read with its structure into *layout where it has one to keep (OBJ, PLY).
-Status readWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout) {
+}  // namespace
+
+Status readMeshWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout) {
   if (layout != nullptr && endsWith(path, ".obj")) return readObj(path, mesh, layout);
   if (layout != nullptr && endsWith(path, ".ply")) return readPly(path, mesh, layout);
   return readMesh(path, mesh);
 }
-
-}  // namespace
 
 Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout) {
   Mesh from, to;
@@ -54,7 +53,7 @@ Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout) {
     if (o.to.empty()) return Status::failure(o.from + ": needs a second mesh file (TO)");
     if (!o.target.empty())
       return Status::failure("--target applies to a glTF input only (" + o.from + " is not one)");
-    if (Status s = readWithLayout(o.from, &from, layout); !s) return s;
+    if (Status s = readMeshWithLayout(o.from, &from, layout); !s) return s;
     if (Status s = readMesh(o.to, &to); !s) return s;
   }
   if (Status s = validatePair(from, to, pair); !s) {
@@ -221,21 +220,6 @@ void printShapeSummary(const MorphResult& result) {
               better ? ": try " : "", better ? better : "");
 }
 
-/// What the frames keep of FROM's OBJ or PLY (report.json's inputs.frame_structure).
-nlohmann::ordered_json objStructureJson(const ObjLayout& layout) {
-  size_t groups = 0, materials = 0, smoothing = 0;
-  for (size_t i = 0; i < layout.statement_offsets.size(); ++i) {
-    const char first = layout.statements[layout.statement_offsets[i]];
-    const bool usemtl = layout.statements.compare(layout.statement_offsets[i], 6, "usemtl") == 0;
-    groups += first == 'g' || first == 'o';
-    materials += usemtl;
-    smoothing += first == 's';
-  }
-  return {{"polygons", layout.faceCount()}, {"corners", layout.corner_vertex.size()},
-          {"texcoords", layout.texcoord_count}, {"normals", layout.hasNormals() ? "fresh, one per vertex" : "none"},
-          {"group_statements", groups}, {"usemtl_statements", materials}, {"smoothing_statements", smoothing}};
-}
-
 /// The lines `morph run` prints on success.
 void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResult& result,
                      const GltfExportReport& gltf, double ms) {
@@ -267,6 +251,20 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
 }
 
 }  // namespace
+
+nlohmann::ordered_json objStructureJson(const ObjLayout& layout) {
+  size_t groups = 0, materials = 0, smoothing = 0;
+  for (size_t i = 0; i < layout.statement_offsets.size(); ++i) {
+    const char first = layout.statements[layout.statement_offsets[i]];
+    const bool usemtl = layout.statements.compare(layout.statement_offsets[i], 6, "usemtl") == 0;
+    groups += first == 'g' || first == 'o';
+    materials += usemtl;
+    smoothing += first == 's';
+  }
+  return {{"polygons", layout.faceCount()}, {"corners", layout.corner_vertex.size()},
+          {"texcoords", layout.texcoord_count}, {"normals", layout.hasNormals() ? "fresh, one per vertex" : "none"},
+          {"group_statements", groups}, {"usemtl_statements", materials}, {"smoothing_statements", smoothing}};
+}
 
 int runCommand(const RunOptions& o) {
   InterruptScope interrupt_scope;

@@ -108,6 +108,14 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
                  const std::string& device = "cpu", const std::string& vk_device = {},
                  const BeforeCommit& before_commit = {});
 
+/// readMesh, or with `layout` not null readObj or readPly that keep the
+/// file's structure there (morph/obj_frame.h), by extension.
+Status readMeshWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout);
+
+/// What frames written in `layout` keep (report.json's frame_structure):
+/// polygons, corners, texcoords, normals, group/usemtl/smoothing statements.
+nlohmann::ordered_json objStructureJson(const ObjLayout& layout);
+
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them). With `layout`,
 /// an OBJ or PLY FROM's structure goes there (morph/obj_frame.h); it is left
