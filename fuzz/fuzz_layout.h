@@ -42,6 +42,7 @@ inline void checkFrameRoundTrip(const Mesh& mesh, const ObjLayout& layout) {
                    again.statements == layout.statements && again.statement_offsets == layout.statement_offsets &&
                    again.statement_faces == layout.statement_faces &&
                    again.header_statements == layout.header_statements &&
+                   again.vertex_colours == layout.vertex_colours &&
                    again.normal_count == normals.size());
 }
 

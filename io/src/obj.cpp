@@ -161,16 +161,21 @@ class ObjParser {
   }
 
   Status parseVertex(const char* p, const char* end) {
-    float xyz[3] = {0, 0, 0};
+    float xyz[3] = {0, 0, 0}, rgb[3] = {0, 0, 0};
     int count = 0;
-    // w, or the colour some tools append, is checked like x, y, z and then dropped.
+    // w, or the colour some tools append, is checked like x, y, z (a colour
+    // is kept with a layout).
     Status s = numbers(p, end, "vertex coordinate", &count, [&](int i, float value, const char*, const char*) {
       if (i < 3) xyz[i] = value;
+      if (i >= 3 && i < 6) rgb[i - 3] = value;
       return Status::success();
     });
     if (!s) return s;
     if (count < 3) return error("vertex has " + std::to_string(count) + " coordinates (needs 3)");
     if (mesh_->positions.size() >= UINT32_MAX) return error("too many vertices");
+    // x y z r g b: a colour, kept while every vertex so far has one.
+    if (layout_ != nullptr && count == 6 && layout_->vertex_colours.size() == mesh_->positions.size())
+      layout_->vertex_colours.emplace_back(rgb[0], rgb[1], rgb[2]);
     mesh_->positions.emplace_back(xyz[0], xyz[1], xyz[2]);
     return {};
   }
@@ -316,6 +321,7 @@ class ObjParser {
     if (mesh_->positions.empty()) return Status::failure(path_ + ": no vertices");
     if (mesh_->triangles.empty()) return Status::failure(path_ + ": no faces");
     if (layout_ != nullptr) {
+      if (layout_->vertex_colours.size() != mesh_->positions.size()) layout_->vertex_colours.clear();
       layout_->vertex_count = mesh_->positions.size();
       layout_->texcoord_count = texcoords_;
       layout_->normal_count = normals_;

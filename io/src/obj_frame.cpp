@@ -32,6 +32,8 @@ std::string mismatch(const std::vector<glm::vec3>& positions, const std::vector<
   if (positions.size() != l.vertex_count)
     return std::to_string(positions.size()) + " positions for a layout of " + std::to_string(l.vertex_count) +
            " vertices";
+  if (!l.vertex_colours.empty() && l.vertex_colours.size() != positions.size())
+    return std::to_string(l.vertex_colours.size()) + " colours for " + std::to_string(positions.size()) + " vertices";
   if (normals.size() != (l.hasNormals() ? positions.size() : 0))
     return std::to_string(normals.size()) + " normals for " + std::to_string(positions.size()) +
            " vertices (the layout " + (l.hasNormals() ? "has" : "has no") + " normals)";
@@ -145,7 +147,19 @@ Status writeObjFrame(const std::string& path, const std::vector<glm::vec3>& posi
     text.append(statement(layout, i));
     text += '\n';
   }
-  io_detail::appendVectors(&text, "v ", positions);
+  if (layout.vertex_colours.empty()) {
+    io_detail::appendVectors(&text, "v ", positions);
+  } else {
+    for (size_t i = 0; i < positions.size(); ++i) {
+      const glm::vec3 &p = positions[i], &c = layout.vertex_colours[i];
+      text += 'v';
+      for (float value : {p.x, p.y, p.z, c.x, c.y, c.z}) {
+        text += ' ';
+        io_detail::appendFloat(&text, value);
+      }
+      text += '\n';
+    }
+  }
   text += layout.texcoord_lines;
   io_detail::appendVectors(&text, "vn ", normals);
   appendFaces(&text, layout);

@@ -6,6 +6,7 @@
 // also the polygons as listed and the vertices' texture coordinates — and
 // skipping everything else.
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -216,25 +217,42 @@ class BodyReader {
     return {-1, -1};
   }
 
+  // The vertex element's scalar red, green and blue, or -1s.
+  std::array<int, 3> colourProperties(const Element& element) const {
+    const std::array<int, 3> rgb = {property(element, "red"), property(element, "green"), property(element, "blue")};
+    for (int c : rgb)
+      if (c < 0 || element.properties[size_t(c)].list) return {-1, -1, -1};
+    return rgb;
+  }
+
+  // A colour channel as OBJ writes it (0–1): 8-bit integers / 255, 16-bit
+  // ones / 65535, wider ones / 255, floating point as it is.
+  static float colourOf(const Property& prop, double d) {
+    if (!isInteger(prop.type)) return static_cast<float>(d);
+    return static_cast<float>(d / (typeSize(prop.type) == 1 ? 255.0 : typeSize(prop.type) == 2 ? 65535.0 : 255.0));
+  }
+
   Status readVertices(const Element& element, Mesh* mesh) {
-    const int axes[3] = {property(element, "x"), property(element, "y"), property(element, "z")};
-    // Texture coordinates are checked like x, y, z, with or without a layout.
+    // x, y, z, then the texture coordinates and the colour, which are checked
+    // like them with or without a layout (kept with one).
     const auto [u, v_] = texcoordProperties(element);
-    if (u >= 0 && layout_ != nullptr) layout_->texcoord_count = element.count;
-    for (int axis : axes) {
-      if (axis < 0) return Status::failure(path_ + ": the vertex element has no x, y and z properties");
-      if (element.properties[static_cast<size_t>(axis)].list)
+    const std::array<int, 3> rgb = colourProperties(element);
+    const int slots[8] = {property(element, "x"), property(element, "y"), property(element, "z"), u, v_,
+                          rgb[0], rgb[1], rgb[2]};
+    for (int k = 0; k < 3; ++k) {
+      if (slots[k] < 0) return Status::failure(path_ + ": the vertex element has no x, y and z properties");
+      if (element.properties[static_cast<size_t>(slots[k])].list)
         return Status::failure(path_ + ": vertex property '" +
-                               element.properties[static_cast<size_t>(axis)].name + "' is a list");
+                               element.properties[static_cast<size_t>(slots[k])].name + "' is a list");
     }
+    if (u >= 0 && layout_ != nullptr) layout_->texcoord_count = element.count;
     mesh->positions.reserve(std::min<uint64_t>(element.count, bytesLeft_ / 3 + 1));
     for (uint64_t v = 0; v < element.count; ++v) {
-      float xyz[3] = {0, 0, 0}, uv[2] = {0, 0};
+      float kept[8] = {0, 0, 0, 0, 0, 0, 0, 0};
       for (size_t i = 0; i < element.properties.size(); ++i) {
         const Property& prop = element.properties[i];
-        const int slot = static_cast<int>(std::find(axes, axes + 3, static_cast<int>(i)) - axes);
-        const bool texcoord = u >= 0 && (static_cast<int>(i) == u || static_cast<int>(i) == v_);
-        if (slot == 3 && !texcoord) {
+        const int slot = static_cast<int>(std::find(slots, slots + 8, static_cast<int>(i)) - slots);
+        if (slot == 8) {
           if (!skipProperty(element, prop, v)) return failed(element, v);
           continue;
         }
@@ -246,20 +264,26 @@ class BodyReader {
           return Status::failure(path_ + ": vertex " + std::to_string(v) +
                                  (std::isfinite(d) ? " has a coordinate out of float range"
                                                    : " has a non-finite coordinate"));
-        (slot < 3 ? xyz[slot] : uv[static_cast<int>(i) == u ? 0 : 1]) = static_cast<float>(d);
+        kept[slot] = slot >= 5 ? colourOf(prop, d) : static_cast<float>(d);
       }
       if (!body_->endElement(element.name, v, element.properties.size(), &why_)) return failed(element, v);
-      mesh->positions.emplace_back(xyz[0], xyz[1], xyz[2]);
-      if (u >= 0 && layout_ != nullptr) {  // "vt u v", the way writeObj writes numbers
-        std::string& lines = layout_->texcoord_lines;
-        lines += "vt ";
-        io_detail::appendFloat(&lines, uv[0]);
-        lines += ' ';
-        io_detail::appendFloat(&lines, uv[1]);
-        lines += '\n';
-      }
+      mesh->positions.emplace_back(kept[0], kept[1], kept[2]);
+      if (layout_ != nullptr) keepVertex(kept, u >= 0, rgb[0] >= 0);
     }
     return Status::success();
+  }
+
+  // A vertex's "vt u v" (numbers as writeObj writes them) and colour.
+  void keepVertex(const float kept[8], bool texcoord, bool colour) {
+    if (texcoord) {
+      std::string& lines = layout_->texcoord_lines;
+      lines += "vt ";
+      io_detail::appendFloat(&lines, kept[3]);
+      lines += ' ';
+      io_detail::appendFloat(&lines, kept[4]);
+      lines += '\n';
+    }
+    if (colour) layout_->vertex_colours.emplace_back(kept[5], kept[6], kept[7]);
   }
 
   Status readFaces(const Element& element, Mesh* mesh) {

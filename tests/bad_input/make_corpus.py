@@ -217,6 +217,24 @@ write("ply_quads_uv.ply", ply_uv_binary([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1,
                                         [(0, 0), (0.5, 0), (0.5, 1), (0, 1), (1, 0), (1, 1)],
                                         [(0, 1, 2, 3), (1, 4, 5, 2)]))
 expect("ply_quads_uv.ply", "valid: two quads with u, v", "{} {}", "ok: vertices=6 triangles=4")
+def ply_float_colours(vertices, colours, faces):
+    data = ("ply\nformat binary_big_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+            "property float z\nproperty float red\nproperty float green\nproperty float blue\nelement face %d\n"
+            "property list uchar int vertex_indices\nend_header\n" % (len(vertices), len(faces))).encode()
+    for v, c in zip(vertices, colours):
+        data += struct.pack(">6f", *v, *c)
+    for f in faces:
+        data += struct.pack(">B3i", 3, *f)
+    return data
+
+
+write("ply_colour_nan.ply", ply_float_colours(TETRA_V, [(1, 0, 0), (0, 1, 0), (0, float("nan"), 1), (1, 1, 1)], F0))
+expect("ply_colour_nan.ply", "a float colour channel NaN (binary big endian)", "{} good.obj",
+       "fail: vertex 2 has a non-finite coordinate")
+write("obj_vertex_colours.obj", "".join(f"v {x} {y} {z} 1 0.5 0\n" for x, y, z in TETRA_V) +
+      "".join("f " + " ".join(str(i) for i in f) + "\n" for f in TETRA_F))
+expect("obj_vertex_colours.obj", "valid: every vertex with a colour (v x y z r g b), kept in the frames",
+       "{} good.obj", "ok: vertices=4 triangles=4 closed=true")
 
 # ---- glTF -----------------------------------------------------------------
 def gltf(positions=TETRA_V, deltas=((0, 0, 0),) * 3 + ((0, 0, 1),), indices=None,

@@ -1,8 +1,9 @@
 # Blender's own OBJ importer on a morph frame (tests/cli/obj_blender.sh):
 # Blender -b --python obj_blender.py -- FRAME.obj VERTICES POLYGONS QUADS [MATERIAL R G B]
 # The frame must import as one mesh with those counts and a UV layer; with
-# MATERIAL, the frame's mtllib must have reached the .mtl: that material's
-# base colour is R G B (its Kd).
+# MATERIAL (the textured flag), the frame's mtllib must have reached the .mtl:
+# that material's base colour is R G B (its Kd); and the vertex colours and
+# UVs are the flag's.
 import sys
 
 import bpy
@@ -24,6 +25,13 @@ if len(args) > 4:
     bsdf = bpy.data.materials[name].node_tree.nodes["Principled BSDF"]
     colour = list(bsdf.inputs["Base Color"].default_value)[:3]
     assert all(abs(a - b) < 1e-6 for a, b in zip(colour, rgb)), f"{name}: base colour {colour}, want {rgb}"
+    # The colours are the vertices' own ((column/4, row/3, 0.5) at t = 0).
+    colours = m.attributes["Color"]
+    assert colours.domain == "POINT", f"Color on {colours.domain}"
+    for vertex in m.vertices:
+        x, y, _ = vertex.co
+        got = list(colours.data[vertex.index].color)[:3]
+        assert all(abs(a - b) < 1e-6 for a, b in zip(got, (x / 4, y / 3, 0.5))), f"vertex {vertex.index}: {got}"
     # The UVs follow the vertices (vt k = (column/4, row/3) of vertex k at t = 0).
     for loop in m.loops:
         x, y, _ = m.vertices[loop.vertex_index].co

@@ -24,6 +24,8 @@ for k in 0 1 2; do
   f=runs/out/frame_000$k.obj
   check "frame $k: f, vt and statements as FROM's" 'structure $f | cmp -s - want.txt'
   check "frame $k: 20 v and 20 vn" '[ "$(grep -c "^v " $f)" -eq 20 ] && [ "$(grep -c "^vn " $f)" -eq 20 ]'
+  check "frame $k: each v with FROM's colour" \
+    'paste <(grep "^v " in/a.obj) <(grep "^v " $f) | awk "{ if (NF != 14 || (\$5 - \$12) ^ 2 + (\$6 - \$13) ^ 2 + (\$7 - \$14) ^ 2 > 1e-12) bad = 1 } END { exit bad || NR != 20 }"'
   check "frame $k: fresh normals of unit length" \
     'awk "/^vn / { l = sqrt(\$2 * \$2 + \$3 * \$3 + \$4 * \$4); if (l < 0.999999 || l > 1.000001) bad = 1 } END { exit bad }" $f'
   name=$(sed -n 's/^mtllib //p' $f)

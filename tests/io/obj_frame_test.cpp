@@ -261,6 +261,35 @@ TEST_F(IoTest, PlyLayoutKeepsPolygonsAndTexcoords) {
   EXPECT_EQ(untouched.vertex_count, 77u);
 }
 
+TEST_F(IoTest, VertexColoursAreKeptFromObjAndPly) {
+  Mesh mesh;
+  ObjLayout l;
+  const std::string tri = "f 1 2 3\n";
+  ASSERT_TRUE(readObj(write("c.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 0.25\n" + tri), &mesh, &l));
+  EXPECT_EQ(l.vertex_colours, (std::vector<glm::vec3>{{1, 0, 0}, {0, 1, 0}, {0, 0, 0.25f}}));
+  ASSERT_TRUE(writeObjFrame(path("c_frame.obj"), {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}, {}, l));
+  EXPECT_EQ(slurp(path("c_frame.obj")), "v 0 0 1 1 0 0\nv 1 0 1 0 1 0\nv 0 1 1 0 0 0.25\n" + tri);
+  // One vertex without a colour (or with w only): none kept.
+  ASSERT_TRUE(readObj(write("w.obj", "v 0 0 0 1 0 0\nv 1 0 0 1\nv 0 1 0 0 0 1\n" + tri), &mesh, &l));
+  EXPECT_TRUE(l.vertex_colours.empty());
+  // PLY: uchar channels / 255, float ones as they are; alpha dropped.
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0 255 0 51 7\n1 0 0 0 255 0 7\n0 1 0 0 0 255 7\n3 0 1 2\n";
+  ASSERT_TRUE(readPly(write("c.ply", ply), &mesh, &l));
+  EXPECT_EQ(l.vertex_colours, (std::vector<glm::vec3>{{1, 0, 0.2f}, {0, 1, 0}, {0, 0, 1}}));
+  ASSERT_TRUE(writeObjFrame(path("p_frame.obj"), mesh.positions, {}, l));
+  EXPECT_EQ(slurp(path("p_frame.obj")), "v 0 0 0 1 0 0.200000003\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\n" + tri);
+  std::string floats = ply;
+  for (const char* c : {"red", "green", "blue"})
+    floats.replace(floats.find(std::string("uchar ") + c), 5, "float");
+  floats.replace(floats.find("255 0 51"), 8, "0.5 0 0.125");
+  ASSERT_TRUE(readPly(write("f.ply", floats), &mesh, &l));
+  EXPECT_EQ(l.vertex_colours[0], glm::vec3(0.5f, 0, 0.125f));
+}
+
 // The ICT face (../shared/data, skipped when absent): 26,384 polygons (25,836
 // quads, 548 triangles) and 28,911 vt per its SOURCE.md; a frame's vt and f
 // lines are the input file's own, line for line.

@@ -27,6 +27,12 @@ struct ObjLayout {
   static constexpr uint32_t kNone = UINT32_MAX;
 
   size_t vertex_count = 0;
+  /// Per vertex its colour r g b, written after x y z (`v x y z r g b`, the
+  /// extension Blender, MeshLab and three.js read); empty when FROM has none:
+  /// an OBJ only when every `v` has exactly 6 values, a PLY from its scalar
+  /// red, green, blue (8-bit integers divided by 255, 16-bit ones by 65535,
+  /// wider ones by 255; floating point as it is).
+  std::vector<glm::vec3> vertex_colours;
   /// The `vt` statements with their values as the file wrote them (each
   /// number checked to be a finite float), one line each: "vt u v\n" (1 to 3
   /// values, single spaces), so that every frame copies them in one piece.
@@ -65,11 +71,11 @@ struct ObjLayout {
 Status readObj(const std::string& path, Mesh* out, ObjLayout* layout);
 
 /// readPly (morph/io.h) that also fills `layout` with what an OBJ frame can
-/// carry of a PLY: the face element's polygons, corners as listed, and when
-/// the vertex element has a scalar pair u v (or s t, texture_u texture_v,
+/// carry of a PLY: the face element's polygons, corners as listed; when the
+/// vertex element has a scalar pair u v (or s t, texture_u texture_v,
 /// texture_s texture_t) one `vt` per vertex (9 significant digits), every
-/// corner naming its vertex's. Other properties (colours, normals, …) and
-/// elements are not kept. The same checks as readPly; neither output is
+/// corner naming its vertex's; red, green and blue as vertex_colours. Other
+/// properties (alpha, normals, …) and elements are not kept. The same checks as readPly; neither output is
 /// touched on failure.
 Status readPly(const std::string& path, Mesh* out, ObjLayout* layout);
 
@@ -82,7 +88,7 @@ void relocateMaterialLibraries(const std::string& obj_path, const std::string& f
 
 /// Writes `positions` in the structure of `layout`: a `# ` comment line (if
 /// any), the header statements, `v` lines (9 significant digits, as
-/// writeObj), the `vt` lines as read, one `vn` per vertex from `normals` when
+/// writeObj; with the layout's colours after x y z), the `vt` lines as read, one `vn` per vertex from `normals` when
 /// the layout has normals (empty otherwise), then the other statements and
 /// the polygons in file order, each corner in its own form (`v`, `v/vt`, `v//vn`,
 /// `v/vt/vn`, 1-based; the normal index is the vertex's). Fails, writing
