@@ -20,8 +20,9 @@
 
 namespace morph {
 
-/// The structure of an OBJ file, as readObj found it. Indices are 0-based and
-/// absolute (relative indices of the file resolved).
+/// The structure of an OBJ file as readObj found it (or what an OBJ frame can
+/// carry of a PLY, readPly). Indices are 0-based and absolute (relative
+/// indices of the file resolved).
 struct ObjLayout {
   /// A corner without a texture coordinate or a normal.
   static constexpr uint32_t kNone = UINT32_MAX;
@@ -50,13 +51,14 @@ struct ObjLayout {
   std::vector<uint8_t> corner_has_normal;
   /// `mtllib`, `usemtl`, `g`, `o` and `s` statements in file order, each the
   /// keyword and its arguments as written (comments and outer blanks removed),
-  /// joined by '\n'; statement i starts at statement_offsets[i] and comes
-  /// before polygon statement_faces[i] (= polygon count: after the last).
+  /// one after another without separator: statement i starts at
+  /// statement_offsets[i] (and ends where the next starts) and comes before
+  /// polygon statement_faces[i] (= polygon count: after the last).
   std::string statements;
   std::vector<size_t> statement_offsets;
   std::vector<uint32_t> statement_faces;
-  /// How many of the statements came before the first `v`, `vt` or `vn`
-  /// (e.g. `mtllib`, `o`): a frame writes them above its vertices.
+  /// How many of the statements came before the first `v`, `vt`, `vn` or
+  /// `f` (e.g. `mtllib`, `o`): a frame writes them above its vertices.
   size_t header_statements = 0;
 
   size_t faceCount() const { return face_offsets.size() - 1; }
