@@ -5,6 +5,7 @@
 # suite and its tolerances; embedders need not link it, and it is not
 # installed.
 find_package(Vulkan REQUIRED)
+find_package(nlohmann_json REQUIRED)  # morph_vk_util reads driver manifests
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(MORPH_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
@@ -73,11 +74,11 @@ set_target_properties(morph_vk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_path(VOLK_INCLUDE_DIR volk.h volk.c REQUIRED)
 add_library(morph_vk_util STATIC util/src/context.cpp util/src/conformance.cpp util/src/conformance_keyed.cpp
-  util/src/case_file.cpp ${VOLK_INCLUDE_DIR}/volk.c)
+  util/src/case_file.cpp util/src/driver_files.cpp ${VOLK_INCLUDE_DIR}/volk.c)
 target_include_directories(morph_vk_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util/include)
 # morph_shapes: the conformance suite's keyed plans are built on a generated capsule.
 target_link_libraries(morph_vk_util PUBLIC morph_vk Vulkan::Headers ${CMAKE_DL_LIBS}
-  PRIVATE morph_engine_internal morph_shapes)
+  PRIVATE morph_engine_internal morph_shapes nlohmann_json::nlohmann_json)
 
 if(MORPH_INSTALL)
 # Install: the embeddable library (exported as morph::vk) and its headers. The

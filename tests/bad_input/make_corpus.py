@@ -80,6 +80,13 @@ write("obj_huge_finite_moved.obj", obj([(x * 1e30, y * 1e30, z * 2e30) for x, y,
 expect("obj_huge_finite.obj",
        "valid: coordinates near 1e30 (finite floats; volumes are computed in double, about 1e89)",
        "{} obj_huge_finite_moved.obj", "ok: vertices=4 closed=true")
+# 3e38 is finite, but the arcs' arithmetic (paper's projection) overflows.
+write("obj_overflow_frames.obj", obj([(x * 3e38, y * 3e38, z * 3e38) for x, y, z in TETRA_V], TETRA_F))
+write("obj_overflow_frames_moved.obj", obj([(-x * 3e38, y * 3e38, -z * 1.5e38) for x, y, z in TETRA_V], TETRA_F))
+expect("obj_overflow_frames.obj",
+       "finite coordinates near 3e38 whose arcs overflow float with --method paper: named, no frame written",
+       "{} obj_overflow_frames_moved.obj --method paper",
+       "fail: vertex 1 is not finite: paper overflowed float with coordinates up to 3e+38")
 write("obj_zero_area.obj", obj(TETRA_V + [(2, 0, 0)], TETRA_F + [(1, 1, 2), (1, 2, 5)]))
 expect("obj_zero_area.obj", "valid: a triangle with a repeated index and one of zero area, kept and counted",
        "{} {}", "ok: degenerate_triangles=2 triangles=6")

@@ -45,8 +45,17 @@ auto_falls_back() {
 }
 
 nodriver=(VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json)
-gpu_fails "no driver" "no Vulkan driver found" "${nodriver[@]}"
+gpu_fails "no driver" "VK_DRIVER_FILES names /nonexistent/icd.json, which does not exist" "${nodriver[@]}"
 auto_falls_back "no driver" "${nodriver[@]}"
+# Broken driver files are named for what they are (the loader itself calls
+# a garbage manifest VK_ERROR_OUT_OF_HOST_MEMORY).
+printf 'garbage\033[31m\n' > garbage.json
+printf '{"file_format_version": "1.0.0", "ICD": {"library_path": "/nonexistent/libvulkan_x.so"}}\n' > nolib.json
+gpu_fails "garbage driver file" "VK_DRIVER_FILES names garbage.json, which is not a driver manifest (not JSON)" \
+  VK_DRIVER_FILES=garbage.json
+gpu_fails "driver file without its library" "whose library_path /nonexistent/libvulkan_x.so does not exist" \
+  VK_DRIVER_FILES=nolib.json
+auto_falls_back "garbage driver file" VK_DRIVER_FILES=garbage.json
 gpu_fails "device lost" "VK_ERROR_DEVICE_LOST" MORPH_VK_FAULT=device-lost
 auto_falls_back "device lost" MORPH_VK_FAULT=device-lost
 auto_falls_back "device lost after 3 frames" MORPH_VK_FAULT=device-lost:3

@@ -128,4 +128,19 @@ for try in $(seq 30); do
 done
 check "two runs creating one new -o: each succeeds or is refused clearly; one complete result" '[ $ok -eq 1 ]'
 
+# --- a full disk ------------------------------------------------------------
+# A 16 KiB tmpfs in a private mount namespace (needs root or user namespaces;
+# skipped with a message where neither is there).
+mkdir -p full
+if unshare -m true 2>/dev/null; then unshare_cmd=(unshare -m); elif unshare -rm true 2>/dev/null; then unshare_cmd=(unshare -rm); else unshare_cmd=(); fi
+if [ ${#unshare_cmd[@]} -gt 0 ]; then
+  "${unshare_cmd[@]}" sh -c 'mount -t tmpfs -o size=16k tmpfs full && mkdir full/out && echo kept > full/out/report.json &&
+    "$1" run a.obj b.obj -o full/out -n 40 -q 2>err.txt; echo $? > rc.txt; ls -A full/out > left.txt; cat full/out/report.json > kept.txt' sh "$morph"
+  check "a full disk: one line naming the file and ENOSPC, exit 1" \
+    '[ "$(cat rc.txt)" = 1 ] && one_line "full/out/frame_[0-9]*.obj: cannot write (No space left on device)$"'
+  check "a full disk: the previous result is left as it was, no staging" '[ "$(cat left.txt)" = report.json ] && [ "$(cat kept.txt)" = kept ]'
+else
+  echo "skipped: the full-disk case (no mount namespace: unshare -m and unshare -rm fail)"
+fi
+
 finish

@@ -30,8 +30,9 @@ double msSince(Clock::time_point start) {
 // Evaluates and measures every frame, writing each to `sink`. A device error
 // of `gpu` returns its status with *gpu_failed set, so that the caller may
 // start again on the CPU (all frames then come from one device).
+// `inputs` names the pair in messages.
 Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, int frames, const FrameFolder& sink,
-                      FrameMeasures* r, bool* gpu_failed) {
+                      const std::string& inputs, FrameMeasures* r, bool* gpu_failed) {
   *r = FrameMeasures{};
   *gpu_failed = false;
   const Plan& plan = morph.plan();
@@ -68,13 +69,16 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     }
     method_meter.add(t, shape);
     linear_meter.add(t, line);
+    char what[64];
+    std::snprintf(what, sizeof what, ", frame %d (t = %.9g)", k, double(t));
+    if (Status s = checkFrameFinite(shape, inputs + what, morph.method().name()); !s) return s;
     if (!sink.staged.empty()) {
       const std::string path = sink.staged + "/" + frameName(size_t(k));
       char comment[96];
       std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.evaluation()), k,
                     frames, double(t));
-      if (Status s = writeObj(path, shape, pair.triangles, comment); !s)
-        return Status::failure(sink.shown + "/" + frameName(size_t(k)) + ": cannot write");
+      // The message names the staged path; the caller shows the output's own.
+      if (Status s = writeObj(path, shape, pair.triangles, comment); !s) return s;
     }
   }
   r->method = method_meter.result();
@@ -135,10 +139,11 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
     }
   }
   bool gpu_failed = false;
-  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, out, &r->frames, &gpu_failed);
+  const std::string named = inputs.contains("to") ? from + " and " + inputs["to"].get<std::string>() : from;
+  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, out, named, &r->frames, &gpu_failed);
   if (!s && gpu_failed && device == "auto") {
     fallBack(s.message);
-    s = evaluateFrames(pair, r->morph, nullptr, frames, out, &r->frames, &gpu_failed);
+    s = evaluateFrames(pair, r->morph, nullptr, frames, out, named, &r->frames, &gpu_failed);
   }
   if (!s) return s;
   r->device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")"
@@ -149,8 +154,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
     if (Status s = before_commit(r->morph.plan(), &r->report); !s) return s;
   }
   if (!out.staged.empty()) {
-    if (Status s = writeFileAtomic(out.staged + "/report.json", r->report.dump(2) + "\n"); !s)
-      return Status::failure(out.shown + "/report.json: cannot write");
+    if (Status s = writeFileAtomic(out.staged + "/report.json", r->report.dump(2) + "\n"); !s) return s;
   }
   return checkInterrupted();
 }

@@ -1,12 +1,25 @@
-// tools/cli/output.h — names of the files a run writes (how they reach the
-// disk: output_commit.h).
+// tools/cli/output.h — names of the files a run writes and the checks made
+// before a frame is written (how they reach the disk: output_commit.h).
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "morph/status.h"
 
 namespace morph::tools {
 
-/// frame_0000.obj style names.
+/// frame_NNNN.obj style names.
 std::string frameName(size_t index);
+
+/// Success when every position of a frame is finite; otherwise a failure
+/// naming the frame `what` (e.g. "frame 3 (t = 0.5)"), the first vertex that
+/// is not, and why that happens: the arithmetic of `method` overflowed float
+/// for coordinates as large as the frame's largest finite one. Such a frame
+/// is never written (an OBJ cannot hold it and a renderer would show
+/// nothing), so the run fails with this line instead of "cannot write".
+Status checkFrameFinite(const std::vector<glm::vec3>& frame, const std::string& what, const std::string& method);
 
 }  // namespace morph::tools

@@ -190,12 +190,12 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& wei
       evaluateRig(rig, weights.frames[f].data(), shape.data());
     }
     *eval_total += msSince(t1);
+    if (Status s = checkFrameFinite(shape, "frame " + std::to_string(f), "the rig (" + o.method + ")"); !s) return s;
     const std::string path = out + "/" + frameName(f);
     char comment[96];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
                   o.method.c_str());
-    if (Status s = writeObj(path, shape, rig.triangles, comment); !s)
-      return Status::failure(o.out_dir + "/" + frameName(f) + ": cannot write");
+    if (Status s = writeObj(path, shape, rig.triangles, comment); !s) return s;  // shown by the caller
   }
   return Status::success();
 }
@@ -255,11 +255,11 @@ int runRig(const RigOptions& o) {
   double eval_total = 0.0;
   auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
   if (Status s = writeRigFrames(o, rig, in.weights, gpu.get(), out, *progress, &eval_total); !s)
-    return fail(s.message);
+    return fail(outputs.shown(s.message));
   const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
                                                   frames, preprocess_ms, eval_total);
   if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
-    return fail(o.out_dir + "/report.json: cannot write");
+    return fail(outputs.shown(s.message));
   if (Status s = checkInterrupted(); !s) return fail(s.message);
   if (Status s = outputs.commit(); !s) return fail(s.message);
   if (!o.quiet)

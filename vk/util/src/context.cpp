@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "driver_files.h"
+
 namespace morph::vk {
 namespace {
 
@@ -65,6 +67,12 @@ Status createInstance(const ContextOptions& options, PFN_vkDebugUtilsMessengerCa
     ci.pNext = &messenger;
   }
   const VkResult r = vkCreateInstance(&ci, nullptr, instance);
+  if (r != VK_SUCCESS) {
+    // The loader's code hides a broken driver file (garbage reads as
+    // VK_ERROR_OUT_OF_HOST_MEMORY): name the file and its fault instead.
+    if (const std::string problem = driverFileProblem(); !problem.empty())
+      return Status::failure("no usable Vulkan driver: " + problem + " (vkCreateInstance: " + resultName(r) + ")");
+  }
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
     return Status::failure("no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER; install "
                            "mesa-vulkan-drivers for lavapipe, or check VK_DRIVER_FILES / VK_ICD_FILENAMES)");
