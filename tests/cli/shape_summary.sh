@@ -44,6 +44,21 @@ read -r km kl <<< "$(field keyed/report.json max_edge_distortion)"
 check "keyed stretches edges less than a fifth of linear" 'awk -v m="$km" -v l="$kl" "BEGIN { exit !(m < 0.2 * l) }"'
 "$morph" run a.obj b.obj -o linear -n 21 --method linear > linear.txt 2> err.txt
 check "linear: never compared with itself" '! grep -q "stretches edges" linear.txt'
+
+# Collapse is reported (issue 13, item 7): the tube turned by exactly 180°
+# about x through its middle sends the paper's arcs straight; the default
+# follows a rigid path.
+awk '/^v / { printf "v %.6f %.6f %.6f\n", $2, -$3, 8 - $4; next } { print }' a.obj > half.obj
+"$morph" run a.obj half.obj -o half_uniform -n 11 --method uniform > half_uniform.txt 2> err.txt
+check "half turn, uniform: one line names the cause and keyed" \
+  'grep -q "^morph run: uniform sends [0-9]* of 202 moving vertices ([0-9]* %) along straight lines.*: the pair turns by 180 degrees as a whole, where uniform.s circles are undefined; try --method keyed$" half_uniform.txt'
+check "half turn, uniform: report.json says half_turn" 'tr -d " \n" < half_uniform/report.json | grep -q "\"cause\":\"half_turn\""'
+"$morph" run a.obj half.obj -o half_keyed -n 11 > half_keyed.txt 2> err.txt
+check "half turn, the default: no collapse line" '[ -f half_keyed/report.json ] && ! grep -q "sends" half_keyed.txt'
+check "half turn, the default: report.json cause none, 0 straight" \
+  'tr -d " \n" < half_keyed/report.json | grep -q "\"straight_paths\":{\"moving\":202,\"straight\":0,\"fallback\":0,\"turn_degrees\":180[.0-9]*,\"cause\":\"none\"}"'
+read -r hm hl <<< "$(field half_keyed/report.json max_edge_distortion)"
+check "half turn, the default: rigid (edges within 1e-4)" 'awk -v m="$hm" "BEGIN { exit !(m < 1e-4) }"'
 "$morph" run a.obj b.obj -o quiet -n 5 -q > quiet.txt 2> err.txt
 check "-q prints nothing" '[ ! -s quiet.txt ]'
 finish

@@ -148,6 +148,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
   if (!s) return s;
   r->device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")"
                   : fallback.empty() ? std::string("cpu") : "cpu (--device auto: " + fallback + ")";
+  r->straight = straightPaths(pair, r->morph);
   r->report = runReport(pair, *r, frames, inputs);
   if (Status s = checkInterrupted(); !s) return s;
   if (before_commit) {

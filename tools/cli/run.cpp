@@ -202,6 +202,7 @@ void printShapeSummary(const MorphResult& result) {
               100.0 * f.method.max_volume_deviation, 100.0 * f.linear.max_volume_deviation,
               100.0 * f.method.max_area_deviation, 100.0 * f.linear.max_area_deviation, result.preprocess_ms,
               f.evaluate_ms_mean);
+  if (!result.straight.message.empty()) std::printf("morph run: %s\n", result.straight.message.c_str());
   if (result.morph.method().id == MethodId::Linear || !stretchesMoreThanLinear(f)) return;
   const char* better = betterMethod(result.morph.method());
   std::printf("morph run: %s stretches edges more than linear does (%.3g %% against %.3g %%)%s%s\n",

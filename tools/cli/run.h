@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "morph/morph.h"
+#include "morph/straight_paths.h"
 #include "morph/quality.h"
 #include "morph/status.h"
 
@@ -70,6 +71,7 @@ struct MorphResult {
   double preprocess_ms = 0.0;
   FrameMeasures frames;
   std::string device;  ///< report.json's "device": "cpu", "gpu: NAME (DRIVER)", "cpu (--device auto: WHY)"
+  StraightPaths straight;  ///< vertices sent along straight lines, and why (morph/straight_paths.h)
   nlohmann::ordered_json report;
 };
 
