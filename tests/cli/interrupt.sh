@@ -47,6 +47,30 @@ after=$(cd kept && ls -A | sort && cat frame_0000.obj report.json frame_0099.obj
 check "SIGTERM: existing directory and glTF unchanged, nothing staged left" '[ "$before" = "$after" ]'
 check "SIGTERM: no hidden partial files or locks beside the outputs" '[ -z "$(ls -A | grep -E "morph-(partial|old|lock)")" ]'
 
+# During preprocessing, which reaches no check for seconds (reading the
+# meshes, ARAP's factorisation: one library call): the watchdog stops the run
+# kInterruptGraceMs after the signal (tools/cli/interrupt.h). 300,000
+# vertices take several seconds to preprocess on the project's VM.
+twisted_tube 600 500 0.02 0.5 10
+mv a.obj big_a.obj; mv b.obj big_b.obj
+"$morph" run big_a.obj big_b.obj -o slow -n 2 -q >out.txt 2>err.txt &
+pid=$!
+waited=0
+while [ ! -d .morph-partial-$pid-slow ] && [ $waited -lt 600 ]; do sleep 0.02; waited=$((waited + 1)); done
+sleep 0.5
+staged_frames=$(ls .morph-partial-$pid-slow 2>/dev/null | grep -c frame_)
+start=$(date +%s%N)
+kill -INT $pid
+wait $pid
+rc=$?
+elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+echo "preprocessing interrupted: exit $rc after $elapsed_ms ms ($staged_frames frames staged at the signal)"
+check "SIGINT in preprocessing: still preprocessing when signalled" '[ "$staged_frames" -eq 0 ]'
+check "SIGINT in preprocessing: exit 130 within 2 s" '[ $rc -eq 130 ] && [ $elapsed_ms -lt 2000 ]'
+check "SIGINT in preprocessing: one line" '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "^morph run: interrupted by SIGINT (nothing written)$" err.txt'
+check "SIGINT in preprocessing: no output, no staging or lock left" '[ ! -e slow ] && [ -z "$(ls -A | grep -E "morph-(partial|old|lock)")" ]'
+twisted_tube 160 120 0.1 0.5 12
+
 # The same run, not interrupted, does replace them (so the check above could fail).
 "$morph" run a.obj b.obj -o kept -n 2 -q --gltf kept.glb 2>err.txt
 check "uninterrupted run replaces the results" '[ "$(head -c 9 kept/frame_0000.obj)" != "old frame" ] && [ "$(head -c 4 kept.glb)" = "glTF" ] && [ ! -e kept/frame_0099.obj ]'

@@ -37,6 +37,7 @@
 #include "bench.h"
 #include "commands.h"
 #include "output_commit.h"
+#include "interrupt.h"
 
 namespace morph::tools {
 namespace {
@@ -114,6 +115,7 @@ int benchInto(const BenchOptions& o) {
 }
 
 int run(const BenchOptions& o) {
+  InterruptScope interrupt_scope("morph bench");  // SIGINT/SIGTERM: nothing written (interrupt.h)
   if (int code = checkOptions(o)) return code;
   OutputCommit outputs;
   BenchOptions staged = o;

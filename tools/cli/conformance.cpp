@@ -13,6 +13,7 @@
 #include "morph/vk/conformance.h"
 #include "morph/vk/context.h"
 #include "output_commit.h"
+#include "interrupt.h"
 
 namespace morph::tools {
 namespace {
@@ -42,6 +43,7 @@ std::vector<std::string> caseFiles(const std::string& dir) {
 }
 
 int run(const ConformanceCli& o) {
+  InterruptScope interrupt_scope("morph conformance");  // SIGINT/SIGTERM: nothing written (interrupt.h)
   OutputCommit outputs(caseFiles(o.cases));
   std::string json;
   if (!o.json.empty()) {

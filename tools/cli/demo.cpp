@@ -66,7 +66,7 @@ bool isDemoEntry(const std::string& relative, bool is_directory) {
 }  // namespace
 
 int demoCommand(const std::string& out_dir, bool quiet) {
-  InterruptScope interrupt_scope;  // nothing is committed then: DIR stays as it was
+  InterruptScope interrupt_scope("morph demo");  // nothing is committed then: DIR stays as it was
   OutputCommit outputs;
   std::string staged;
   if (Status s = outputs.addFolder("-o", out_dir, isDemoEntry, &staged); !s) {

@@ -15,6 +15,8 @@
 #include <regex>
 #include <system_error>
 
+#include "interrupt.h"
+
 namespace fs = std::filesystem;
 
 namespace morph::tools {
@@ -162,7 +164,10 @@ struct OutputCommit::Output {
   /// Undoes what the declaration did: staging, lock, created parents.
   void release(bool remove_staging) {
     std::error_code ec;
-    if (remove_staging && !staged.empty()) fs::remove_all(staged, ec);
+    // Retried: on the interrupt watchdog (interrupt.h) the command may still
+    // be writing a file into the staging folder while it goes.
+    for (int attempt = 0; attempt < 5 && remove_staging && !staged.empty(); ++attempt)
+      if (fs::remove_all(staged, ec) != static_cast<std::uintmax_t>(-1) && !ec) break;
     if (lock_fd >= 0) {
       ::unlink(lock.c_str());
       ::close(lock_fd);
@@ -173,10 +178,20 @@ struct OutputCommit::Output {
   }
 };
 
-OutputCommit::OutputCommit(std::vector<std::string> inputs) : inputs_(std::move(inputs)) {}
+OutputCommit::OutputCommit(std::vector<std::string> inputs) : inputs_(std::move(inputs)) {
+  cleanup_id_ = registerCleanup([this] { releaseAll(); });
+}
 
 OutputCommit::~OutputCommit() {
+  auto lock = cleanupLock();
+  releaseAll();
+  lock.unlock();
+  unregisterCleanup(cleanup_id_);
+}
+
+void OutputCommit::releaseAll() {
   for (auto o = outputs_.rbegin(); o != outputs_.rend(); ++o) (*o)->release(true);
+  outputs_.clear();
 }
 
 Status OutputCommit::usage(std::string message) {
@@ -218,6 +233,7 @@ Status OutputCommit::checkPaths(const Output& out) const {
 
 Status OutputCommit::add(const std::string& option, const std::string& path, bool folder, const OwnedEntry& owned,
                          std::string* staged) {
+  const auto lock = cleanupLock();  // the interrupt watchdog undoes what this does
   usage_error_ = false;
   if (path.empty()) return usage(option + " needs a path (got \"\")");
   auto out = std::make_unique<Output>();
@@ -265,6 +281,10 @@ Status OutputCommit::add(const std::string& option, const std::string& path, boo
 
 Status OutputCommit::commit() {
   usage_error_ = false;
+  if (Status s = beginCommit(); !s) return s;  // no watchdog cuts the renames short
+  struct EndCommit {
+    ~EndCommit() { endCommit(); }
+  } end_commit;
   auto undo = [this](const Output& failed, const std::string& what, int error) {
     for (auto o = outputs_.rbegin(); o != outputs_.rend(); ++o) {
       if ((*o)->placed) std::rename((*o)->target.c_str(), (*o)->staged.c_str());

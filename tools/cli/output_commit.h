@@ -73,10 +73,13 @@ class OutputCommit {
              std::string* staged);
   Status checkPaths(const Output& out) const;
   Status usage(std::string message);
+  /// The destructor's work, also run by the interrupt watchdog (interrupt.h).
+  void releaseAll();
 
   std::vector<std::string> inputs_;
   std::vector<std::unique_ptr<Output>> outputs_;
   bool usage_error_ = false;
+  int cleanup_id_ = 0;
 };
 
 }  // namespace morph::tools

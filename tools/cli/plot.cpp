@@ -17,6 +17,7 @@
 #include "morph/io.h"
 #include "morph/quality.h"
 #include "run.h"
+#include "interrupt.h"
 
 namespace morph::tools {
 
@@ -135,6 +136,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 int runPlot(const PlotCli& o) {
+  InterruptScope interrupt_scope("morph plot");  // SIGINT/SIGTERM: nothing written (interrupt.h)
   auto fail = [](int code, const std::string& message) {
     std::fprintf(stderr, "morph plot: %s\n", message.c_str());
     return code;

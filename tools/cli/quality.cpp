@@ -207,7 +207,7 @@ void printQuality(const QualityCli& o, const MeshPair& pair, const std::vector<M
 }
 
 int runQuality(const QualityCli& o) {
-  InterruptScope interrupt_scope;
+  InterruptScope interrupt_scope("morph quality");
   enableProgress(!o.quiet);
   auto fail = [](int code, const std::string& message) {
     clearProgressLine();

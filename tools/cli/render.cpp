@@ -25,7 +25,7 @@ struct RenderCli {
 };
 
 int runRender(const RenderCli& o) {
-  InterruptScope interrupt_scope;  // SIGINT/SIGTERM: no PNG, no temporary file
+  InterruptScope interrupt_scope("morph render");  // SIGINT/SIGTERM: no PNG, no temporary file
   auto fail = [](int code, const std::string& message) {
     clearProgressLine();
     std::fprintf(stderr, "morph render: %s\n", message.c_str());

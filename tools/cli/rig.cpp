@@ -224,7 +224,7 @@ nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std:
 }
 
 int runRig(const RigOptions& o) {
-  InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
+  InterruptScope interrupt_scope("morph rig");  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
   enableProgress(!o.quiet);
   PlanOptions plan_options;
   Evaluation method{};

@@ -243,7 +243,7 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
 }  // namespace
 
 int runCommand(const RunOptions& o) {
-  InterruptScope interrupt_scope;
+  InterruptScope interrupt_scope("morph run");
   enableProgress(!o.quiet);
   PlanOptions plan_options;
   if (int code = runPlanOptions(o, &plan_options)) return code;
