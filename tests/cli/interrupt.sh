@@ -69,6 +69,23 @@ check "SIGINT in preprocessing: still preprocessing when signalled" '[ "$staged_
 check "SIGINT in preprocessing: exit 130 within 2 s" '[ $rc -eq 130 ] && [ $elapsed_ms -lt 2000 ]'
 check "SIGINT in preprocessing: one line" '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "^morph run: interrupted by SIGINT (nothing written)$" err.txt'
 check "SIGINT in preprocessing: no output, no staging or lock left" '[ ! -e slow ] && [ -z "$(ls -A | grep -E "morph-(partial|old|lock)")" ]'
+# morph rig: SIGTERM while its keyed target (an ARAP solve of 300,000
+# vertices) is built.
+printf 'twist\n0\n1\n' > w.csv
+cp big_b.obj twist.obj
+"$morph" rig big_a.obj twist.obj --weights w.csv -o rigged -q >out.txt 2>err.txt &
+pid=$!
+sleep 1.5
+start=$(date +%s%N)
+kill -TERM $pid
+wait $pid
+rc=$?
+elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+echo "rig preprocessing terminated: exit $rc after $elapsed_ms ms"
+check "SIGTERM in rig preprocessing: exit 143 within 2 s, one line" \
+  '[ $rc -eq 143 ] && [ $elapsed_ms -lt 2000 ] && grep -q "^morph rig: interrupted by SIGTERM (nothing written)$" err.txt && [ "$(wc -l < err.txt)" -eq 1 ]'
+check "SIGTERM in rig preprocessing: no output, no staging or lock left" '[ ! -e rigged ] && [ -z "$(ls -A | grep -E "morph-(partial|old|lock)")" ]'
+rm -f big_a.obj big_b.obj twist.obj
 twisted_tube 160 120 0.1 0.5 12
 
 # The same run, not interrupted, does replace them (so the check above could fail).
