@@ -25,8 +25,8 @@ message(STATUS "morph Python module: for ${Python3_EXECUTABLE} (${Python3_VERSIO
 # files, at the price of a serial LTO step in every build), and the module
 # keeps its symbols (strip is for packagers).
 pybind11_add_module(morph_python MODULE NO_EXTRAS
-  src/module.cpp src/arrays.cpp src/options.cpp src/morph_object.cpp src/report.cpp src/rig_object.cpp)
-target_link_libraries(morph_python PRIVATE morph_io morph_engine)
+  src/module.cpp src/arrays.cpp src/options.cpp src/morph_object.cpp src/report.cpp src/rig_object.cpp src/device.cpp)
+target_link_libraries(morph_python PRIVATE morph_io morph_engine morph_vk_util)
 target_compile_options(morph_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_compile_definitions(morph_python PRIVATE MORPH_VERSION="${PROJECT_VERSION}")
 # The module is `morph` (morph.cpython-…so) in build/python, beside its stub,
@@ -57,7 +57,8 @@ if(MORPH_BUILD_BENCH)
   target_link_libraries(morph_python_frame_timing PRIVATE morph_io morph_engine)
 endif()
 
-# The tests: one ctest test per pytest file, python.<file>, label cpu, run by
+# The tests: one ctest test per pytest file, python.<file>, label cpu (gpu
+# for test_device.py), run by
 # this interpreter with PYTHONPATH at the module. MORPH_EXE (the morph
 # command, for comparing frames with `morph run`'s) and MORPH_SHARED_DATA
 # (../shared/data: the ICT face kit) reach pytest through the environment.
@@ -99,7 +100,12 @@ if(MORPH_BUILD_TESTS)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     # pytest exits 5 when it collects nothing: a module that skips as a whole
     # (no shared data, a sanitizer build) is a skip for ctest too.
-    set_tests_properties(python.${stem} PROPERTIES LABELS cpu ENVIRONMENT "${morph_python_env}" TIMEOUT 300
+    # test_device.py evaluates on a Vulkan device (device="gpu"): label gpu.
+    set(label cpu)
+    if(stem STREQUAL "device")
+      set(label gpu)
+    endif()
+    set_tests_properties(python.${stem} PROPERTIES LABELS ${label} ENVIRONMENT "${morph_python_env}" TIMEOUT 300
                          SKIP_RETURN_CODE 5)
   endforeach()
   # The Blender add-on's headless test (python/blender/test_addon.py, through

@@ -36,13 +36,27 @@ class Morph:
         scope: str = "mesh",
         threads: int = 0,
         segments: int = 4,
+        device: str = "cpu",
+        validation: bool = False,
     ) -> None: ...
     def frame(self, t: float, out: npt.NDArray[np.float32] | None = None) -> npt.NDArray[np.float32]:
-        """The (V, 3) float32 shape at t (rounded to float32), new or in `out`."""
+        """The (V, 3) float32 shape at t (rounded to float32), new or in `out`,
+        on m.device ("gpu": within gpu_tolerance(t) of the CPU's)."""
     def frames(self, ts: Sequence[float] | npt.ArrayLike) -> npt.NDArray[np.float32]:
         """The (N, V, 3) float32 shapes at every t of ts."""
     def quality(self, frames: int = 41, reference: _Positions | None = None) -> dict[str, object]:
         """Volume, area and edge-length measures over t = k/(frames - 1)."""
+    def gpu_tolerance(self, t: float) -> npt.NDArray[np.float64]:
+        """Per vertex, the largest |GPU - CPU| of frame(t) (morph/vk/tolerance.h)."""
+    @property
+    def device(self) -> str:
+        """Where frames are evaluated: "gpu" or "cpu" (device="auto" chose or fell back)."""
+    @property
+    def device_info(self) -> str:
+        """As report.json's "device": "gpu: NAME (DRIVER)", "cpu", "cpu (device auto: WHY)"."""
+    @property
+    def validation_messages(self) -> int:
+        """Vulkan validation messages so far (validation=True); 0 on the CPU."""
     @property
     def method(self) -> str:
         """The method's name."""

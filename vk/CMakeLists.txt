@@ -1,9 +1,9 @@
 # The Vulkan backend. morph_vk (include path morph/vk/, embed.h the
 # embedder's header): the embeddable evaluator (no loader, no volk, no global
 # vk* symbols). morph_vk_util (util/): what this project's own executables and
-# tests add on top — the standalone context (compiles volk), the conformance
-# suite and its tolerances; embedders need not link it, and it is not
-# installed.
+# tests add on top — the standalone context (compiles volk), whole frames on
+# a device (gpu_frames.h), the conformance suite and its tolerances; embedders
+# need not link it, and it is not installed.
 find_package(Vulkan REQUIRED)
 find_package(nlohmann_json REQUIRED)  # morph_vk_util reads driver manifests
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
@@ -74,11 +74,14 @@ set_target_properties(morph_vk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_path(VOLK_INCLUDE_DIR volk.h volk.c REQUIRED)
 add_library(morph_vk_util STATIC util/src/context.cpp util/src/conformance.cpp util/src/conformance_keyed.cpp
-  util/src/case_file.cpp util/src/driver_files.cpp ${VOLK_INCLUDE_DIR}/volk.c)
+  util/src/case_file.cpp util/src/driver_files.cpp util/src/gpu_frames.cpp ${VOLK_INCLUDE_DIR}/volk.c)
 target_include_directories(morph_vk_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util/include)
 # morph_shapes: the conformance suite's keyed plans are built on a generated capsule.
 target_link_libraries(morph_vk_util PUBLIC morph_vk Vulkan::Headers ${CMAKE_DL_LIBS}
   PRIVATE morph_engine_internal morph_shapes nlohmann_json::nlohmann_json)
+# Position-independent: the Python module (a shared object) links it for
+# device="gpu" (morph/vk/gpu_frames.h).
+set_target_properties(morph_vk_util PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MORPH_INSTALL)
 # Install: the embeddable library (exported as morph::vk) and its headers. The

@@ -6,6 +6,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "device.h"
 #include "morph/morph.h"
 #include "morph/quality.h"
 #include "options.h"
@@ -18,19 +19,22 @@ struct PyMorph {
   MeshPair pair;
   Morph morph;
   ReportExtras extras;
+  FrameDevice device;
 
   size_t vertices() const { return pair.vertexCount(); }
 };
 
 PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py::object& triangles,
                      const std::string& method, const py::object& planes, const std::string& normals,
-                     const std::string& scope, long threads, long segments) {
+                     const std::string& scope, long threads, long segments, const std::string& device,
+                     bool validation) {
   const MethodSpec spec = methodByName(method);
+  checkDevice(device, spec);
   const PlanOptions options = planOptions(spec, planes, normals, scope, threads, segments);
   Mesh from{toPositions(v_from, "v_from"), toTriangles(triangles, "triangles")};
   Mesh to{toPositions(v_to, "v_to"), {}};
   auto out = std::make_unique<PyMorph>();
-  Status valid, created;
+  Status valid, created, opened;
   {
     py::gil_scoped_release release;
     to.triangles = from.triangles;
@@ -46,11 +50,13 @@ PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py:
         const VolumeMeter volume(out->pair);
         out->extras.closed = volume.closed();
         out->extras.boundary_components = volume.boundaryComponents();
+        opened = out->device.open(device, out->morph, validation);
       }
     }
   }
   throwValueError(valid);
   throwRuntimeError(created);
+  throwRuntimeError(opened);
   return out.release();
 }
 
@@ -65,8 +71,12 @@ py::array_t<float> frame(const PyMorph& self, double t, const py::object& out) {
     data = checkedOut(out, self.vertices());
     result = py::reinterpret_borrow<py::array_t<float>>(out);
   }
-  py::gil_scoped_release release;
-  self.morph.frame(tf, reinterpret_cast<glm::vec3*>(data));
+  Status s;
+  {
+    py::gil_scoped_release release;
+    s = self.device.frame(self.morph, tf, reinterpret_cast<glm::vec3*>(data));
+  }
+  throwRuntimeError(s);
   return result;
 }
 
@@ -77,8 +87,12 @@ py::array_t<float> frames(const PyMorph& self, const py::object& ts) {
   const size_t n = self.vertices();
   py::array_t<float> result(std::vector<py::ssize_t>{py::ssize_t(t.size()), py::ssize_t(n), 3});
   glm::vec3* data = reinterpret_cast<glm::vec3*>(result.mutable_data());
-  py::gil_scoped_release release;
-  for (size_t k = 0; k < t.size(); ++k) self.morph.frame(t[k], data + k * n);
+  Status s;
+  {
+    py::gil_scoped_release release;
+    for (size_t k = 0; k < t.size() && s; ++k) s = self.device.frame(self.morph, t[k], data + k * n);
+  }
+  throwRuntimeError(s);
   return result;
 }
 
@@ -109,6 +123,13 @@ py::dict quality(const PyMorph& self, long count, const py::object& reference) {
   return qualityDict(std::move(measures), !reference.is_none());
 }
 
+py::array_t<double> gpuTolerance(const PyMorph& self, double t) {
+  const float tf = checkedT(t, "t");
+  if (!self.morph.method().hasGpuPlan())
+    throw py::value_error(std::string("method ") + self.morph.method().name() + " has no GPU evaluation");
+  return ownDoubles(gpuBounds(self.morph, tf));
+}
+
 }  // namespace
 
 void bindMorph(py::module_& m) {
@@ -117,7 +138,7 @@ One morph of one mesh pair by one method: the preprocessing runs once, here,
 and frame(t) gives the shape at any t (the engine's CPU reference).
 
 Morph(v_from, v_to, triangles, method="keyed", planes=12, normals="paper",
-      scope="mesh", threads=0, segments=4)
+      scope="mesh", threads=0, segments=4, device="cpu", validation=False)
 
 v_from, v_to: (V, 3) float32 arrays, the initial and the target shape (float64
     is accepted and rounded to float32; any strides). Vertex i of one
@@ -136,21 +157,37 @@ scope: which parts choose a plane of their own: "mesh" (the paper),
 threads: preprocessing threads, 0 for one per core (the plan is the same for
     every value).
 segments: with keyed, the arc segments per vertex, 1 to 8.
+device: where frame() and frames() evaluate: "cpu" (the engine's CPU
+    evaluator, bit for bit), "gpu" (the Vulkan compute kernel, as
+    `morph run --device gpu`: within gpu_tolerance(t) of the CPU, exact at
+    t <= 0 and t >= 1) or "auto" (the GPU when a Vulkan device can be
+    created and the method has a GPU plan, else the CPU). The device is the
+    default of `morph run` (lavapipe if present; MORPH_DEVICE picks another).
+    m.device says which one was chosen; quality() always measures CPU frames.
+validation: with a GPU, enable the Khronos validation layer (with
+    synchronisation validation); m.validation_messages counts its messages.
 
 Raises ValueError for bad arrays or names (the engine's message, e.g.
-"initial mesh: vertex 3 has a non-finite coordinate") and RuntimeError when
-the preprocessing fails (e.g. "arap: ..."). The GIL is released while it runs.
+"initial mesh: vertex 3 has a non-finite coordinate"; "device must be cpu,
+gpu or auto (got 'x')"; device="gpu" with arap) and RuntimeError when the
+preprocessing fails (e.g. "arap: ...") or device="gpu" finds no usable
+device ("device gpu: no Vulkan driver found"). The GIL is released while it
+runs.
 )doc")
       .def(py::init(&createMorph), py::arg("v_from"), py::arg("v_to"), py::arg("triangles"),
            py::arg("method") = "keyed", py::arg("planes") = 12, py::arg("normals") = "paper",
-           py::arg("scope") = "mesh", py::arg("threads") = 0, py::arg("segments") = 4)
+           py::arg("scope") = "mesh", py::arg("threads") = 0, py::arg("segments") = 4, py::arg("device") = "cpu",
+           py::arg("validation") = false)
       .def("frame", &frame, py::arg("t"), py::arg("out") = py::none(), R"doc(
 The shape at t as a new (V, 3) float32 array (or written into `out`, a
 C-contiguous writable (V, 3) float32 array, which is returned).
 
 t is rounded to float32, as the engine takes it; t <= 0 gives v_from and
-t >= 1 gives v_to bit for bit. The values are those of the engine's CPU
-evaluator (Morph::frame), bit for bit. NaN is a ValueError. Releases the GIL.
+t >= 1 gives v_to bit for bit. On the CPU the values are those of the
+engine's CPU evaluator (Morph::frame), bit for bit; on the GPU within
+gpu_tolerance(t) of them. NaN is a ValueError; a device error is a
+RuntimeError with device="gpu" and, with "auto", a fall back to the CPU for
+this and every later frame. Releases the GIL.
 )doc")
       .def("frames", &frames, py::arg("ts"), R"doc(
 The shapes at every t of the 1-D sequence ts, as a new (N, V, 3) float32
@@ -164,6 +201,28 @@ the curves t, volume, area, edge_distortion (float64 arrays of length
 frames). With reference, a (V, 3) shape (e.g. a sculpted t = 0.5 pose), also
 reference_rms, reference_max (relative to the bounding diagonal) and
 reference_t (the frame nearest t = 0.5 they were taken at). Releases the GIL.
+)doc")
+      .def("gpu_tolerance", &gpuTolerance, py::arg("t"), R"doc(
+Per vertex, the largest distance between a conforming Vulkan
+implementation's frame(t) and the CPU's (morph/vk/tolerance.h, the bound
+the GPU conformance tests use), as a new (V,) float64 array: about 2^-16 to
+2^-15 of the vertex's coordinates and arc radius, 0 at t <= 0 and t >= 1.
+ValueError for arap (no GPU evaluation).
+)doc")
+      .def_property_readonly("device", [](const PyMorph& self) { return self.device.device(); },
+                             R"doc(
+Where frame() and frames() evaluate now: "gpu" or "cpu" (device="auto"
+without a usable device, or after a device error, is "cpu").
+)doc")
+      .def_property_readonly("device_info", [](const PyMorph& self) { return self.device.info(); },
+                             R"doc(
+The device as report.json's "device" field gives it: "gpu: NAME (DRIVER)",
+"cpu", or "cpu (device auto: WHY)" when device="auto" fell back.
+)doc")
+      .def_property_readonly("validation_messages",
+                             [](const PyMorph& self) { return self.device.validationMessages(); }, R"doc(
+The Vulkan validation messages seen so far (validation=True; each is also
+printed to stderr); 0 on the CPU.
 )doc")
       .def_property_readonly("method", [](const PyMorph& self) { return std::string(self.morph.method().name()); },
                              "The method's name, e.g. 'uniform'.")

@@ -11,7 +11,7 @@
 #include "morph/evaluate.h"
 #include "morph/io.h"
 #include "morph/quality.h"
-#include "gpu_frames.h"
+#include "morph/vk/gpu_frames.h"
 #include "interrupt.h"
 #include "output.h"
 #include "progress.h"
@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 
 namespace morph::tools {
 namespace {
+
+using vk::GpuFrames;
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
@@ -133,7 +135,9 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
     std::fprintf(stderr, "morph run: --device auto: %s; evaluating on the CPU\n", why.c_str());
   };
   if (device != "cpu") {
-    if (Status s = GpuFrames::create(r->morph.plan(), vk_device, &gpu); !s) {
+    vk::ContextOptions context_options;
+    context_options.device = vk_device;
+    if (Status s = GpuFrames::create(r->morph.plan(), context_options, &gpu); !s) {
       if (device == "gpu") return Status::failure("--device gpu: " + s.message);
       fallBack(s.message);
     }

@@ -1,15 +1,16 @@
-#include "gpu_frames.h"
+// morph/vk/gpu_frames.h: the evaluator on a standalone context, one host
+// buffer of vec4 positions read back after each frame.
+#include "morph/vk/gpu_frames.h"
 
-#include "morph/vk/context.h"
 #include "morph/vk/embed.h"
 
-namespace morph::tools {
+namespace morph::vk {
 
 struct GpuFrames::Impl {
-  std::unique_ptr<vk::Context> context;
-  std::unique_ptr<vk::Evaluator> evaluator;
-  std::unique_ptr<vk::GpuPlan> plan;
-  vk::HostBuffer output;
+  std::unique_ptr<Context> context;
+  std::unique_ptr<Evaluator> evaluator;
+  std::unique_ptr<GpuPlan> plan;
+  HostBuffer output;
   size_t count = 0;
   ~Impl() {
     plan.reset();
@@ -18,14 +19,12 @@ struct GpuFrames::Impl {
   }
 };
 
-Status GpuFrames::create(const Plan& plan, const std::string& device, std::unique_ptr<GpuFrames>* out) {
+Status GpuFrames::create(const Plan& plan, const ContextOptions& options, std::unique_ptr<GpuFrames>* out) {
   std::unique_ptr<GpuFrames> g(new GpuFrames());
   g->impl_ = std::make_unique<Impl>();
   Impl& m = *g->impl_;
-  vk::ContextOptions options;
-  options.device = device;
-  if (Status s = vk::Context::create(options, &m.context); !s) return s;
-  if (Status s = vk::Evaluator::create(m.context->embedInfo(), &m.evaluator); !s) return s;
+  if (Status s = Context::create(options, &m.context); !s) return s;
+  if (Status s = Evaluator::create(m.context->embedInfo(), &m.evaluator); !s) return s;
   if (Status s = m.evaluator->upload(plan, &m.plan); !s) return s;
   m.count = plan.vertexCount();
   if (Status s = m.context->createHostBuffer(m.count * 16, &m.output); !s) return s;
@@ -49,5 +48,6 @@ Status GpuFrames::evaluate(float t, Evaluation method, glm::vec3* out) {
 
 const std::string& GpuFrames::deviceName() const { return impl_->context->deviceName(); }
 std::string GpuFrames::driverInfo() const { return impl_->context->driverInfo(); }
+uint32_t GpuFrames::validationMessages() const { return impl_->context->validationMessages(); }
 
-}  // namespace morph::tools
+}  // namespace morph::vk
