@@ -34,6 +34,10 @@ add_subdirectory(io)
 # the keyed plans of vk/'s conformance suite (morph_vk_util, always built).
 add_subdirectory(tools/shapes)
 add_subdirectory(vk)
+# report.json's plan fields (morph/plan_report.h): the CLI's and the Python module's.
+if(MORPH_BUILD_TOOLS OR MORPH_BUILD_PYTHON)
+  add_subdirectory(tools/report)
+endif()
 if(MORPH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -26,7 +26,7 @@ message(STATUS "morph Python module: for ${Python3_EXECUTABLE} (${Python3_VERSIO
 # keeps its symbols (strip is for packagers).
 pybind11_add_module(morph_python MODULE NO_EXTRAS
   src/module.cpp src/arrays.cpp src/options.cpp src/morph_object.cpp src/report.cpp src/rig_object.cpp src/device.cpp)
-target_link_libraries(morph_python PRIVATE morph_io morph_engine morph_vk_util)
+target_link_libraries(morph_python PRIVATE morph_report morph_io morph_engine morph_vk_util)
 target_compile_options(morph_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_compile_definitions(morph_python PRIVATE MORPH_VERSION="${PROJECT_VERSION}")
 # The module is `morph` (morph.cpython-…so) in build/python, beside its stub,

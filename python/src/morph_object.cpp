@@ -18,7 +18,7 @@ namespace {
 struct PyMorph {
   MeshPair pair;
   Morph morph;
-  ReportExtras extras;
+  nlohmann::ordered_json report;  ///< planReport, made once with the Morph
   FrameDevice device;
 
   size_t vertices() const { return pair.vertexCount(); }
@@ -44,12 +44,10 @@ PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py:
       to = {};
       const auto start = std::chrono::steady_clock::now();
       created = Morph::create(out->pair, spec, options, &out->morph);
-      out->extras.preprocess_ms =
+      const double preprocess_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (created) {
-        const VolumeMeter volume(out->pair);
-        out->extras.closed = volume.closed();
-        out->extras.boundary_components = volume.boundaryComponents();
+        out->report = planReport(out->pair, out->morph, preprocess_ms);
         opened = out->device.open(device, out->morph, validation);
       }
     }
@@ -227,16 +225,19 @@ printed to stderr); 0 on the CPU.
       .def_property_readonly("method", [](const PyMorph& self) { return std::string(self.morph.method().name()); },
                              "The method's name, e.g. 'uniform'.")
       .def_property_readonly("vertex_count", &PyMorph::vertices, "V, the number of vertices.")
-      .def_property_readonly("report", [](const PyMorph& self) { return planReport(self.pair, self.morph, self.extras); },
+      .def_property_readonly("report", [](const PyMorph& self) { return toPython(self.report); },
                              R"doc(
 The preprocessing's report as a new dict, with report.json's field names
-(tools/cli/run_report.cpp): method, normals, vertices, triangles,
-degenerate_triangles, isolated_vertices, duplicate_triangles,
-non_manifold_edges, missing_normals, closed, boundary_components,
-volume_initial, volume_target, volume_reference_half, planes (every trial:
-name, normal, volume_half, deviation, counts), chosen_plane, counts, and where
-the plan has them per_part_planes (scope="parts"), regions (scope="regions")
-midpoint (midpoint, arap) and keyed (keyed); timing_ms holds preprocess (milliseconds).
+and values (made by morph/plan_report.h, the code that writes report.json):
+method, normals, vertices, triangles, degenerate_triangles,
+isolated_vertices, duplicate_triangles, non_manifold_edges, missing_normals,
+closed, boundary_components, volume_initial, volume_target,
+volume_reference_half, planes (every trial: name, normal, volume_half,
+deviation, counts), chosen_plane, counts, straight_paths (moving,
+straight, fallback, turn_degrees, cause), and where the plan has them
+per_part_planes (scope="parts"), regions (scope="regions"), midpoint
+(midpoint, arap) and keyed (keyed); timing_ms holds preprocess
+(milliseconds).
 )doc")
       .def("__repr__", [](const PyMorph& self) {
         return "<morph.Morph " + std::string(self.morph.method().name()) + ", " + std::to_string(self.vertices()) +

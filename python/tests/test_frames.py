@@ -61,21 +61,31 @@ def test_frames_equal_morph_run(tmp_path, method):
     assert m.report["chosen_plane"] == report["chosen_plane"]
 
 
-def plan_fields(report):
-    """The fields both reports have, without the timings."""
-    return {k: v for k, v in report.items() if k not in ("timing_ms",)}
+# The fields of report.json that only a run of frames has (its inputs, device
+# and frame measures): everything else is m.report's too.
+RUN_ONLY = {"inputs", "device", "frames", "volume_per_frame", "max_volume_deviation", "max_edge_distortion",
+            "max_area_deviation"}
 
 
-@pytest.mark.parametrize("method", ["uniform", "midpoint", "keyed"])
-def test_report_equals_report_json(tmp_path, method):
-    v0, v1, t = meshes.bent_pair()
-    _, report = morph_run(tmp_path, v0, v1, t, 3, "--method", method)
-    mine = plan_fields(morph.Morph(v0, v1, t, method=method).report)
-    assert set(mine) <= set(report), set(mine) - set(report)
+@pytest.mark.parametrize("method,args,kw", [
+    ("uniform", [], {}), ("paper", ["--planes", "3", "--normals", "area"], {"planes": 3, "normals": "area"}),
+    ("midpoint", [], {}), ("keyed", ["--segments", "3"], {"segments": 3}), ("arap", [], {}),
+    ("uniform", ["--per-part-planes"], {"scope": "parts"}), ("uniform", ["--region-planes"], {"scope": "regions"})])
+def test_report_equals_report_json(tmp_path, method, args, kw):
+    """m.report has report.json's keys, in its order, and its values (both
+    come from morph/plan_report.h; timings aside)."""
+    v0, v1, t = meshes.two_parts() if "scope" in kw else meshes.bent_pair()
+    _, report = morph_run(tmp_path, v0, v1, t, 3, "--method", method, *args)
+    mine = morph.Morph(v0, v1, t, method=method, **kw).report
+    assert list(mine) == [k for k in report if k not in RUN_ONLY]
     for key, value in mine.items():
-        assert report[key] == value, key
-    assert ("midpoint" in mine) == (method == "midpoint")
+        if key != "timing_ms":
+            assert report[key] == value, key
+    assert list(mine["timing_ms"]) == ["preprocess"] and "preprocess" in report["timing_ms"]
+    assert ("midpoint" in mine) == (method in ("midpoint", "arap"))
     assert ("keyed" in mine) == (method == "keyed")
+    assert ("per_part_planes" in mine) == (kw.get("scope") == "parts")
+    assert ("regions" in mine) == (kw.get("scope") == "regions")
 
 
 @pytest.mark.parametrize("scope,flag,key", [("parts", "--per-part-planes", "per_part_planes"),
