@@ -44,8 +44,11 @@ class Morph:
         on m.device ("gpu": within gpu_tolerance(t) of the CPU's)."""
     def frames(self, ts: Sequence[float] | npt.ArrayLike) -> npt.NDArray[np.float32]:
         """The (N, V, 3) float32 shapes at every t of ts."""
-    def quality(self, frames: int = 41, reference: _Positions | None = None) -> dict[str, object]:
-        """Volume, area and edge-length measures over t = k/(frames - 1)."""
+    def quality(
+        self, frames: int = 41, reference: _Positions | None = None, path: bool = True
+    ) -> dict[str, object]:
+        """Volume, area, edge-length, collapse measures and the distance to the
+        ARAP path (path=True) over t = k/(frames - 1)."""
     def gpu_tolerance(self, t: float) -> npt.NDArray[np.float64]:
         """Per vertex, the largest |GPU - CPU| of frame(t) (morph/vk/tolerance.h)."""
     @property

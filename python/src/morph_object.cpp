@@ -3,6 +3,7 @@
 // engine preprocesses, evaluates frames and measures them.
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -20,8 +21,21 @@ struct PyMorph {
   Morph morph;
   nlohmann::ordered_json report;  ///< planReport, made once with the Morph
   FrameDevice device;
+  /// quality()'s reference path, as `morph quality` makes it: an arap Morph
+  /// of the same pair with the default options, built on first use.
+  struct ArapPath {
+    std::once_flag once;
+    Morph morph;
+    Status status;
+  };
+  mutable ArapPath arap;
 
   size_t vertices() const { return pair.vertexCount(); }
+  /// The ARAP path's Morph, or its failure (GIL released).
+  const Status& arapPath() const {
+    std::call_once(arap.once, [&] { arap.status = Morph::create(pair, MethodSpec{MethodId::Arap}, {}, &arap.morph); });
+    return arap.status;
+  }
 };
 
 PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py::object& triangles,
@@ -94,7 +108,7 @@ py::array_t<float> frames(const PyMorph& self, const py::object& ts) {
   return result;
 }
 
-py::dict quality(const PyMorph& self, long count, const py::object& reference) {
+py::dict quality(const PyMorph& self, long count, const py::object& reference, bool with_path) {
   if (count < 2) throw py::value_error("frames must be at least 2 (got " + std::to_string(count) + ")");
   std::vector<glm::vec3> ref;
   if (!reference.is_none()) {
@@ -107,18 +121,24 @@ py::dict quality(const PyMorph& self, long count, const py::object& reference) {
         throw py::value_error("reference: vertex " + std::to_string(i) + " has a non-finite coordinate");
   }
   QualityMeasures measures;
+  Status path_status;
   {
     py::gil_scoped_release release;
+    if (with_path) path_status = self.arapPath();
+    const bool path = with_path && path_status;
     QualityMeter meter(self.pair, reference.is_none() ? nullptr : &ref);
-    std::vector<glm::vec3> shape(self.vertices());
+    std::vector<glm::vec3> shape(self.vertices()), arap(path ? self.vertices() : 0);
     for (long k = 0; k < count; ++k) {
       const float t = float(k) / float(count - 1);  // as `morph quality` and `morph run`
       self.morph.frame(t, shape.data());
-      meter.add(t, shape);
+      if (path) self.arap.morph.frame(t, arap.data());
+      meter.add(t, shape, path ? &arap : nullptr);
     }
     measures = meter.result();
   }
-  return qualityDict(std::move(measures), !reference.is_none());
+  if (!path_status)  // as `morph quality`: said in one line, the rest measured
+    PyErr_WarnEx(PyExc_RuntimeWarning, ("no distance to the ARAP path: " + path_status.message).c_str(), 1);
+  return qualityDict(std::move(measures), !reference.is_none(), with_path && path_status);
 }
 
 py::array_t<double> gpuTolerance(const PyMorph& self, double t) {
@@ -191,14 +211,21 @@ this and every later frame. Releases the GIL.
 The shapes at every t of the 1-D sequence ts, as a new (N, V, 3) float32
 array: frames(ts)[k] equals frame(ts[k]). Releases the GIL.
 )doc")
-      .def("quality", &quality, py::arg("frames") = 41, py::arg("reference") = py::none(), R"doc(
+      .def("quality", &quality, py::arg("frames") = 41, py::arg("reference") = py::none(), py::arg("path") = true,
+           R"doc(
 Measures the frames at t = k/(frames - 1), k = 0 .. frames-1 (morph/quality.h
-QualityMeter, as `morph quality` does), and returns a dict:
-max_volume_deviation, max_area_deviation, max_edge_distortion (relative), and
-the curves t, volume, area, edge_distortion (float64 arrays of length
-frames). With reference, a (V, 3) shape (e.g. a sculpted t = 0.5 pose), also
-reference_rms, reference_max (relative to the bounding diagonal) and
-reference_t (the frame nearest t = 0.5 they were taken at). Releases the GIL.
+QualityMeter, as `morph quality` does, on the CPU), and returns a dict:
+max_volume_deviation, max_area_deviation, max_edge_distortion (relative),
+max_collapsed_triangles, and the curves t, volume, area, edge_distortion
+(float64 arrays of length frames). With path (the default), the distance to
+the ARAP path (an arap Morph of the same pair, default options, at the same
+t; built on the first call and kept), relative to the bounding diagonal:
+max_path_mean and max_path_vertex (`morph quality`'s arap mean and max) and
+the curve path_mean; where ARAP's preprocessing fails, a RuntimeWarning
+"no distance to the ARAP path: ..." and no path keys. With reference, a
+(V, 3) shape (e.g. a sculpted t = 0.5 pose), also reference_rms,
+reference_max (relative to the bounding diagonal) and reference_t (the frame
+nearest t = 0.5 they were taken at). Releases the GIL.
 )doc")
       .def("gpu_tolerance", &gpuTolerance, py::arg("t"), R"doc(
 Per vertex, the largest distance between a conforming Vulkan

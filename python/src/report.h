@@ -24,9 +24,11 @@ nlohmann::ordered_json planReport(const MeshPair& pair, const Morph& morph, doub
 /// in the document's order, lists, int, float, bool, str, None).
 py::object toPython(const nlohmann::ordered_json& json);
 
-/// QualityMeasures as a dict: t, volume, area, edge_distortion (float64
-/// arrays), the three maxima, and reference_rms, reference_max, reference_t
-/// when `with_reference`.
-py::dict qualityDict(QualityMeasures&& measures, bool with_reference);
+/// QualityMeasures as a dict with `morph quality --json`'s names: t, volume,
+/// area, edge_distortion (float64 arrays), the three maxima,
+/// max_collapsed_triangles; max_path_mean, max_path_vertex, path_mean when
+/// `with_path`; reference_rms, reference_max, reference_t when
+/// `with_reference`.
+py::dict qualityDict(QualityMeasures&& measures, bool with_reference, bool with_path);
 
 }  // namespace morph::python
