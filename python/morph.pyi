@@ -83,6 +83,8 @@ class Rig:
         normals: str = "paper",
         threads: int = 0,
         segments: int = 2,
+        device: str = "cpu",
+        validation: bool = False,
     ) -> None: ...
     def frame(
         self,
@@ -90,6 +92,19 @@ class Rig:
         out: npt.NDArray[np.float32] | None = None,
     ) -> npt.NDArray[np.float32]:
         """The (V, 3) float32 shape for the weights (by name or in target order)."""
+    def gpu_tolerance(
+        self, weights: Mapping[str, float] | Sequence[float] | npt.ArrayLike
+    ) -> npt.NDArray[np.float64]:
+        """Per vertex, the largest |GPU - CPU| of frame(weights) (morph/vk/rig_tolerance.h)."""
+    @property
+    def device(self) -> str:
+        """Where frames are evaluated: "gpu" or "cpu"."""
+    @property
+    def device_info(self) -> str:
+        """"gpu: NAME (DRIVER)", "cpu" or "cpu (device auto: WHY)"."""
+    @property
+    def validation_messages(self) -> int:
+        """Vulkan validation messages so far (validation=True); 0 on the CPU."""
     @property
     def targets(self) -> list[str]:
         """The target names, in order."""

@@ -20,7 +20,7 @@ struct PyMorph {
   MeshPair pair;
   Morph morph;
   nlohmann::ordered_json report;  ///< planReport, made once with the Morph
-  FrameDevice device;
+  FrameDevice<vk::GpuFrames> device;
   /// quality()'s reference path, as `morph quality` makes it: an arap Morph
   /// of the same pair with the default options, built on first use.
   struct ArapPath {
@@ -62,7 +62,12 @@ PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py:
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (created) {
         out->report = planReport(out->pair, out->morph, preprocess_ms);
-        opened = out->device.open(device, out->morph, validation);
+        const Morph& m = out->morph;
+        opened = out->device.open(device, [&](std::unique_ptr<vk::GpuFrames>* gpu) {
+          if (!m.method().hasGpuPlan()) return Status::failure(std::string("method ") + m.method().name() +
+                                                               " runs on the CPU only");
+          return vk::GpuFrames::create(m.plan(), contextOptions(validation), gpu);
+        });
       }
     }
   }
@@ -70,6 +75,12 @@ PyMorph* createMorph(const py::object& v_from, const py::object& v_to, const py:
   throwRuntimeError(created);
   throwRuntimeError(opened);
   return out.release();
+}
+
+// The shape at t on the Morph's device (GIL released).
+Status deviceFrame(const PyMorph& self, float t, glm::vec3* out) {
+  return self.device.frame([&](vk::GpuFrames& gpu) { return gpu.evaluate(t, self.morph.evaluation(), out); },
+                           [&] { self.morph.frame(t, out); });
 }
 
 py::array_t<float> frame(const PyMorph& self, double t, const py::object& out) {
@@ -86,7 +97,7 @@ py::array_t<float> frame(const PyMorph& self, double t, const py::object& out) {
   Status s;
   {
     py::gil_scoped_release release;
-    s = self.device.frame(self.morph, tf, reinterpret_cast<glm::vec3*>(data));
+    s = deviceFrame(self, tf, reinterpret_cast<glm::vec3*>(data));
   }
   throwRuntimeError(s);
   return result;
@@ -102,7 +113,7 @@ py::array_t<float> frames(const PyMorph& self, const py::object& ts) {
   Status s;
   {
     py::gil_scoped_release release;
-    for (size_t k = 0; k < t.size() && s; ++k) s = self.device.frame(self.morph, t[k], data + k * n);
+    for (size_t k = 0; k < t.size() && s; ++k) s = deviceFrame(self, t[k], data + k * n);
   }
   throwRuntimeError(s);
   return result;

@@ -1,10 +1,12 @@
 // python/src/rig_object.cpp — morph.Rig: a morph::Rig (morph/rig.h) built
-// from numpy arrays, evaluated by evaluateRig. The GIL is released while the
-// targets' plans are built and while frames are evaluated.
+// from numpy arrays, evaluated by evaluateRig or, with device="gpu" or
+// "auto", the rig kernel (morph/vk/gpu_frames.h GpuRigFrames). The GIL is
+// released while the targets' plans are built and while frames are evaluated.
 #include <pybind11/stl.h>
 
 #include "arrays.h"
 #include "bindings.h"
+#include "device.h"
 #include "morph/rig.h"
 #include "options.h"
 
@@ -14,6 +16,7 @@ namespace {
 struct PyRig {
   Rig rig;
   std::string method;
+  FrameDevice<vk::GpuRigFrames> device;
 };
 
 // buildRig's failure as the right exception: the inputs' (validateMesh,
@@ -31,8 +34,9 @@ struct PyRig {
 
 PyRig* createRig(const py::object& neutral, const py::dict& targets, const py::object& triangles,
                  const std::string& method, const py::object& planes, const std::string& normals, long threads,
-                 long segments) {
+                 long segments, const std::string& device, bool validation) {
   const MethodSpec spec = methodByName(method);
+  checkDeviceName(device);
   if (spec.id == MethodId::Midpoint || spec.id == MethodId::Arap)
     throw py::value_error("a rig's method must be keyed, paper, uniform, linear or axis (got '" + method + "')");
   const PlanOptions options = planOptions(spec, planes, normals, "mesh", threads, segments);
@@ -46,12 +50,19 @@ PyRig* createRig(const py::object& neutral, const py::dict& targets, const py::o
   }
   auto out = std::make_unique<PyRig>();
   out->method = spec.name();
-  Status built;
+  Status built, opened;
   {
     py::gil_scoped_release release;
     built = buildRig(base, meshes, options, spec.evaluation(), &out->rig);
+    if (built) {
+      const Rig& rig = out->rig;
+      opened = out->device.open(device, [&](std::unique_ptr<vk::GpuRigFrames>* gpu) {
+        return vk::GpuRigFrames::create(rig, contextOptions(validation), gpu);
+      });
+    }
   }
   if (!built) throwRigFailure(built, base, meshes);
+  throwRuntimeError(opened);
   return out.release();
 }
 
@@ -92,9 +103,25 @@ py::array_t<float> rigFrame(const PyRig& self, const py::object& weights, const 
     data = checkedOut(out, self.rig.vertexCount());
     result = py::reinterpret_borrow<py::array_t<float>>(out);
   }
-  py::gil_scoped_release release;
-  evaluateRig(self.rig, w.data(), reinterpret_cast<glm::vec3*>(data));
+  Status s;
+  {
+    py::gil_scoped_release release;
+    glm::vec3* positions = reinterpret_cast<glm::vec3*>(data);
+    s = self.device.frame([&](vk::GpuRigFrames& gpu) { return gpu.evaluate(w, positions); },
+                          [&] { evaluateRig(self.rig, w.data(), positions); });
+  }
+  throwRuntimeError(s);
   return result;
+}
+
+py::array_t<double> rigTolerance(const PyRig& self, const py::object& weights) {
+  const std::vector<float> w = weightVector(self, weights);
+  std::vector<double> bounds;
+  {
+    py::gil_scoped_release release;
+    bounds = gpuRigBounds(self.rig, w);
+  }
+  return ownDoubles(std::move(bounds));
 }
 
 py::dict rigPlanes(const PyRig& self) {
@@ -112,7 +139,7 @@ A face rig: a neutral mesh and named targets, each morphed along its own plan
 (morph/rig.h).
 
 Rig(neutral, targets, triangles, method="keyed", planes=12, normals="paper",
-    threads=0, segments=2)
+    threads=0, segments=2, device="cpu", validation=False)
 
 neutral: (V, 3) float32 array (float64 accepted, rounded).
 targets: dict name -> (V, 3) array, in the order frame()'s weight sequences use.
@@ -120,6 +147,10 @@ triangles: (T, 3) integer array, shared by every shape.
 method: keyed (an ARAP interpolation per target: slower to build, K records
 per entry), paper, uniform, linear or axis (not midpoint or arap).
 planes, normals, threads, segments: as for morph.Morph.
+device: where frame() evaluates: "cpu" (evaluateRig, the reference), "gpu"
+    (the rig kernel, as `morph rig --device gpu`: within gpu_tolerance(w) of
+    the CPU) or "auto" (the GPU when a Vulkan device can be created, else the
+    CPU); rig.device says which. validation: as for morph.Morph.
 
 A frame with one weight w > 0 (the others 0) is that target's plan at t = w,
 bit for bit, on the vertices the target moves
@@ -128,19 +159,36 @@ the vertices it does not move stay at their neutral positions exactly. For
 keyed, "moves" includes moving on the way and coming back (ARAP bends more
 of the mesh than the target changes), so the frame is the Morph's on every
 vertex.
-Raises ValueError for bad arrays, names or weights; RuntimeError when a
-target's plan fails.
+Raises ValueError for bad arrays, names, weights or device; RuntimeError when a
+target's plan fails or device="gpu" finds no usable device ("device gpu: no
+Vulkan device: ...").
 )doc")
       .def(py::init(&createRig), py::arg("neutral"), py::arg("targets"), py::arg("triangles"),
            py::arg("method") = "keyed", py::arg("planes") = 12, py::arg("normals") = "paper",
-           py::arg("threads") = 0, py::arg("segments") = 2)
+           py::arg("threads") = 0, py::arg("segments") = 2, py::arg("device") = "cpu",
+           py::arg("validation") = false)
       .def("frame", &rigFrame, py::arg("weights"), py::arg("out") = py::none(), R"doc(
 The rig's shape for `weights` as a new (V, 3) float32 array (or in `out`,
 as Morph.frame). weights: a dict name -> weight (targets not named weigh 0)
 or a sequence of one weight per target, in targets order. w <= 0 (or NaN):
-inactive; w >= 1: the whole target. Weights are rounded to float32.
-Releases the GIL.
+inactive; w >= 1: the whole target. Weights are rounded to float32. On
+the GPU (rig.device == "gpu") within gpu_tolerance(weights) of the CPU; a
+device error is a RuntimeError with device="gpu" and, with "auto", a fall
+back to the CPU for this and every later frame. Releases the GIL.
 )doc")
+      .def("gpu_tolerance", &rigTolerance, py::arg("weights"), R"doc(
+Per vertex, the largest distance between a conforming Vulkan
+implementation's frame(weights) and the CPU's (morph/vk/rig_tolerance.h,
+the bound of the GPU rig tests), as a new (V,) float64 array. weights as
+for frame().
+)doc")
+      .def_property_readonly("device", [](const PyRig& self) { return self.device.device(); },
+                             "Where frame() evaluates now: \"gpu\" or \"cpu\" (as Morph.device).")
+      .def_property_readonly("device_info", [](const PyRig& self) { return self.device.info(); },
+                             "\"gpu: NAME (DRIVER)\", \"cpu\" or \"cpu (device auto: WHY)\" (as Morph.device_info).")
+      .def_property_readonly("validation_messages",
+                             [](const PyRig& self) { return self.device.validationMessages(); },
+                             "The Vulkan validation messages so far (validation=True); 0 on the CPU.")
       .def_property_readonly("targets", [](const PyRig& self) {
         std::vector<std::string> names;
         for (const RigTarget& t : self.rig.targets) names.push_back(t.name);

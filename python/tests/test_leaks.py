@@ -82,6 +82,12 @@ def test_report_and_quality_do_not_leak(m):
     check(lambda: (m.report, m.quality(frames=3)))
 
 
+def test_device_frames_do_not_leak(pair):
+    # device="auto": the GPU's frames where there is a device, else the CPU's.
+    gpu = morph.Morph(*pair, device="auto")
+    check(lambda: (gpu.frame(0.37), gpu.frames([0.2])))
+
+
 def test_rig_frame_does_not_leak(pair):
     v0, v1, t = pair
     rig = morph.Rig(v0, {"bend": v1}, t)

@@ -15,8 +15,7 @@
 #include "morph/morph.h"
 #include "morph/rig.h"
 #include "morph/rig_io.h"
-#include "morph/vk/context.h"
-#include "morph/vk/rig.h"
+#include "morph/vk/gpu_frames.h"
 #include "interrupt.h"
 #include "output.h"
 #include "output_commit.h"
@@ -24,6 +23,8 @@
 
 namespace morph::tools {
 namespace {
+
+using vk::GpuRigFrames;
 
 struct RigOptions {
   std::string neutral;
@@ -34,45 +35,6 @@ struct RigOptions {
   int segments = 2;
   std::string device = "cpu", vk_device;
   bool quiet = false;
-};
-
-// The GPU side: the standalone context as host, the rig uploaded once, each
-// frame evaluated and read back.
-class GpuRigFrames {
- public:
-  Status create(const Rig& rig, const std::string& device) {
-    vk::ContextOptions options;
-    options.device = device;
-    if (Status s = vk::Context::create(options, &context_); !s) return Status::failure("no Vulkan device: " + s.message);
-    if (Status s = vk::Evaluator::create(context_->embedInfo(), &evaluator_); !s) return s;
-    if (Status s = vk::RigEvaluator::create(*evaluator_, &rig_evaluator_); !s) return s;
-    if (Status s = rig_evaluator_->upload(rig, &rig_); !s) return s;
-    return context_->createHostBuffer(std::max<size_t>(rig.vertexCount(), 1) * 16, &output_);
-  }
-  ~GpuRigFrames() {
-    rig_.reset();
-    rig_evaluator_.reset();
-    evaluator_.reset();
-    if (context_) context_->destroyHostBuffer(&output_);
-  }
-  Status evaluate(const std::vector<float>& weights, glm::vec3* out) {
-    if (Status s = context_->submitAndWait([&](VkCommandBuffer cmd) {
-          rig_evaluator_->cmdEvaluate(cmd, *rig_, weights.data(), output_.buffer, 0);
-        });
-        !s)
-      return s;
-    const float* f = static_cast<const float*>(output_.mapped);
-    for (size_t i = 0; i < rig_->vertexCount(); ++i) out[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
-    return Status::success();
-  }
-  std::string describe() const { return "gpu: " + context_->deviceName() + " (" + context_->driverInfo() + ")"; }
-
- private:
-  std::unique_ptr<vk::Context> context_;
-  std::unique_ptr<vk::Evaluator> evaluator_;
-  std::unique_ptr<vk::RigEvaluator> rig_evaluator_;
-  std::unique_ptr<vk::GpuRig> rig_;
-  vk::HostBuffer output_;
 };
 
 bool isGltf(const std::string& path) {
@@ -247,8 +209,9 @@ int runRig(const RigOptions& o) {
   in.targets.clear();
   std::unique_ptr<GpuRigFrames> gpu;
   if (o.device == "gpu") {
-    gpu = std::make_unique<GpuRigFrames>();
-    if (Status s = gpu->create(rig, o.vk_device); !s) return fail("--device gpu: " + s.message);
+    vk::ContextOptions options;
+    options.device = o.vk_device;
+    if (Status s = GpuRigFrames::create(rig, options, &gpu); !s) return fail("--device gpu: " + s.message);
   }
 
   const size_t frames = in.weights.frames.size();
@@ -256,8 +219,9 @@ int runRig(const RigOptions& o) {
   auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
   if (Status s = writeRigFrames(o, rig, in.weights, gpu.get(), out, *progress, &eval_total); !s)
     return fail(outputs.shown(s.message));
-  const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
-                                                  frames, preprocess_ms, eval_total);
+  const std::string device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu");
+  const nlohmann::ordered_json report =
+      rigReport(o, rig, in.target_files, device, frames, preprocess_ms, eval_total);
   if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
     return fail(outputs.shown(s.message));
   if (Status s = checkInterrupted(); !s) return fail(s.message);

@@ -1,7 +1,8 @@
 // morph/vk/gpu_frames.h — whole frames evaluated on a Vulkan device and read
 // back into host memory: the standalone context (morph/vk/context.h) plays
-// the host of the embeddable evaluator (morph/vk/embed.h). What `morph run
-// --device gpu` and the Python module's device="gpu" both call.
+// the host of the embeddable evaluators (morph/vk/embed.h, morph/vk/rig.h).
+// What `morph run --device gpu`, `morph rig --device gpu` and the Python
+// module's device="gpu" call.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +11,10 @@
 
 #include <glm/vec3.hpp>
 
+#include <vector>
+
 #include "morph/plan.h"
+#include "morph/rig.h"
 #include "morph/status.h"
 #include "morph/vk/context.h"
 
@@ -41,6 +45,34 @@ class GpuFrames {
 
  private:
   GpuFrames() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A face rig's frames (morph/rig.h) on a Vulkan device: the rig uploaded once
+/// (RigEvaluator::upload), each frame one dispatch of the rig's kernel,
+/// read back.
+class GpuRigFrames {
+ public:
+  /// Opens the device of `options` and uploads the rig. A failure to open it
+  /// reads "no Vulkan device: WHY" (what `morph rig` has always said); the
+  /// others are the evaluator's and the upload's one line.
+  static Status create(const Rig& rig, const ContextOptions& options, std::unique_ptr<GpuRigFrames>* out);
+  ~GpuRigFrames();
+  GpuRigFrames(const GpuRigFrames&) = delete;
+  GpuRigFrames& operator=(const GpuRigFrames&) = delete;
+
+  /// Evaluates the rig's kernel for `weights` (one per target) and copies
+  /// the positions into `out` (rig.vertexCount() of them), within
+  /// morph/vk/rig_tolerance.h of the CPU's evaluateRig. Not for several
+  /// threads at once.
+  Status evaluate(const std::vector<float>& weights, glm::vec3* out);
+  const std::string& deviceName() const;
+  std::string driverInfo() const;
+  uint32_t validationMessages() const;
+
+ private:
+  GpuRigFrames() = default;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
