@@ -80,8 +80,10 @@ target_include_directories(morph_vk_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util
 target_link_libraries(morph_vk_util PUBLIC morph_vk Vulkan::Headers ${CMAKE_DL_LIBS}
   PRIVATE morph_engine_internal morph_shapes nlohmann_json::nlohmann_json)
 # Position-independent: the Python module (a shared object) links it for
-# device="gpu" (morph/vk/gpu_frames.h).
-set_target_properties(morph_vk_util PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# device="gpu" (morph/vk/gpu_frames.h). Hidden symbols: the module exports
+# none of volk's (volkInitialize, …) to whatever else the interpreter loads.
+set_target_properties(morph_vk_util PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 if(MORPH_INSTALL)
 # Install: the embeddable library (exported as morph::vk) and its headers. The

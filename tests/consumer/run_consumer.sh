@@ -82,6 +82,22 @@ case $mode in
     syms=$(find "$prefix" -name '*.a' -exec "$nm" {} + | grep -iE ' [A-Zvw] _?volk' || true)
     [ -z "$syms" ] || die "installed libraries have volk symbols:"$'\n'"$syms"
     echo "installed tree: no SPIR-V, no volk, no global vk* symbol in $(basename "$libs")"
+    # The Python module, where the build has one (docs/python.md "Install"):
+    # installed with its stub, importable from there, exporting no volk symbol.
+    if compgen -G "$build/python/morph.cpython-*.so" >/dev/null; then
+      module=$(find "$prefix" -name 'morph.cpython-*.so')
+      [ "$(echo "$module" | grep -c .)" = 1 ] || die "expected one Python module under $prefix, found: '$module'"
+      [ -f "$(dirname "$module")/morph.pyi" ] || die "no morph.pyi beside $module"
+      syms=$("$nm" -D --defined-only "$module" | grep -iE ' (vk|volk)[A-Z]' || true)
+      [ -z "$syms" ] || die "the Python module exports Vulkan or volk symbols:"$'\n'"$syms"
+      step python_import env PYTHONPATH="$(dirname "$module")" /usr/bin/python3 -c "
+import numpy as np, morph
+assert morph.__file__ == '$module', morph.__file__
+v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], np.float32)
+t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]], np.uint32)
+assert (morph.Morph(v, 2 * v, t, method='linear').frame(0.5) == 1.5 * v).all()"
+      echo "Python module: installed as $module, imported from there"
+    fi
     path=$prefix
     [ -n "$prefix_path" ] && path="$prefix;$prefix_path"
     step configure "$cmake" "${args[@]}" -DCMAKE_PREFIX_PATH="$path"
