@@ -56,6 +56,10 @@ set_tests_properties(cli.render PROPERTIES LABELS "gpu;cli" TIMEOUT 300 SKIP_RET
 # `morph rig`: frames from a weights CSV, exact neutral and single targets, bad input, GPU against CPU.
 add_test(NAME cli.rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.rig PROPERTIES LABELS "cpu;gpu;cli" TIMEOUT 300)
+# `morph rig` on a Live Link Face–style CSV through an ARKit --map, on the ICT face kit (skips without it).
+add_test(NAME cli.rig_capture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_capture.sh $<TARGET_FILE:morph>
+         ${PROJECT_SOURCE_DIR}/../shared/data)
+set_tests_properties(cli.rig_capture PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # tools/ calls the engine through its public headers only: any #include of an
 # engine/src/ header (or a link to morph_engine_internal) under tools/ fails,
 # naming the file and line.

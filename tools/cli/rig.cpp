@@ -5,6 +5,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -28,7 +29,8 @@ namespace {
 struct RigOptions {
   std::string neutral;
   std::vector<std::string> targets;
-  std::string weights, out_dir;
+  std::string weights, map, out_dir;
+  double timecode_fps = 60.0;
   std::string method = "keyed";
   int plane_count = 12;
   int segments = 2;
@@ -114,6 +116,14 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
     std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
     return 2;
   }
+  if (!o.map.empty() && o.weights.empty()) {
+    std::fprintf(stderr, "morph rig: --map names the columns of a weights CSV: give --weights FILE.csv too\n");
+    return 2;
+  }
+  if (!(o.timecode_fps >= 1.0 && o.timecode_fps <= 1000.0)) {
+    std::fprintf(stderr, "morph rig: --timecode-fps must be 1 to 1000 (got %g)\n", o.timecode_fps);
+    return 2;
+  }
   if (o.device != "cpu" && o.device != "gpu") {
     std::fprintf(stderr, "morph rig: --device must be cpu or gpu (got '%s')\n", o.device.c_str());
     return 2;
@@ -150,7 +160,14 @@ Status readRigInputs(const RigOptions& o, RigInputs* in) {
   std::vector<std::string> names;
   for (const NamedMesh& t : in->targets) names.push_back(t.name);
   if (!o.weights.empty()) {
-    if (Status s = readRigWeights(o.weights, names, &in->weights); !s) return s;
+    RigNameMap map;
+    RigWeightsOptions options;
+    options.timecode_fps = o.timecode_fps;
+    if (!o.map.empty()) {
+      if (Status s = readRigNameMap(o.map, &map); !s) return s;
+      options.map = &map;
+    }
+    if (Status s = readRigWeights(o.weights, names, &in->weights, options); !s) return s;
   } else if (isGltf(o.neutral)) {
     if (Status s = readGltfRigWeights(o.neutral, &in->weights); !s)
       return Status::failure(s.message + " (give --weights)");
@@ -191,18 +208,39 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigWeights& wei
     }
     *eval_total += msSince(t1);
     const std::string path = out + "/" + frameName(f);
-    char comment[96];
+    char comment[128];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
                   o.method.c_str());
+    if (!weights.times.empty())
+      std::snprintf(comment + std::strlen(comment), sizeof comment - std::strlen(comment), ", time %.6f s",
+                    weights.times[f]);
     if (Status s = writeObj(path, shape, rig.triangles, comment); !s)
       return Status::failure(o.out_dir + "/" + frameName(f) + ": cannot write");
   }
   return Status::success();
 }
 
+/// report.json's "inputs": the files read.
+nlohmann::ordered_json inputsReport(const RigOptions& o) {
+  nlohmann::ordered_json in = {{"neutral", o.neutral},
+                               {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}};
+  if (!o.map.empty()) in["map"] = o.map;
+  return in;
+}
+
+/// report.json's "weights": what the CSV's time and ignored columns gave.
+nlohmann::ordered_json weightsReport(const RigWeights& weights) {
+  nlohmann::ordered_json time_column;  // null without one
+  if (!weights.time_column.empty()) time_column = weights.time_column;
+  return {{"time_column", time_column},
+          {"frame_times_s", weights.times},
+          {"ignored_columns", weights.ignored_columns}};
+}
+
 /// report.json of `morph rig`.
 nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std::vector<std::string>& target_files,
-                                 const std::string& device, size_t frames, double preprocess_ms, double eval_total) {
+                                 const RigWeights& weights, const std::string& device, size_t frames,
+                                 double preprocess_ms, double eval_total) {
   nlohmann::ordered_json target_list = nlohmann::ordered_json::array();
   for (size_t k = 0; k < rig.targets.size(); ++k)
     target_list.push_back({{"name", rig.targets[k].name},
@@ -210,11 +248,12 @@ nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std:
                            {"moved_vertices", rig.targets[k].vertices.size()},
                            {"plane", rig.targets[k].plane}});
   return {
-      {"inputs", {{"neutral", o.neutral}, {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}}},
+      {"inputs", inputsReport(o)},
       {"method", o.method},
       {"segments", rig.segments},
       {"device", device},
       {"frames", frames},
+      {"weights", weightsReport(weights)},
       {"vertices", rig.vertexCount()},
       {"triangles", rig.triangles.size()},
       {"entries", rig.entryCount()},
@@ -233,6 +272,7 @@ int runRig(const RigOptions& o) {
   std::vector<std::string> input_files = o.targets;
   input_files.push_back(o.neutral);
   input_files.push_back(o.weights);
+  if (!o.map.empty()) input_files.push_back(o.map);
   OutputCommit outputs(input_files);
   std::string out;
   if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &out); !s)
@@ -256,8 +296,9 @@ int runRig(const RigOptions& o) {
   auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
   if (Status s = writeRigFrames(o, rig, in.weights, gpu.get(), out, *progress, &eval_total); !s)
     return fail(s.message);
-  const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
-                                                  frames, preprocess_ms, eval_total);
+  const nlohmann::ordered_json report = rigReport(o, rig, in.target_files, in.weights,
+                                                  gpu ? gpu->describe() : std::string("cpu"), frames, preprocess_ms,
+                                                  eval_total);
   if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
     return fail(o.out_dir + "/report.json: cannot write");
   if (Status s = checkInterrupted(); !s) return fail(s.message);
@@ -287,6 +328,13 @@ void registerRig(CLI::App& app, int* exit_code) {
                   "CSV: a header row of target names (file stems; unnamed targets weigh 0), then one row of "
                   "weights in [0, 1] per frame (default for a glTF input: its weights animation, one frame per "
                   "keyframe)");
+  cmd->add_option("--map", o->map,
+                  "with --weights: a CSV of COLUMN,TARGET lines mapping the weights CSV's column names (e.g. ARKit's "
+                  "eyeBlinkLeft, ignoring case) to target names (eyeBlink_L); COLUMN alone ignores the column "
+                  "(docs/rigs.md)");
+  cmd->add_option("--timecode-fps", o->timecode_fps,
+                  "frames per second of a Timecode column's HH:MM:SS:FF (Live Link Face), 1 to 1000")
+      ->capture_default_str();
   cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json")->required();
   cmd->add_option("--method", o->method,
                   "every target's arcs: keyed (default: an ARAP interpolation per target, --segments records per "
