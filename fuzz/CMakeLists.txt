@@ -20,7 +20,7 @@ target_link_libraries(morph_engine_fuzz PUBLIC glm::glm SuiteSparse::CHOLMOD ${C
 target_compile_options(morph_engine_fuzz PRIVATE -fsanitize=fuzzer-no-link ${morph_fuzz_sanitizers})
 
 set(morph_fuzzers "")
-foreach(name obj ply gltf plan)
+foreach(name obj ply gltf plan weights)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE morph_engine_fuzz)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer ${morph_fuzz_sanitizers} -Wall -Wextra)

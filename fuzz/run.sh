@@ -13,7 +13,7 @@ build=${1:?usage: fuzz/run.sh BUILD_DIR [SECONDS_EACH] [TARGET...]}
 seconds=${2:-30}
 shift $(( $# >= 2 ? 2 : 1 ))
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(obj ply gltf plan)
+[ ${#targets[@]} -eq 0 ] && targets=(obj ply gltf plan weights)
 status=0
 for t in "${targets[@]}"; do
   exe=$build/fuzz/fuzz_$t
