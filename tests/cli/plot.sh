@@ -22,6 +22,7 @@ check "SVG: every method in the legend" '(for m in linear paper keyed arap "lerp
 check "SVG: axis labels" 'grep -q ">t</text>" v.svg && grep -q ">volume, % of (V0 + V1)/2</text>" v.svg'
 check "SVG: tick numbers" 'grep -q ">0.5</text>" v.svg && grep -q ">100</text>" v.svg'
 check "linear loses half the volume, the circular methods none" 'grep -q "linear 50.00 %, paper 0.00 %, keyed 0.00 %, arap 0.00 %" stdout'
+check "SVG: the default title names the files, not their folders" 'grep -q ">Volume over time: a.obj → b.obj<" v.svg && ! grep -q "$PWD" v.svg'
 check "nothing else written" '[ "$(ls -A | sort | tr "\n" " ")" = "a.obj b.obj stderr stdout v.png v.svg " ]'
 
 # --method: one polyline per method asked for (plus lerp), in the legend, and
@@ -36,6 +37,7 @@ check "--method arap alone: no plane" '"$morph" plot a.obj b.obj -o one.png --sv
 rm -f all.* two.* one.*
 check "help lists --method with its default" '"$morph" plot --help | grep -q -- "--method TEXT=linear,paper,keyed,arap"'
 
+check "--title" '"$morph" plot a.obj b.obj -o t.png --svg t.svg -n 5 --title "My volume chart" >/dev/null && grep -q ">My volume chart<" t.svg && ! grep -q ">Volume over time" t.svg' && rm -f t.png t.svg
 check "--size" '"$morph" plot a.obj b.obj -o small.png --size 640x400 -n 5 >/dev/null && is_png small.png && [ "$(u32 small.png 16)" -eq 640 ] && [ "$(u32 small.png 20)" -eq 400 ] && [ ! -e small.svg ]'
 check "help lists options with defaults" '"$morph" plot --help | grep -q -- "--size TEXT=960x600" && "$morph" plot --help | grep -q -- "-n,--frames INT=61"'
 

@@ -25,6 +25,16 @@ check "help lists options with defaults" '"$morph" render --help > help && grep 
 check "demo draws render.png per case" '"$morph" demo -q -o demo >/dev/null && (for c in rod cube tilted tongue; do is_png demo/$c/render.png && [ "$(u32 demo/$c/render.png 16)" -eq 960 ] || exit 1; done)'
 rm -rf demo
 
+# --title, the short default title (file names), --diff, and the bitmap font
+# when DejaVu Sans is absent (one note on stderr, a picture all the same).
+mkdir -p deep/folder && cp a.obj deep/folder/from.obj
+check "--diff arap: the summary gives the largest distance" '"$morph" render deep/folder/from.obj b.obj -o d.png --method linear --diff arap --size 640x300 >stdout 2>stderr && [ ! -s stderr ] && grep -q "distance to arap up to 0\.[0-9]" stdout && is_png d.png'
+check "--diff keyed against keyed: distance 0" '"$morph" render a.obj b.obj -o d.png --method keyed --diff keyed --size 640x300 >stdout && grep -q "distance to keyed up to 0, " stdout'
+check "--title" '"$morph" render a.obj b.obj -o d.png --title "my morph" --size 640x300 -q 2>stderr && [ ! -s stderr ] && is_png d.png'
+check "without the font: a note and the bitmap font" 'MORPH_FONT=/nonexistent/font.ttf "$morph" render a.obj b.obj -o f.png --size 640x300 >stdout 2>stderr && [ "$(wc -l < stderr)" -eq 1 ] && grep -q "/nonexistent/font.ttf: cannot open.*bitmap font" stderr && is_png f.png'
+check "help lists --title and --diff" '"$morph" render --help | grep -q -- "--title" && "$morph" render --help | grep -q -- "--diff"'
+rm -rf deep d.png f.png
+
 # Bad input: one line naming the file or option, non-zero exit, no picture.
 bad "missing file" "missing.obj" missing.obj b.obj -o out.png
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > tri.obj
@@ -45,6 +55,7 @@ bad "bad planes" "--planes" a.obj b.obj -o out.png --planes 4
 bad "bad normals" "--normals" a.obj b.obj -o out.png --normals nope
 bad "no such Vulkan device" "no-such-device-xyz" a.obj b.obj -o out.png --vk-device no-such-device-xyz
 bad "no second mesh" "a.obj: needs a second mesh" a.obj -o out.png
+bad "unknown --diff method" "--diff must be one of" a.obj b.obj -o out.png --diff curvy
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

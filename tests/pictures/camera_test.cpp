@@ -137,5 +137,39 @@ TEST(RenderCamera, APointGetsAUnitHalfHeight) {
   EXPECT_TRUE(std::isfinite(project(c, {1, 1, 1}).z));
 }
 
+// The octahedron's six vertices (±1 on each axis) seen iso: its bounding
+// box's corners (±1, ±1, ±1) reach √(2/3)·√2 ≈ 1.155 on screen, the vertices
+// only √(2/3) ≈ 0.816 across (the ±x vertex: |(1, 0, 0) · right| = 1/√2 ≈
+// 0.707, up: √(2/3)). framePoints fits the vertices: the farthest touches
+// 1 − margin; frameBox leaves them well inside.
+TEST(RenderCamera, FramePointsFitsTheMeshNotItsBox) {
+  const std::vector<glm::vec3> octahedron = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const double margin = 0.04;
+  auto reach = [&](const Camera& c) {
+    double r = 0;
+    for (const glm::vec3& p : octahedron) {
+      const glm::dvec4 q = project(c, glm::dvec3(p));
+      r = std::max({r, std::abs(q.x), std::abs(q.y)});
+      EXPECT_GE(q.z, 0.0);
+      EXPECT_LE(q.z, 1.0);
+    }
+    return r;
+  };
+  const double fitted = reach(framePoints({&octahedron}, View::Iso, 1.0, margin));
+  EXPECT_NEAR(fitted, 1.0 - margin, 1e-6);
+  const double boxed = reach(frameBox({-1, -1, -1}, {1, 1, 1}, View::Iso, 1.0, margin));
+  // Box: half-height max(hv, hu) over the corners = 2·√(2/3) ≈ 1.633 (up) → the vertices' 0.816 at half of it.
+  EXPECT_NEAR(boxed, (1.0 - margin) * std::sqrt(2.0 / 3.0) / (2.0 * std::sqrt(2.0 / 3.0)), 1e-6);
+  // Off-centre points are centred: the extent's middle lands on the screen's.
+  const std::vector<glm::vec3> shifted = {{10, 0, 0}, {12, 0, 0}, {11, 3, 0}};
+  const Camera c = framePoints({&shifted}, View::Front, 2.0, 0.0);
+  EXPECT_NEAR(project(c, {11, 1.5, 0}).x, 0.0, 1e-6);
+  EXPECT_NEAR(project(c, {11, 1.5, 0}).y, 0.0, 1e-6);
+  EXPECT_NEAR(project(c, {11, 3, 0}).y, -1.0, 1e-6);  // y is the larger (3 against 2 / aspect 2): touches
+  // No points: as frameBox of the origin.
+  const Camera none = framePoints({}, View::Front, 1.0, 0.1);
+  EXPECT_NEAR(project(none, {0, 0, 0}).x, 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace morph::tools

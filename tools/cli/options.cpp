@@ -1,6 +1,8 @@
 // tools/cli/options.cpp — option values shared by the subcommands.
 #include "options.h"
 
+#include <filesystem>
+
 #include <cstdio>
 
 #include "morph/morph.h"
@@ -36,6 +38,12 @@ Status planOptionsFrom(const PairCli& cli, PlanOptions* out) {
   }
   *out = o;
   return Status::success();
+}
+
+std::string pairTitle(const RunOptions& input) {
+  const std::string from = std::filesystem::path(input.from).filename().string();
+  if (input.to.empty()) return from + " (target " + input.target + ")";
+  return from + " \u2192 " + std::filesystem::path(input.to).filename().string();
 }
 
 Status parseSize(const std::string& text, int min_w, int min_h, int max_w, int max_h, int* w, int* h) {

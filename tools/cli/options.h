@@ -30,6 +30,10 @@ void addPairOptions(CLI::App* cmd, PairCli* o);
 /// naming the option, leaving *out untouched.
 Status planOptionsFrom(const PairCli& cli, PlanOptions* out);
 
+/// A picture's default title for the pair: the inputs' file names, not their
+/// folders — "from.obj → to.obj", or "rig.glb (target smile)" for a glTF.
+std::string pairTitle(const RunOptions& input);
+
 /// "WxH" (or "WXH") with min_w ≤ W ≤ max_w and min_h ≤ H ≤ max_h → *w, *h.
 /// Fails with a one-line message naming --size and the bounds.
 Status parseSize(const std::string& text, int min_w, int min_h, int max_w, int max_h, int* w, int* h);

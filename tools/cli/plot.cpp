@@ -11,6 +11,7 @@
 
 #include "canvas.h"
 #include "commands.h"
+#include "font.h"
 #include "options.h"
 #include "output_commit.h"
 #include "morph/morph.h"
@@ -123,7 +124,7 @@ namespace {
 
 struct PlotCli {
   PairCli pair;
-  std::string png, svg, size = "960x600", methods = "linear,paper,keyed,arap";
+  std::string png, svg, size = "960x600", methods = "linear,paper,keyed,arap", title;
   int frames = 61;
 };
 
@@ -160,11 +161,11 @@ int runPlot(const PlotCli& o) {
   VolumeCurves curves;
   if (Status s = volumeCurves(pair, plan_options, methods, o.frames, &curves); !s)
     return fail(1, explainArapFailure(s, o.pair.input.from).message);
-  std::string title = "Volume over time: " + o.pair.input.from;
-  title += o.pair.input.to.empty() ? " (target " + o.pair.input.target + ")" : " -> " + o.pair.input.to;
+  const std::string title = o.title.empty() ? "Volume over time: " + pairTitle(o.pair.input) : o.title;
   if (Status s = writeChart(volumeChart(curves, title, width, height), png, svg); !s)
     return fail(1, outputs.shown(s.message));
   if (Status s = outputs.commit(); !s) return fail(1, s.message);
+  if (const std::string note = pictureFontNote(); !note.empty()) std::fprintf(stderr, "morph plot: %s\n", note.c_str());
 
   std::printf("morph plot: %s%s%s: %d frames, plane %s; max volume deviation", o.png.c_str(),
               o.svg.empty() ? "" : " and ", o.svg.c_str(), o.frames, curves.plane.c_str());
@@ -191,6 +192,8 @@ void registerPlot(CLI::App& app, int* exit_code) {
                       " (arap: one sparse solve per frame)")
       ->capture_default_str();
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
+  cmd->add_option("--title", o->title,
+                  "the chart's title (default: \"Volume over time: FROM → TO\", file names only); cut with … to fit");
   cmd->callback([o, exit_code] { *exit_code = runPlot(*o); });
 }
 

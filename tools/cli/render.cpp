@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "filmstrip.h"
+#include "font.h"
 #include "morph/io.h"
 #include "morph/vk/context.h"
 #include "interrupt.h"
@@ -19,7 +20,7 @@ namespace {
 struct RenderCli {
   PairCli pair;
   std::string png, methods = "linear,paper,keyed,arap", view = "iso", size = "1280x860";
-  std::string vk_device;
+  std::string vk_device, title, diff;
   int frames = 5;
   bool validation = false, quiet = false;
 };
@@ -35,6 +36,11 @@ int runRender(const RenderCli& o) {
   if (Status s = parseMethodList(o.methods, &options.methods); !s) return fail(2, "--method: " + s.message);
   if (o.frames < 2 || o.frames > 16) return fail(2, "-n must be between 2 and 16 (got " + std::to_string(o.frames) + ")");
   options.frames = o.frames;
+  if (!o.diff.empty()) {
+    if (!parseMethod(o.diff, &options.diff_method))
+      return fail(2, "--diff must be one of " + methodNames() + " (got '" + o.diff + "')");
+    options.diff = true;
+  }
   if (!parseView(o.view, &options.view))
     return fail(2, "--view must be front, side, top or iso (got '" + o.view + "')");
   if (Status s = parseSize(o.size, 160, 120, 8192, 8192, &options.width, &options.height); !s)
@@ -52,7 +58,7 @@ int runRender(const RenderCli& o) {
   if (Status s = outputs.addFile("-o", o.png, &png); !s) return fail(outputs.failureCode(), s.message);
   MeshPair pair;
   if (Status s = loadPair(in, &pair); !s) return fail(1, s.message);
-  options.title = in.from + (in.to.empty() ? " (target " + in.target + ")" : " -> " + in.to);
+  options.title = o.title.empty() ? pairTitle(in) : o.title;
 
   vk::ContextOptions context_options;
   context_options.device = o.vk_device;
@@ -75,10 +81,16 @@ int runRender(const RenderCli& o) {
   if (Status s = checkInterrupted(); !s) return fail(1, o.png + ": " + s.message);
   if (Status s = writeFileAtomic(png, picture.png); !s) return fail(1, outputs.shown(s.message));
   if (Status s = outputs.commit(); !s) return fail(1, s.message);
-  if (!o.quiet)
-    std::printf("morph render: %s: %dx%d, %zu rows x %d frames + superimposed, view %s, plane %s, on %s\n",
+  if (const std::string note = pictureFontNote(); !note.empty()) std::fprintf(stderr, "morph render: %s\n", note.c_str());
+  if (!o.quiet) {
+    char diff[128] = "";
+    if (options.diff)
+      std::snprintf(diff, sizeof diff, ", distance to %s up to %.3g", options.diff_method.name(),
+                    picture.diff_max);
+    std::printf("morph render: %s: %dx%d, %zu rows x %d frames + superimposed, view %s, plane %s%s, on %s\n",
                 o.png.c_str(), picture.width, picture.height, options.methods.size(), options.frames,
-                toString(options.view), picture.plane.c_str(), context->deviceName().c_str());
+                toString(options.view), picture.plane.c_str(), diff, context->deviceName().c_str());
+  }
   return 0;
 }
 
@@ -98,6 +110,11 @@ void registerRender(CLI::App& app, int* exit_code) {
   cmd->add_option("--view", o->view, "camera direction: front (along -z), side (along -x), top (along -y), iso")
       ->capture_default_str();
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
+  cmd->add_option("--title", o->title,
+                  "the picture's title (default: \"FROM → TO\", file names only); smaller, then cut with … to fit");
+  cmd->add_option("--diff", o->diff,
+                  "colour each vertex by its distance to this method's vertex at the same t (e.g. arap; one of " +
+                      methodNames() + "), a scale from 0 to the largest distance, with its legend");
   cmd->add_option("--vk-device", o->vk_device,
                   "Vulkan device index or name substring (default: MORPH_DEVICE, else lavapipe if present, else "
                   "device 0)");

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -41,5 +42,15 @@ struct Camera {
 /// onto [0, 1] with 1 % slack on each side. A box that is a point or flat
 /// facing the camera (no extent on screen) gets a half-height of 1 world unit.
 Camera frameBox(const glm::dvec3& lo, const glm::dvec3& hi, View view, double aspect, double margin = 0.06);
+
+/// The camera looking along `view` that frames `points` (all the points of
+/// every set) as tightly as frameBox frames a box: the centre of their
+/// projections' extent on screen lands on the viewport's centre and the
+/// extremes touch [−(1 − margin), 1 − margin] on one screen axis. Tighter
+/// than frameBox of their bounding box wherever the view is not along a world
+/// axis (iso: the box's corners reach further than the mesh). No points:
+/// frameBox of the origin.
+Camera framePoints(const std::vector<const std::vector<glm::vec3>*>& points, View view, double aspect,
+                   double margin = 0.06);
 
 }  // namespace morph::tools

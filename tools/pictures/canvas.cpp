@@ -2,6 +2,8 @@
 // text and PNG encoding.
 #include "canvas.h"
 
+#include "font.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -49,12 +51,38 @@ std::string asciiText(const std::string& s) {
   return out;
 }
 
-/// Width of ASCII text in font units (stb_easy_font: digits advance 6, caps are 7 high).
-double fontWidth(const std::string& ascii) {
+namespace {
+
+// Capitals are this many font units high (stb_easy_font's).
+constexpr double kCapUnits = 7.0;
+
+double bitmapWidth(const std::string& ascii) {
   if (ascii.empty()) return 0.0;
   std::vector<char> buf(ascii.begin(), ascii.end());
   buf.push_back('\0');
   return std::max(0, stb_easy_font_width(buf.data()) - 1);  // no trailing gap
+}
+
+}  // namespace
+
+double fontWidth(const std::string& utf8, bool bold) {
+  if (const Font* font = pictureFont(bold)) {
+    const bool twice = bold && font == pictureFont(false);  // drawn twice, a little apart (fontText)
+    return font->width(utf8, kCapUnits) + (twice && !utf8.empty() ? 0.06 * kCapUnits : 0.0);
+  }
+  return bitmapWidth(asciiText(utf8)) + (bold && !utf8.empty() ? 0.45 : 0.0);
+}
+
+std::string fitLine(const std::string& utf8, double scale, double avail, bool bold) {
+  if (fontWidth(utf8, bold) * scale <= avail) return utf8;
+  std::string cut = utf8.substr(0, 512);  // no picture shows more; the loop below is quadratic
+  while (!cut.empty()) {
+    size_t end = cut.size() - 1;
+    while (end > 0 && (static_cast<unsigned char>(cut[end]) & 0xC0) == 0x80) --end;  // a whole character
+    cut.erase(end);
+    if (fontWidth(cut + "\u2026", bold) * scale <= avail) break;
+  }
+  return cut + "\u2026";
 }
 
 Canvas::Canvas(int w, int h) : w_(w), h_(h), rgb_(size_t(w) * h * 3, 255.0f), mask_(size_t(w) * h, 0.0f) {}
@@ -112,13 +140,14 @@ void Canvas::stroke(const std::vector<std::array<double, 4>>& segments, double w
 
 void Canvas::text(const std::string& utf8, double x, double y, double scale, Align align, bool vertical,
                   const Rgb& colour, bool bold) {
+  if (pictureFont(false)) return fontText(utf8, x, y, scale, align, vertical, colour, bold);
   const std::string ascii = asciiText(utf8);
   if (ascii.empty()) return;
   std::vector<char> text(ascii.begin(), ascii.end());
   text.push_back('\0');
   std::vector<char> buffer(ascii.size() * 64 * 24 + 64);
   const int quads = stb_easy_font_print(0, 0, text.data(), nullptr, buffer.data(), int(buffer.size()));
-  const double s = scale, w = fontWidth(ascii) * s;
+  const double s = scale, w = fontWidth(utf8, bold) * s;
   const double start = align == Align::Left ? 0.0 : align == Align::Centre ? 0.5 * w : w;
   const int passes = bold ? 2 : 1;  // bold: the same glyphs again, a fraction of a unit to the right
   for (int pass = 0; pass < passes; ++pass) {
@@ -141,6 +170,24 @@ void Canvas::text(const std::string& utf8, double x, double y, double scale, Ali
       }
     }
   }
+}
+
+void Canvas::fontText(const std::string& utf8, double x, double y, double scale, Align align, bool vertical,
+                      const Rgb& colour, bool bold) {
+  const Font* font = pictureFont(bold);
+  const double cap = kCapUnits * scale, w = fontWidth(utf8, bold) * scale;
+  const double start = align == Align::Left ? 0.0 : align == Align::Centre ? 0.5 * w : w;
+  // Horizontal: the pen starts at x − start on the baseline half a capital
+  // below y. Vertical (bottom to top): the text's x runs up the picture and
+  // its y to the right, from the baseline half a capital right of x.
+  const double along = vertical ? y + start : x - start;
+  const int origin = int(std::floor(along)), baseline = int(std::lround((vertical ? x : y) + 0.5 * cap));
+  const int passes = bold && font == pictureFont(false) ? 2 : 1;  // no bold face: the glyphs twice
+  for (int pass = 0; pass < passes; ++pass)
+    font->draw(utf8, along - origin + pass * 0.06 * cap, 0, cap, [&](int gx, int gy, double coverage) {
+      const int px = vertical ? baseline + gy : origin + gx, py = vertical ? origin - 1 - gx : baseline + gy;
+      if (px >= 0 && py >= 0 && px < w_ && py < h_) blend(px, py, colour, coverage);
+    });
 }
 
 void Canvas::blend(int x, int y, const Rgb& c, double a) {

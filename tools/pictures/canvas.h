@@ -1,10 +1,11 @@
 // tools/pictures/canvas.h — an RGB picture in memory for the tools' PNGs (`morph plot`,
-// `morph render`): anti-aliased rectangles and strokes, bitmap text from
-// stb_easy_font, PNG encoding by stb_image_write (both from Debian's
-// libstb-dev).
+// `morph render`): anti-aliased rectangles and strokes, anti-aliased text in
+// DejaVu Sans (tools/pictures/font.h), PNG encoding by stb_image_write
+// (Debian's libstb-dev).
 //
-// Text is ASCII: the bitmap font has nothing else, so "°" becomes " deg",
-// "−" and dashes "-", "×" "x", and other non-ASCII characters "?".
+// Without the font file, text falls back to stb_easy_font's bitmap font,
+// which is ASCII only: "°" becomes " deg", "−" and dashes "-", "×" "x", and
+// other non-ASCII characters "?".
 #pragma once
 
 #include <array>
@@ -24,9 +25,15 @@ enum class Align { Left, Centre, Right };
 /// spelled out (see above); control characters become spaces.
 std::string asciiText(const std::string& utf8);
 
-/// Width of ASCII text in font units (stb_easy_font: digits advance 6, caps
-/// are 7 high), without the trailing gap; 0 for "".
-double fontWidth(const std::string& ascii);
+/// Width of a line of text (UTF-8) in font units, capitals being 7 units
+/// high (stb_easy_font's units: its digits advance 6), as Canvas::text draws
+/// it with the font in use (`bold`: its bold face); 0 for "".
+double fontWidth(const std::string& utf8, bool bold = false);
+
+/// `utf8` as one line at most `avail` pixels wide at `scale` pixels per font
+/// unit (`bold`: in the bold face): itself when it fits, else its start
+/// (whole characters) and "…".
+std::string fitLine(const std::string& utf8, double scale, double avail, bool bold = false);
 
 /// A width × height RGB picture, every pixel starting white. Coordinates are
 /// pixels, x to the right and y down; pixel (x, y) covers [x, x+1) × [y, y+1).
@@ -45,7 +52,7 @@ class Canvas {
   void stroke(const std::vector<std::array<double, 4>>& segments, double width, const Rgb& c,
               double clip_x0 = -1e30, double clip_y0 = -1e30, double clip_x1 = 1e30, double clip_y1 = 1e30);
 
-  /// One line of text (UTF-8, drawn as asciiText): `scale` pixels per font
+  /// One line of text (UTF-8; asciiText with the bitmap font): `scale` pixels per font
   /// unit; (x, y) is the anchor, y the vertical centre of the capitals, x the
   /// left end, centre or right end by `align`. `vertical` turns it 90°
   /// counter-clockwise (reads bottom to top); `bold` draws the glyphs twice.
@@ -67,6 +74,9 @@ class Canvas {
   int height() const { return h_; }
 
  private:
+  /// text() in the TrueType font.
+  void fontText(const std::string& utf8, double x, double y, double scale, Align align, bool vertical,
+                const Rgb& colour, bool bold);
   int w_, h_;
   std::vector<float> rgb_, mask_;
 };

@@ -125,26 +125,12 @@ Axis makeAxis(double lo, double hi, int target, bool pad) {
 }
 
 /// Fits one line of text into `avail` pixels: smaller (down to `min_scale`),
-/// then shortened in the middle.
+/// then cut at its end with "…" (fitLine).
 void fitText(std::string* text, double* scale, double avail, double min_scale) {
-  const double w = fontWidth(asciiText(*text));
+  const double w = fontWidth(*text);
   if (w * *scale <= avail) return;
   *scale = std::max(min_scale, avail / std::max(w, 1.0));
-  while (text->size() > 8 && fontWidth(asciiText(*text)) * *scale > avail) {
-    // drop a character from the middle (whole UTF-8 sequences) and mark it
-    std::string& t = *text;
-    size_t mid = t.find("...");
-    if (mid == std::string::npos) {
-      mid = t.size() / 2;
-      while (mid > 0 && (static_cast<unsigned char>(t[mid]) & 0xC0) == 0x80) --mid;
-      t.insert(mid, "...");
-    }
-    size_t cut = mid + 3;
-    size_t len = 1;
-    while (cut + len < t.size() && (static_cast<unsigned char>(t[cut + len]) & 0xC0) == 0x80) ++len;
-    if (cut >= t.size()) break;
-    t.erase(cut, len);
-  }
+  *text = fitLine(*text, *scale, avail);
 }
 
 /// The axes over the finite points of every series: x exactly, y padded.
@@ -177,10 +163,10 @@ void placePlot(const PlotChart& chart, const Axis& ay, Metrics* m, Scene* s) {
   const double u = m->u, label = m->label;
   double tick_w = 0;
   for (double v : ay.ticks) tick_w = std::max(tick_w, fontWidth(tickLabel(v, ay.step, ay.decimals)) * label);
-  double name_w = fontWidth(asciiText(chart.legend_title)) * label, note_w = fontWidth(asciiText(chart.note_title)) * label;
+  double name_w = fontWidth(chart.legend_title) * label, note_w = fontWidth(chart.note_title) * label;
   for (const PlotSeries& series : chart.series) {
-    name_w = std::max(name_w, fontWidth(asciiText(series.name)) * label);
-    note_w = std::max(note_w, fontWidth(asciiText(series.note)) * label);
+    name_w = std::max(name_w, fontWidth(series.name) * label);
+    note_w = std::max(note_w, fontWidth(series.note) * label);
   }
   m->swatch = 32 * u;
   m->gap = 10 * u;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "canvas.h"
+#include "colour_scale.h"
 #include "morph/morph.h"
 #include "morph/smooth_normals.h"
 #include "raster.h"
@@ -82,7 +83,32 @@ struct StripFrames {
   std::vector<RasterMesh> meshes;  // meshes[r * frames + k]
   glm::dvec3 lo{INFINITY}, hi{-INFINITY};  // their union bounding box
   std::string plane;  // the paper's pipeline's plane, else axis's
+  double diff_max = 0.0;  // with diff: the largest distance to the reference
 };
+
+/// With o.diff: each frame's values, its vertices' distances to `reference`'s
+/// frame at the same t over the largest of them (all 0 when that is 0).
+void diffValues(const Morph& reference, const FilmstripOptions& o, StripFrames* out) {
+  std::vector<std::vector<float>> distances(out->meshes.size());
+  double top = 0.0;
+  for (int k = 0; k < o.frames; ++k) {
+    const std::vector<glm::vec3> ref = reference.frame(float(k) / float(o.frames - 1));
+    for (size_t r = 0; r < o.methods.size(); ++r) {
+      const RasterMesh& mesh = out->meshes[r * o.frames + k];
+      std::vector<float>& d = distances[r * o.frames + k];
+      d.resize(mesh.positions.size());
+      for (size_t i = 0; i < d.size(); ++i) {
+        d[i] = float(glm::length(glm::dvec3(mesh.positions[i]) - glm::dvec3(ref[i])));
+        top = std::max(top, double(d[i]));
+      }
+    }
+  }
+  for (size_t m = 0; m < out->meshes.size(); ++m) {
+    for (float& v : distances[m]) v = top > 0.0 ? float(v / top) : 0.0f;
+    out->meshes[m].values = std::move(distances[m]);
+  }
+  out->diff_max = top;
+}
 
 /// Frames of every row, on the CPU, each from its method's Morph, with
 /// smooth normals.
@@ -91,9 +117,12 @@ Status evaluateFrames(const MeshPair& pair, const PlanOptions& plan_options, con
   const VertexFaces vertex_faces = buildVertexFaces(pair.vertexCount(), pair.triangles);
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
   std::string plane, axis_plane;
-  std::vector<Morph> morphs;  // one plan per kind of centres, shared by the rows that evaluate it
-  if (Status s = Morph::createAll(pair, o.methods, plan_options, &morphs); !s) return s;
-  for (const Morph& morph : morphs) {
+  std::vector<Morph> morphs;  // one per row (and the diff method's last), plans shared by kind of centres
+  std::vector<MethodSpec> methods = o.methods;
+  if (o.diff) methods.push_back(o.diff_method);
+  if (Status s = Morph::createAll(pair, methods, plan_options, &morphs); !s) return s;
+  for (size_t r = 0; r < o.methods.size(); ++r) {
+    const Morph& morph = morphs[r];
     const MethodSpec& m = morph.method();
     if (m.usesPlanes()) plane = morph.plan().report.chosenTrial().plane.name;
     if (m.centres() == Centres::VertexAxis) axis_plane = morph.plan().report.chosenTrial().plane.name;
@@ -112,6 +141,7 @@ Status evaluateFrames(const MeshPair& pair, const PlanOptions& plan_options, con
   }
   if (plane.empty()) plane = axis_plane;
   if (!(lo.x <= hi.x)) lo = hi = glm::dvec3(0.0);  // no vertices
+  if (o.diff) diffValues(morphs.back(), o, out);
   out->lo = lo;
   out->hi = hi;
   out->plane = plane;
@@ -176,18 +206,42 @@ void outlineSilhouettes(const FilmstripLayout& layout, const FilmstripOptions& o
   }
 }
 
-/// Title, subtitle, column headings and row labels.
-void drawStripText(const FilmstripLayout& layout, const FilmstripOptions& o, Canvas* canvas) {
-  const int rows = int(o.methods.size());
-  const int cell = layout.cells[0][0].width;
-  const Rgb text{30, 30, 30}, muted{95, 95, 95};
-  const double title_scale = std::min(2.2, (o.width - 16) / std::max(1.0, fontWidth(asciiText(o.title)) + 0.45));
-  canvas->text(o.title, o.width / 2.0, layout.title_y, title_scale, Align::Centre, false, {0, 0, 0}, true);
+/// The title as drawn and its scale: smaller to fit the width, down to 1.5
+/// pixels per font unit, then cut with "…".
+std::string fitTitle(const std::string& title, int width, double* scale) {
+  const double avail = width - 16.0;
+  *scale = std::clamp(avail / std::max(1.0, fontWidth(title, true)), 1.5, 2.2);
+  return fitLine(title, *scale, avail, true);
+}
+
+/// The line under the title: what the colours mean (with diff, the legend).
+void drawSubtitle(const FilmstripLayout& layout, const FilmstripOptions& o, double diff_max, double diagonal,
+                  Canvas* canvas) {
+  const Rgb muted{95, 95, 95};
+  if (o.diff) {
+    char top[96];
+    std::snprintf(top, sizeof top, "%.3g (%.3g %% of the diagonal)", diff_max,
+                  diagonal > 0 ? 100.0 * diff_max / diagonal : 0.0);
+    const std::string caption = std::string("view ") + toString(o.view) + "; colour: each vertex's distance to " +
+                                o.diff_method.name() + " at the same t";
+    const double scale = std::min(1.5, (o.width - 16) / std::max(1.0, fontWidth(caption + top) + 110.0));
+    drawScaleLegend(canvas, o.width / 2.0, layout.subtitle_y, caption, top, 80 * scale, 6 * scale, scale);
+    return;
+  }
   const std::string subtitle = std::string("view ") + toString(o.view) +
                                ", one camera for all cells; colour by t: blue 0, purple 0.5, orange 1; "
                                "last column: all frames superimposed";
-  const double subtitle_scale = std::min(1.5, (o.width - 16) / std::max(1.0, fontWidth(asciiText(subtitle))));
+  const double subtitle_scale = std::min(1.5, (o.width - 16) / std::max(1.0, fontWidth(subtitle)));
   canvas->text(subtitle, o.width / 2.0, layout.subtitle_y, subtitle_scale, Align::Centre, false, muted);
+}
+
+/// Title, subtitle, column headings and row labels.
+void drawStripText(const FilmstripLayout& layout, const FilmstripOptions& o, const std::string& title,
+                   double title_scale, Canvas* canvas) {
+  const int rows = int(o.methods.size());
+  const int cell = layout.cells[0][0].width;
+  const Rgb text{30, 30, 30};
+  canvas->text(title, o.width / 2.0, layout.title_y, title_scale, Align::Centre, false, {0, 0, 0}, true);
   const double label_scale = std::clamp(cell / 90.0, 1.2, 2.2);
   for (int k = 0; k <= o.frames; ++k) {
     const FilmstripLayout::Rect& c = layout.cells[0][k];
@@ -221,7 +275,9 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   for (const Triangle& tri : pair.triangles)
     for (int c = 0; c < 3; ++c) indices.push_back(tri[c]);
 
-  const Camera camera = frameBox(frames.lo, frames.hi, o.view, 1.0, kFilmstripMargin);
+  std::vector<const std::vector<glm::vec3>*> points;
+  for (const RasterMesh& m : frames.meshes) points.push_back(&m.positions);
+  const Camera camera = framePoints(points, o.view, 1.0, kFilmstripMargin);
   const std::vector<RasterDraw> draws = cellDraws(layout, camera, o);
   std::unique_ptr<Rasteriser> raster;
   if (Status s = Rasteriser::create(context, o.width, o.height, &raster); !s) return s;
@@ -235,7 +291,10 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
       const uint8_t* p = &rgba[(size_t(y) * o.width + x) * 4];
       if (p[0] != 255 || p[1] != 255 || p[2] != 255) canvas.blend(x, y, {p[0], p[1], p[2]}, 1.0);
     }
-  drawStripText(layout, o, &canvas);
+  double title_scale = 1.0;
+  const std::string title = fitTitle(o.title, o.width, &title_scale);
+  drawStripText(layout, o, title, title_scale, &canvas);
+  drawSubtitle(layout, o, frames.diff_max, glm::length(frames.hi - frames.lo), &canvas);
 
   Filmstrip result;
   result.width = o.width;
@@ -246,6 +305,8 @@ Status renderFilmstrip(vk::Context& context, const MeshPair& pair, const PlanOpt
   result.plane = frames.plane;
   result.box_lo = frames.lo;
   result.box_hi = frames.hi;
+  result.title = title;
+  result.diff_max = frames.diff_max;
   *out = std::move(result);
   return Status::success();
 }

@@ -7,10 +7,13 @@
 // definition of the result), normals from morph/smooth_normals.h; the
 // surfaces are drawn by tools/raster.h on the Vulkan device. One orthographic
 // camera (tools/camera.h) frames the union bounding box of every frame of
-// every row, so that sizes compare across the whole picture. Frame k is
-// coloured by t_k (blue at t = 0, purple at 0.5, orange at 1); the
-// superimposed cell draws every frame translucent (each hidden only by
-// itself) and outlines each frame's silhouette in its colour.
+// every row as tightly as their projections allow, so that sizes compare
+// across the whole picture. Frame k is coloured by t_k (blue at t = 0, purple
+// at 0.5, orange at 1), or with `diff` each vertex by its distance to the
+// diff method's vertex at the same t (tools/pictures/colour_scale.h, one
+// scale for the whole picture, its legend under the title); the superimposed
+// cell draws every frame translucent (each hidden only by itself), coloured
+// as in its own cell, and outlines each frame's silhouette in its colour by t.
 #pragma once
 
 #include <array>
@@ -41,7 +44,9 @@ struct FilmstripOptions {
   int frames = 5;          ///< frame cells per row, t_k = k/(frames − 1); 2 … 16
   View view = View::Iso;
   int width = 1280, height = 860;  ///< the picture, pixels
-  std::string title;       ///< top line (UTF-8; drawn as ASCII)
+  std::string title;       ///< top line (UTF-8), made smaller and then cut with "…" to fit
+  bool diff = false;       ///< colour the frames by their distance to diff_method's
+  MethodSpec diff_method;  ///< with diff: the reference method (e.g. arap)
 };
 
 /// Where everything goes in a width × height picture, pixels, y down.
@@ -71,7 +76,9 @@ struct Filmstrip {
   std::string png;            ///< the same picture as a PNG file's bytes
   FilmstripLayout layout;
   std::string plane;          ///< the transformation plane the paper's pipeline chose
-  glm::dvec3 box_lo{0.0}, box_hi{0.0};  ///< the framed union bounding box
+  glm::dvec3 box_lo{0.0}, box_hi{0.0};  ///< the union bounding box of the frames
+  std::string title;          ///< the title as drawn (cut to fit)
+  double diff_max = 0.0;      ///< with diff: the largest distance (world units), the scale's top
 };
 
 /// Builds the plans for `pair` with `plan_options` (its centres are set per

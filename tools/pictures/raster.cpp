@@ -347,7 +347,8 @@ void uploadMeshes(const std::vector<uint32_t>& indices, const std::vector<Raster
     const RasterMesh& mesh = meshes[k];
     for (size_t i = 0; i < mesh.positions.size(); ++i, f += 8) {
       const glm::vec3 &p = mesh.positions[i], &n = mesh.normals[i];
-      const float v[8] = {p.x, p.y, p.z, 1.0f, n.x, n.y, n.z, 0.0f};
+      const float value = mesh.values.empty() ? 0.0f : 1.0f + std::clamp(mesh.values[i], 0.0f, 1.0f);
+      const float v[8] = {p.x, p.y, p.z, 1.0f, n.x, n.y, n.z, value};
       std::memcpy(f, v, sizeof v);
     }
   }
@@ -411,6 +412,9 @@ Status Rasteriser::Impl::checkDraws(const std::vector<uint32_t>& indices, const 
     if (mesh.normals.size() != mesh.positions.size())
       return Status::failure("raster: mesh " + std::to_string(k) + " has " + std::to_string(mesh.positions.size()) +
                              " positions but " + std::to_string(mesh.normals.size()) + " normals");
+    if (!mesh.values.empty() && mesh.values.size() != mesh.positions.size())
+      return Status::failure("raster: mesh " + std::to_string(k) + " has " + std::to_string(mesh.positions.size()) +
+                             " positions but " + std::to_string(mesh.values.size()) + " values");
     if (!indices.empty() && max_index >= mesh.positions.size())
       return Status::failure("raster: index " + std::to_string(max_index) + " is beyond mesh " + std::to_string(k) +
                              "'s " + std::to_string(mesh.positions.size()) + " vertices");

@@ -32,8 +32,12 @@ namespace morph::tools {
 
 /// Per-vertex data of one drawn shape; `normals` need not be unit length (a
 /// zero normal is drawn with the ambient term only). Both the same size.
+/// `values`, when not empty (one per vertex, in [0, 1]), colour the vertices
+/// by the colour scale (tools/pictures/colour_scale.h) instead of the draw's
+/// colour.
 struct RasterMesh {
   std::vector<glm::vec3> positions, normals;
+  std::vector<float> values;
 };
 
 /// One mesh drawn into one viewport rectangle.
