@@ -3,6 +3,7 @@
 // one weight vector per row.
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "csv.h"
@@ -159,9 +160,11 @@ std::string parseTimecode(const std::string& f, double fps, double* seconds) {
   const std::string shown = "'" + io_detail::printable(f, 40) + "'";
   if (!ok) return shown + " is not a timecode HH:MM:SS:FF[.ffff]";
   if (h > 23 || m > 59 || s > 59) return shown + " is not a time of day";
-  if (double(frame) >= fps)
-    return shown + ": frame " + std::to_string(frame) + " is not below the timecode's " + std::to_string(int(fps)) +
-           " frames per second";
+  if (double(frame) >= fps) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", fps);
+    return shown + ": frame " + std::to_string(frame) + " is not below the timecode's " + rate + " frames per second";
+  }
   *seconds = double(h * 3600 + m * 60 + s) + (double(frame) + sub) / fps;
   return "";
 }

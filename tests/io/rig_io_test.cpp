@@ -77,6 +77,10 @@ TEST(RigIo, LiveLinkFaceColumnsAndTimes) {
   fps30.timecode_fps = 30;
   ASSERT_TRUE(parseRigWeights("w.csv", csv, kNames, &w, fps30).ok());
   EXPECT_NEAR(w.times[1], 1.0 / 30.0, 1e-9);
+  RigWeightsOptions ntsc;
+  ntsc.timecode_fps = 29.97;
+  EXPECT_EQ(parseRigWeights("w.csv", "Timecode,jawOpen\n01:00:00:30,0\n", kNames, &w, ntsc).message,
+            "w.csv:2: column 1: '01:00:00:30': frame 30 is not below the timecode's 29.97 frames per second");
   // Past midnight; a seconds column.
   ASSERT_TRUE(parse("timecode,jawOpen\n23:59:59:59,0\n00:00:00;01,1\n", &w).ok());
   EXPECT_NEAR(w.times[1], 2.0 / 60.0, 1e-9);
