@@ -38,6 +38,8 @@ rm -f all.* two.* one.*
 check "help lists --method with its default" '"$morph" plot --help | grep -q -- "--method TEXT=linear,paper,keyed,arap"'
 
 check "--title" '"$morph" plot a.obj b.obj -o t.png --svg t.svg -n 5 --title "My volume chart" >/dev/null && grep -q ">My volume chart<" t.svg && ! grep -q ">Volume over time" t.svg' && rm -f t.png t.svg
+long=$(printf 'a long title %.0s' $(seq 40))
+check "a long --title is cut at its end with …" '"$morph" plot a.obj b.obj -o t.png --svg t.svg -n 5 --title "$long" >/dev/null && grep -q ">a long title a long title .*…</text>" t.svg && ! grep -qF ">$long<" t.svg' && rm -f t.png t.svg
 check "--size" '"$morph" plot a.obj b.obj -o small.png --size 640x400 -n 5 >/dev/null && is_png small.png && [ "$(u32 small.png 16)" -eq 640 ] && [ "$(u32 small.png 20)" -eq 400 ] && [ ! -e small.svg ]'
 check "help lists options with defaults" '"$morph" plot --help | grep -q -- "--size TEXT=960x600" && "$morph" plot --help | grep -q -- "-n,--frames INT=61"'
 

@@ -42,6 +42,7 @@ std::string asciiText(const std::string& s) {
     else if (seq == "\xC3\x97") out += 'x';
     else if (seq == "\xC2\xB7") out += '*';
     else if (seq == "\xE2\x80\xA6") out += "...";
+    else if (seq == "\xE2\x86\x92") out += "->";
     else if (seq.size() == 3 && seq[0] == '\xE2' && seq[1] == '\x82' && (unsigned char)seq[2] >= 0x80 &&
              (unsigned char)seq[2] <= 0x89)
       out += char('0' + ((unsigned char)seq[2] - 0x80));  // subscript digits

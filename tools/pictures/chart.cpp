@@ -125,12 +125,12 @@ Axis makeAxis(double lo, double hi, int target, bool pad) {
 }
 
 /// Fits one line of text into `avail` pixels: smaller (down to `min_scale`),
-/// then cut at its end with "…" (fitLine).
-void fitText(std::string* text, double* scale, double avail, double min_scale) {
-  const double w = fontWidth(*text);
+/// then cut at its end with "…" (fitLine); `bold`: as drawn in bold.
+void fitText(std::string* text, double* scale, double avail, double min_scale, bool bold = false) {
+  const double w = fontWidth(*text, bold);
   if (w * *scale <= avail) return;
   *scale = std::max(min_scale, avail / std::max(w, 1.0));
-  *text = fitLine(*text, *scale, avail);
+  *text = fitLine(*text, *scale, avail, bold);
 }
 
 /// The axes over the finite points of every series: x exactly, y padded.
@@ -183,7 +183,7 @@ void addTitles(const PlotChart& chart, const Metrics& m, Scene* s) {
   const double u = m.u;
   std::string title = chart.title, subtitle = chart.subtitle;
   double title_scale = 2.5 * u, sub_scale = 1.75 * u;
-  fitText(&title, &title_scale, chart.width - 30 * u, 1.0);
+  fitText(&title, &title_scale, chart.width - 30 * u, 1.0, true);
   fitText(&subtitle, &sub_scale, chart.width - 30 * u, 1.0);
   s->texts.push_back({title, chart.width / 2.0, 24 * u, title_scale, Align::Centre, false, kBlack, true});
   if (!subtitle.empty()) s->texts.push_back({subtitle, chart.width / 2.0, 50 * u, sub_scale, Align::Centre, false, kMuted});
