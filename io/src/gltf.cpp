@@ -370,6 +370,14 @@ Status readWeightsAnimation(const std::string& path, RigWeights* out) {
         }
         w.frames.push_back(std::move(frame));
       }
+      // The keyframes' times, from the first, where they are what glTF
+      // requires (finite, increasing; else the frames are just in order).
+      bool ordered = true;
+      for (size_t f = 0; f < keys && ordered; ++f) ordered = std::isfinite(times[f]) && (f == 0 || times[f] > times[f - 1]);
+      if (ordered) {
+        for (size_t f = 0; f < keys; ++f) w.times.push_back(times[f] - times[0]);
+        w.time_column = where + " input";
+      }
       *out = std::move(w);
       return Status::success();
     }

@@ -168,6 +168,8 @@ TEST_F(IoTest, GltfRigWeightsComeFromItsAnimation) {
   EXPECT_EQ(w.frames[0], (std::vector<float>{0, 0}));
   EXPECT_EQ(w.frames[1], (std::vector<float>{1, 0}));
   EXPECT_EQ(w.frames[2], (std::vector<float>{0.25f, 0.5f}));
+  EXPECT_EQ(w.times, (std::vector<double>{0.0, 1.0, 2.0}));  // the keyframes at 0, 1 and 2 s
+  EXPECT_EQ(w.time_column, "animation 0 input");
   // CUBICSPLINE: (in-tangent, value, out-tangent) per keyframe, 2 weights each.
   const std::string c = write("cubic.gltf", animatedQuad({9, 9, 0.5f, 0.125f, 9, 9, 7, 7, 1, 0, 7, 7, 5, 5, 0, 1, 5, 5},
                                                          "CUBICSPLINE"));

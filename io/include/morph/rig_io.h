@@ -93,7 +93,9 @@ Status readRigWeights(const std::string& path, const std::vector<std::string>& t
 /// The weights animation of a glTF rig (readGltfRig): the first animation
 /// channel, in file order, that animates the `weights` of a node showing the
 /// rig's mesh; one frame per keyframe, its weights as stored (the value of a
-/// CUBICSPLINE keyframe, not its tangents), in the mesh's target order. Fails
+/// CUBICSPLINE keyframe, not its tangents), in the mesh's target order; the
+/// keyframes' times (from the first) in `times` where they are finite and
+/// increasing, time_column "animation N input". Fails
 /// with "PATH: …" when there is none, its accessors are malformed or not
 /// float, the count is not keyframes × targets, or a weight is outside [0, 1].
 Status readGltfRigWeights(const std::string& path, RigWeights* out);
