@@ -40,7 +40,29 @@ for cmd in $("$morph" --help | sed -n '/Subcommands:/,$p' | awk 'NR > 1 && /^  [
   undocumented=$(awk '/^  -/ { if (pending) print pending; pending = ""; line = $0; sub(/^  [^ ]+( [^ ]+)? */, "", line); if (line == "") pending = $1; next }
                       /^                  / { pending = ""; next } END { if (pending) print pending }' help.txt)
   check "$cmd --help: exit 0" '[ $rc -eq 0 ]'
+  check "$cmd --help: says what the exit status means" 'grep -q "^Exit status: 0 success; 1 the run failed .*; 2 a usage error" help.txt'
+  "$morph" "$cmd" --no-such-option >/dev/null 2>err.txt
+  check "$cmd: an unknown option is a usage error (exit 2)" '[ $? -eq 2 ] && [ -s err.txt ]'
   check "$cmd --help: every option described (missing: $undocumented)" '[ -z "$undocumented" ]'
 done
 check "run --help shows defaults" 'grep -q -- "-n,--frames INT=30" <("$morph" run --help) && grep -q -- "--device TEXT=cpu" <("$morph" run --help)'
+
+# CLI conventions (issue 14, item 5): one exit code per kind of mistake,
+# --version, output names checked, -o optional when --gltf is the output.
+"$morph" --version >out.txt 2>err.txt
+check "--version: exit 0, one line" '[ $? -eq 0 ] && grep -qx "morph [0-9]*\.[0-9]*\.[0-9]*" out.txt'
+"$morph" run a.obj >/dev/null 2>err.txt
+check "run without -o or --gltf: exit 2" '[ $? -eq 2 ] && grep -q "give -o DIR" err.txt'
+"$morph" run a.obj b.obj -o extra third.obj >/dev/null 2>err.txt
+check "run with an extra argument: exit 2" '[ $? -eq 2 ]'
+"$morph" run a.obj b.obj -o m --method nope >/dev/null 2>err.txt
+check "run --method nope: exit 2, keyed listed" '[ $? -eq 2 ] && grep -q "keyed" err.txt && [ ! -e m ]'
+"$morph" render a.obj b.obj -o r.jpg >/dev/null 2>err.txt
+check "render -o r.jpg: exit 2, nothing written" '[ $? -eq 2 ] && grep -q "r.jpg: this writes PNG; give a name ending in .png" err.txt && [ ! -e r.jpg ]'
+"$morph" plot a.obj b.obj -o p.png --svg p.txt >/dev/null 2>err.txt
+check "plot --svg p.txt: exit 2" '[ $? -eq 2 ] && grep -q "ending in .svg" err.txt && [ ! -e p.png ]'
+"$morph" plot a.obj b.obj -o quiet.png -n 3 -q >out.txt 2>err.txt
+check "plot -q: the PNG, nothing printed" '[ $? -eq 0 ] && [ -s quiet.png ] && [ ! -s out.txt ]'
+"$morph" run a.obj b.obj --gltf only.glb -n 3 >out.txt 2>err.txt
+check "run --gltf without -o: the asset alone" '[ $? -eq 0 ] && [ "$(head -c 4 only.glb)" = glTF ] && grep -q "^morph run: wrote only.glb with" out.txt && [ -z "$(ls -A | grep -E "^frame_|report.json|morph-")" ]'
 finish

@@ -73,6 +73,8 @@ case $mode in
     # What must and must not be there.
     [ -n "$(find "$prefix" -name morphConfig.cmake)" ] || die "no morphConfig.cmake under $prefix"
     [ -n "$(find "$prefix" -path '*/morph/vk/embed.h')" ] || die "no morph/vk/embed.h under $prefix"
+    [ -x "$prefix/bin/morph" ] || die "no executable bin/morph under $prefix"
+    "$prefix/bin/morph" --version | grep -q "^morph [0-9]" || die "the installed morph does not run: $("$prefix/bin/morph" --version 2>&1)"
     bad=$(find "$prefix" \( -name '*.spv' -o -iname '*volk*' -o -name '*morph_vk_util*' \))
     [ -z "$bad" ] || die "installed but should not be: $bad"
     libs=$(find "$prefix" -name 'libmorph_vk.a')

@@ -8,3 +8,8 @@ target_link_libraries(morph PRIVATE morph_pictures morph_report morph_shapes mor
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(morph PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-missing-field-initializers>)
 set_target_properties(morph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)  # build/tools/morph, as the docs say
+target_compile_definitions(morph PRIVATE MORPH_VERSION="${PROJECT_VERSION}")  # morph --version
+if(MORPH_INSTALL)
+  include(GNUInstallDirs)
+  install(TARGETS morph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # PREFIX/bin/morph
+endif()

@@ -34,6 +34,7 @@
 #include <memory>
 #include <string>
 
+#include "options.h"
 #include "bench.h"
 #include "commands.h"
 #include "output_commit.h"
@@ -147,8 +148,8 @@ void registerBench(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--frames", o->frames, "measured frames per kernel and size")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "warm-up frames discarded before measuring")->capture_default_str();
-  cmd->add_option("--json", o->json, "write everything (device, sizes, stats, per-frame samples) to this JSON file");
-  cmd->add_option("--csv", o->csv, "write one row per (size, kernel) to this CSV file");
+  cmd->add_option("--json", o->json, "write everything (device, sizes, stats, per-frame samples) to this JSON file")->check(outputExtension(".json", "JSON"));
+  cmd->add_option("--csv", o->csv, "write one row per (size, kernel) to this CSV file")->check(outputExtension(".csv", "CSV"));
   cmd->add_option("--data", o->data,
                   "shared data folder holding ict-facekit/ (default: $MORPH_SHARED_DATA, else ../shared/data)");
   cmd->add_flag("--no-face", o->no_face, "skip the ICT face rig (neutral -> jawOpen)");

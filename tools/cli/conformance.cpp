@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "options.h"
 #include "commands.h"
 #include "morph/io.h"
 #include "morph/vk/conformance.h"
@@ -146,7 +147,7 @@ void registerConformance(CLI::App& app, int* exit_code) {
   cmd->add_option("--cases", o->cases,
                   "directory of *.json edge cases (the source tree's tests/cases); without it only the generated "
                   "cases run: the random records of each method and the invocation counts");
-  cmd->add_option("--json", o->json, "also write the results, device and driver to this JSON file");
+  cmd->add_option("--json", o->json, "also write the results, device and driver to this JSON file")->check(outputExtension(".json", "JSON"));
   cmd->add_option("--records", o->records, "random plan records per method")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random records")->capture_default_str();
   cmd->add_flag("--validation", o->validation,

@@ -16,6 +16,11 @@ using namespace morph::tools;
 
 namespace {
 
+constexpr const char* kExitStatusHelp =
+    "Exit status: 0 success; 1 the run failed (bad input, a device error, a write that failed); 2 a usage "
+    "error (an unknown or bad option, a missing argument, an output that is an input); 128 + N stopped by "
+    "signal N (130 SIGINT, 143 SIGTERM). Reference: docs/cli.md.";
+
 // --max-input-bytes on every subcommand that reads meshes: the readers' input
 // limit (morph/io.h setMaxInputBytes), set as soon as it is parsed, before any
 // subcommand runs. A value that is not a whole number ≥ 1 is a usage error
@@ -54,7 +59,8 @@ int morphMain(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "morph FROM into TO and write the frames and report.json");
   run_cmd->add_option("FROM", run.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();
   run_cmd->add_option("TO", run.to, "target mesh with FROM's vertices and triangles (.obj, .ply)");
-  run_cmd->add_option("-o,--output", run.out_dir, "output directory for frame_NNNN.obj and report.json")->required();
+  CLI::Option* run_out = run_cmd->add_option(
+      "-o,--output", run.out_dir, "output directory for frame_NNNN.obj and report.json (optional with --gltf)");
   run_cmd->add_option("-n,--frames", run.frames, "number of frames, t = k/(N-1)")->capture_default_str();
   run_cmd->add_option("--method", method,
                       "keyed (default: arcs along the as-rigid-as-possible path, --segments per vertex, CPU or "
@@ -114,21 +120,29 @@ int morphMain(int argc, char** argv) {
   registerRig(app, &exit_code);
   addInputLimit(app);
 
+  // Every subcommand's --help ends with what its exit status means.
+  app.footer(kExitStatusHelp);
+  for (CLI::App* cmd : app.get_subcommands({})) cmd->footer(kExitStatusHelp);
+  app.set_version_flag("--version", std::string("morph ") + MORPH_VERSION, "print the version and exit");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version print and succeed; any other parse error is a
+    // usage error: CLI11's message, exit 2 (not CLI11's own codes 101–115).
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   }
   if (run_cmd->parsed()) {
-    if (!parseMethod(method, &run.method)) {
-      std::fprintf(stderr, "morph run: --method must be paper, uniform, linear, axis, midpoint or arap (got '%s')\n",
-                   method.c_str());
+    if (Status s = parseMethod(method, &run.method); !s) {
+      std::fprintf(stderr, "morph run: --method: %s\n", s.message.c_str());
       return 2;
     }
     if (!parseNormalWeighting(normals, &run.normals)) {
       std::fprintf(stderr, "morph run: --normals must be paper, gouraud, angle or area (got '%s')\n", normals.c_str());
       return 2;
     }
+    run.out_given = run_out->count() > 0;
     return runCommand(run);
   }
   if (demo_cmd->parsed()) return demoCommand(demo_dir, demo_quiet);

@@ -3,11 +3,23 @@
 
 #include <filesystem>
 
+#include <cctype>
 #include <cstdio>
 
 #include "morph/morph.h"
 
 namespace morph::tools {
+
+CLI::Validator outputExtension(const std::string& extension, const std::string& format) {
+  return CLI::Validator(
+      [extension, format](std::string& path) -> std::string {
+        std::string tail = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
+        for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (tail == extension) return {};
+        return path + ": this writes " + format + "; give a name ending in " + extension;
+      },
+      "FILE" + extension);
+}
 
 void addPairOptions(CLI::App* cmd, PairCli* o) {
   cmd->add_option("FROM", o->input.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();

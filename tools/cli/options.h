@@ -20,6 +20,11 @@ struct PairCli {
   std::string plane, normals = "paper";
 };
 
+/// A CLI11 validator for an output file that must end in `extension`
+/// (".png", case-insensitive), for files of `format` ("PNG"): "x.jpg: this
+/// writes PNG; give a name ending in .png", a usage error (exit 2).
+CLI::Validator outputExtension(const std::string& extension, const std::string& format);
+
 /// Adds FROM, TO, --target, --planes, --plane, --segments and --normals to `cmd`, bound
 /// to *o (which must outlive the parse).
 void addPairOptions(CLI::App* cmd, PairCli* o);

@@ -127,14 +127,9 @@ struct PlotCli {
   PairCli pair;
   std::string png, svg, size = "960x600", methods = "linear,paper,keyed,arap", title;
   int frames = 61;
+  bool quiet = false;
 };
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  if (s.size() < suffix.size()) return false;
-  for (size_t i = 0; i < suffix.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) return false;
-  return true;
-}
 
 int runPlot(const PlotCli& o) {
   InterruptScope interrupt_scope("morph plot");  // SIGINT/SIGTERM: nothing written (interrupt.h)
@@ -142,7 +137,6 @@ int runPlot(const PlotCli& o) {
     std::fprintf(stderr, "morph plot: %s\n", message.c_str());
     return code;
   };
-  if (endsWith(o.png, ".svg")) return fail(2, o.png + ": -o writes a PNG; give the SVG with --svg");
   if (o.frames < 2 || o.frames > 100000)
     return fail(2, "-n must be between 2 and 100000 (got " + std::to_string(o.frames) + ")");
   int width = 0, height = 0;
@@ -169,6 +163,7 @@ int runPlot(const PlotCli& o) {
   if (Status s = outputs.commit(); !s) return fail(1, s.message);
   if (const std::string note = pictureFontNote(); !note.empty()) std::fprintf(stderr, "morph plot: %s\n", note.c_str());
 
+  if (o.quiet) return 0;
   std::printf("morph plot: %s%s%s: %d frames, plane %s; max volume deviation", o.png.c_str(),
               o.svg.empty() ? "" : " and ", o.svg.c_str(), o.frames, curves.plane.c_str());
   for (size_t m = 0; m < curves.curves.size(); ++m)
@@ -186,9 +181,10 @@ void registerPlot(CLI::App& app, int* exit_code) {
       "chart the capped volume over t of each method (default: linear, paper, keyed and arap) against "
       "lerp(V0, V1, t), in % of the mean of V0 and V1 (the paper's Fig. 4), as PNG and optionally SVG");
   addPairOptions(cmd, &o->pair);
-  cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
-  cmd->add_option("--svg", o->svg, "also write the chart as SVG to this file");
+  cmd->add_option("-o,--output", o->png, "the PNG to write")->required()->check(outputExtension(".png", "PNG"));
+  cmd->add_option("--svg", o->svg, "also write the chart as SVG to this file")->check(outputExtension(".svg", "SVG"));
   cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   cmd->add_option("--method", o->methods,
                   "comma-separated curves, one each, of " + methodNames() +
                       " (arap: one sparse solve per frame)")

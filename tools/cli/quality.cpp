@@ -290,9 +290,9 @@ void registerQuality(CLI::App& app, int* exit_code) {
                   "distance of each method's t = 0.5 frame to it, in % of the bounding diagonal");
   cmd->add_option("--method", o->methods, "comma-separated methods to measure")->capture_default_str();
   cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
-  cmd->add_option("--json", o->json, "also write the table and every curve to this JSON file");
-  cmd->add_option("--plot", o->png, "also chart the volume and area curves as this PNG");
-  cmd->add_option("--svg", o->svg, "with --plot: the chart also as SVG");
+  cmd->add_option("--json", o->json, "also write the table and every curve to this JSON file")->check(outputExtension(".json", "JSON"));
+  cmd->add_option("--plot", o->png, "also chart the volume and area curves as this PNG")->check(outputExtension(".png", "PNG"));
+  cmd->add_option("--svg", o->svg, "with --plot: the chart also as SVG")->check(outputExtension(".svg", "SVG"));
   cmd->add_option("--size", o->size, "chart size WxH in pixels")->capture_default_str();
   cmd->add_flag("--no-path", o->no_path,
                 "skip the distance to ARAP's frames (max over t of the mean and the largest vertex distance, in % "

@@ -103,7 +103,7 @@ void registerRender(CLI::App& app, int* exit_code) {
       "rasterise the morph into a PNG on a Vulkan device (lavapipe by default): one row per method, N frames "
       "across, and all frames superimposed in a last column; positions from the CPU reference evaluator");
   addPairOptions(cmd, &o->pair);
-  cmd->add_option("-o,--output", o->png, "the PNG to write")->required();
+  cmd->add_option("-o,--output", o->png, "the PNG to write")->required()->check(outputExtension(".png", "PNG"));
   cmd->add_option("--method", o->methods, "rows: comma-separated list of " + methodNames())
       ->capture_default_str();
   cmd->add_option("-n,--frames", o->frames, "frames per row (2 to 16), t = k/(N-1)")->capture_default_str();

@@ -183,7 +183,7 @@ bool stretchesMoreThanLinear(const FrameMeasures& f) {
 /// What to try instead of a method that stretches edges more than linear.
 const char* betterMethod(const MethodSpec& method) {
   switch (method.id) {
-    case MethodId::Keyed: return "--segments 4 (closer to the as-rigid-as-possible path) or --method arap";
+    case MethodId::Keyed: return "--segments 8 (closer to the as-rigid-as-possible path) or --method arap";
     case MethodId::Arap: return nullptr;  // the reference itself
     default: return "--method keyed (arcs along the as-rigid-as-possible path, GPU) or arap";
   }
@@ -233,9 +233,10 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
     plan_note = std::to_string(report.keyed.segments) + (report.keyed.segments == 1 ? " segment" : " segments");
   else
     plan_note = report.chosenTrial().plane.name;
-  std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
-              "%s)\n",
-              o.frames, o.out_dir.c_str(), gltf_note.c_str(), ms / 1000.0, pair.vertexCount(),
+  const std::string written = o.out_given ? std::to_string(o.frames) + " frames and report.json to " + o.out_dir + gltf_note
+                                         : gltf_note.substr(2);  // --gltf alone
+  std::printf("morph run: wrote %s in %.2f s (%zu vertices, %zu triangles; %s on %s; %s)\n", written.c_str(),
+              ms / 1000.0, pair.vertexCount(),
               pair.triangles.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
               plan_note.c_str());
 }
@@ -256,8 +257,14 @@ int runCommand(const RunOptions& o) {
     std::fprintf(stderr, "morph run: %s\n", outputs.shown(s.message).c_str());
     return exitCodeAfterFailure(code);
   };
-  if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &frames.staged); !s)
-    return fail(s, outputs.failureCode());
+  if (!o.out_given && o.gltf.empty()) {
+    std::fprintf(stderr, "morph run: give -o DIR (the frames and report.json), --gltf FILE, or both\n");
+    return 2;
+  }
+  if (o.out_given) {
+    if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &frames.staged); !s)
+      return fail(s, outputs.failureCode());
+  }
   if (!o.gltf.empty()) {
     if (Status s = outputs.addFile("--gltf", o.gltf, &gltf.staged); !s) return fail(s, outputs.failureCode());
   }

@@ -20,6 +20,7 @@ struct RunOptions {
   std::string from, to;     ///< input files; `to` empty for a glTF with `target`
   std::string target;       ///< glTF morph target name or index
   std::string out_dir;
+  bool out_given = false;   ///< -o was on the command line (it may be omitted when --gltf is given)
   int frames = 30;
   MethodSpec method = defaultMethod();
   int plane_count = 12;     ///< used when `plane` is empty
