@@ -195,6 +195,7 @@ void BM_MemoryGpu(benchmark::State& state) {
       [&] {
         if (!context) return false;
         Status s = evaluator->upload(plan, &gpu_plan);
+        if (s) s = context->finishUpload(*evaluator, gpu_plan.get());
         if (s) s = context->createHostBuffer(plan.vertexCount() * 16, &output);
         if (s) {
           s = context->submitAndWait([&](VkCommandBuffer cmd) {

@@ -314,6 +314,7 @@ int main() {
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   if (vkBeginCommandBuffer(host.cmd, &begin) != VK_SUCCESS) return fail("vkBeginCommandBuffer");
+  evaluator->cmdUpload(host.cmd, *gpu_plan);  // the staged copy (a discrete GPU); nothing when mapped
   for (size_t c = 0; c < cases.size(); ++c)
     evaluator->cmdEvaluate(host.cmd, *gpu_plan, cases[c].t, cases[c].method, host.buffer, stride * c);
   if (vkEndCommandBuffer(host.cmd) != VK_SUCCESS) return fail("vkEndCommandBuffer");
@@ -323,6 +324,7 @@ int main() {
   if (vkQueueSubmit(host.queue, 1, &submit, host.fence) != VK_SUCCESS) return fail("vkQueueSubmit");
   const VkResult waited = vkWaitForFences(host.device, 1, &host.fence, VK_TRUE, 60ull * 1000 * 1000 * 1000);
   if (waited != VK_SUCCESS) return fail("vkWaitForFences returned " + std::to_string(waited));
+  gpu_plan->releaseStaging();  // the command buffer with cmdUpload has completed
 
   // Read back (coherent memory, made host-visible by cmdEvaluate's barrier).
   size_t mismatches = 0;

@@ -49,6 +49,37 @@ TEST(FindMemoryType, TakesOnlyTheTypesTheBitsAllow) {
   EXPECT_EQ(vk::findMemoryType(memoryTypes({}), ~0u, 0), vk::kNoMemoryType);
 }
 
+// A memory list with heaps: each type's flags and the size of its own heap.
+VkPhysicalDeviceMemoryProperties memoryWithHeaps(const std::vector<std::pair<VkMemoryPropertyFlags, VkDeviceSize>>& types) {
+  VkPhysicalDeviceMemoryProperties m{};
+  m.memoryTypeCount = m.memoryHeapCount = uint32_t(types.size());
+  for (size_t i = 0; i < types.size(); ++i) {
+    m.memoryTypes[i] = {types[i].first, uint32_t(i)};
+    m.memoryHeaps[i].size = types[i].second;
+  }
+  return m;
+}
+
+TEST(FindMappedDeviceLocalType, MapsUnifiedMemoryAndResizableBarOnly) {
+  constexpr VkDeviceSize kMiB = 1 << 20;
+  constexpr auto kDiscrete = VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+  // A discrete GPU without resizable BAR: VRAM, system memory, the 256 MiB window.
+  const auto small_bar = memoryWithHeaps({{kLocal, 8192 * kMiB}, {kHost, 16384 * kMiB}, {kLocal | kHost, 256 * kMiB}});
+  EXPECT_EQ(vk::findMappedDeviceLocalType(small_bar, 0x7, kDiscrete), vk::kNoMemoryType) << "stage";
+  // With resizable BAR the window is all of VRAM.
+  const auto rebar = memoryWithHeaps({{kLocal, 8192 * kMiB}, {kHost, 16384 * kMiB}, {kLocal | kHost, 8192 * kMiB}});
+  EXPECT_EQ(vk::findMappedDeviceLocalType(rebar, 0x7, kDiscrete), 2u);
+  EXPECT_EQ(vk::findMappedDeviceLocalType(rebar, 0x3, kDiscrete), vk::kNoMemoryType) << "the buffer cannot use type 2";
+  // An integrated GPU or a CPU (lavapipe): one memory, any heap size.
+  const auto unified = memoryWithHeaps({{kLocal, 64 * kMiB}, {kLocal | kHost, 64 * kMiB}});
+  EXPECT_EQ(vk::findMappedDeviceLocalType(unified, 0x3, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU), 1u);
+  EXPECT_EQ(vk::findMappedDeviceLocalType(unified, 0x3, VK_PHYSICAL_DEVICE_TYPE_CPU), 1u);
+  EXPECT_EQ(vk::findMappedDeviceLocalType(small_bar, 0x7, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU), 2u);
+  // Host-visible but not coherent, or not device-local: never mapped.
+  const auto incoherent = memoryWithHeaps({{kLocal | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT, 8192 * kMiB}, {kHost, 8192 * kMiB}});
+  EXPECT_EQ(vk::findMappedDeviceLocalType(incoherent, 0x3, VK_PHYSICAL_DEVICE_TYPE_CPU), vk::kNoMemoryType);
+}
+
 TEST(TimestampMs, WrapsAtTheValidBitsAndScalesByThePeriod) {
   EXPECT_DOUBLE_EQ(vk::timestampMs(1000, 3000, 64, 1.0), 2000 * 1e-6);
   EXPECT_DOUBLE_EQ(vk::timestampMs(1000, 3000, 64, 2.5), 5000 * 1e-6);

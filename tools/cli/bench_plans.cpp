@@ -89,6 +89,8 @@ class Bench {
     std::unique_ptr<vk::GpuPlan> gpu, keyed;
     if (Status s = e_->upload(plan, &gpu, /*baselines=*/true); !s) return s;
     if (Status s = e_->upload(keyedBenchPlan(plan), &keyed); !s) return s;
+    if (Status s = c_->finishUpload(*e_, gpu.get()); !s) return s;
+    if (Status s = c_->finishUpload(*e_, keyed.get()); !s) return s;
     if (Status s = output_.create(VkDeviceSize(n) * kOutputBytes); !s) return s;
     // Frame by frame, every kernel once (one submit each), then the CPU
     // reference: a slow spell of a shared machine hits them all alike.
@@ -137,6 +139,7 @@ class Bench {
     out->vertices = plan.vertexCount();
     std::unique_ptr<vk::GpuPlan> gpu;
     if (Status s = e_->upload(plan, &gpu); !s) return s;
+    if (Status s = c_->finishUpload(*e_, gpu.get()); !s) return s;
     if (Status s = output_.create(VkDeviceSize(plan.vertexCount()) * kOutputBytes); !s) return s;
     for (int k = 0; k < o_.warmup + o_.frames; ++k) {
       const float t = frameT(k);

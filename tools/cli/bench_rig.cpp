@@ -39,6 +39,7 @@ Status timeRig(const BenchOptions& o, vk::Context* c, const vk::RigEvaluator& ev
   out->active = active;
   std::unique_ptr<vk::GpuRig> gpu;
   if (Status s = ev.upload(rig, &gpu); !s) return s;
+  if (Status s = c->finishUpload(ev, gpu.get()); !s) return s;
   OutputBuffer output(c);
   if (Status s = output.create(VkDeviceSize(n) * kOutputBytes); !s) return s;
   out->arc.kernel = "rig-arc-uniform";

@@ -27,6 +27,7 @@ Status GpuFrames::create(const Plan& plan, const std::string& device, std::uniqu
   if (Status s = vk::Context::create(options, &m.context); !s) return s;
   if (Status s = vk::Evaluator::create(m.context->embedInfo(), &m.evaluator); !s) return s;
   if (Status s = m.evaluator->upload(plan, &m.plan); !s) return s;
+  if (Status s = m.context->finishUpload(*m.evaluator, m.plan.get()); !s) return s;
   m.count = plan.vertexCount();
   if (Status s = m.context->createHostBuffer(m.count * 16, &m.output); !s) return s;
   *out = std::move(g);

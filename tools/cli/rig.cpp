@@ -47,6 +47,7 @@ class GpuRigFrames {
     if (Status s = vk::Evaluator::create(context_->embedInfo(), &evaluator_); !s) return s;
     if (Status s = vk::RigEvaluator::create(*evaluator_, &rig_evaluator_); !s) return s;
     if (Status s = rig_evaluator_->upload(rig, &rig_); !s) return s;
+    if (Status s = context_->finishUpload(*rig_evaluator_, rig_.get()); !s) return s;
     return context_->createHostBuffer(std::max<size_t>(rig.vertexCount(), 1) * 16, &output_);
   }
   ~GpuRigFrames() {

@@ -2,6 +2,8 @@
 // No prototypes: every call goes through the table loaded from the host.
 #include "evaluator_impl.h"
 
+#include "device_block.h"
+
 #include "shaders/arc_comp.h"
 #include "shaders/copy_comp.h"
 #include "shaders/lerp_comp.h"
@@ -70,11 +72,21 @@ Evaluator::~Evaluator() {
 
 const std::string& Evaluator::deviceName() const { return impl_->name; }
 
+namespace {
+// The parts of a GpuPlan's block.
+enum : int { kRecords, kAxes, kTargets, kInitial };
+// The parts of a GpuTopology's block.
+enum : int { kTriangles, kFaceOffsets, kFaces };
+}  // namespace
+
 GpuPlan::~GpuPlan() {
-  if (!owner_) return;
-  const Evaluator::Impl& m = *owner_->impl_;
-  const VkBuffer buffers[4] = {records_, axes_, targets_, initial_};
-  for (int i = 0; i < 4; ++i) destroyBuffer(m.resources, buffers[i], memories_[i]);
+  if (owner_ && block_) destroyBlock(*owner_->impl_, block_.get());
+}
+
+bool GpuPlan::staged() const { return block_ && block_->staging; }
+
+void GpuPlan::releaseStaging() {
+  if (owner_ && block_) vk::releaseStaging(*owner_->impl_, block_.get());
 }
 
 Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool baselines) const {
@@ -85,19 +97,30 @@ Status Evaluator::upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool b
   g->owner_ = this;
   g->count_ = uint32_t(n);
   g->segments_ = std::max<uint32_t>(plan.segments, 1);
+  g->baselines_ = baselines;
   const uint64_t entries = uint64_t(g->segments_) * n;  // every segment's records, segment-major
   std::vector<glm::vec4> targets(n), initial;
   for (uint64_t i = 0; i < n; ++i) targets[i] = glm::vec4(plan.targets[i], 1.0f);
-  if (Status s = m.buffer("the plan", entries * sizeof(gpu::MorphArcRecord), plan.records.data(), &g->records_, &g->memories_[0]); !s) return s;
-  if (Status s = m.buffer("the plan", entries * sizeof(uint32_t), plan.axes.data(), &g->axes_, &g->memories_[1]); !s) return s;
-  if (Status s = m.buffer("the plan", n * sizeof(glm::vec4), targets.data(), &g->targets_, &g->memories_[2]); !s) return s;
   if (baselines) {
     initial.resize(n);
     for (uint64_t i = 0; i < n; ++i) initial[i] = glm::vec4(glm::vec3(plan.records[i].origin_angle), 1.0f);
-    if (Status s = m.buffer("the plan", n * sizeof(glm::vec4), initial.data(), &g->initial_, &g->memories_[3]); !s) return s;
   }
+  const BlockPart parts[4] = {
+      {plan.records.data(), entries * sizeof(gpu::MorphArcRecord)},
+      {plan.axes.data(), entries * sizeof(uint32_t)},
+      {targets.data(), n * sizeof(glm::vec4)},
+      {initial.data(), initial.size() * sizeof(glm::vec4)},
+  };
+  g->block_ = std::make_unique<DeviceBlock>();
+  if (Status s = createBlock(m, "the plan", parts, baselines ? 4 : 3, g->block_.get()); !s) return s;
   *out = std::move(g);
   return Status::success();
+}
+
+void Evaluator::cmdUpload(VkCommandBuffer cmd, const GpuPlan& plan) const { cmdUploadBlock(*impl_, cmd, *plan.block_); }
+
+void Evaluator::cmdUpload(VkCommandBuffer cmd, const GpuTopology& topology) const {
+  cmdUploadBlock(*impl_, cmd, *topology.block_);
 }
 
 void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method, VkBuffer output,
@@ -105,7 +128,8 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
   const Impl& m = *impl_;
   const uint32_t n = plan.count_;
   if (n == 0) return;
-  if (kernel != Kernel::Arc && !plan.initial_) return;
+  if (kernel != Kernel::Arc && !plan.baselines_) return;
+  const DeviceBlock& b = *plan.block_;
   const VkDeviceSize out_size = VkDeviceSize(n) * 16;
 
   m.barrierBeforeWrite(cmd, output, offset, out_size);
@@ -124,7 +148,7 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
   const uint64_t range = m.binding_range;
   const uint64_t blocks = std::max<uint64_t>(2, (range / sizeof(gpu::MorphArcRecord)) / kBlock);
   const uint64_t chunk = (blocks - 1) * kBlock;
-  const VkBuffer first_binding = kernel == Kernel::Arc ? plan.records_ : plan.initial_;
+  const VkDeviceSize first_binding = b.offset[kernel == Kernel::Arc ? kRecords : kInitial];
   const VkDeviceSize first_stride = kernel == Kernel::Arc ? sizeof(gpu::MorphArcRecord) : 16;
   PushConstants pc{t, uint32_t(method), 0, 0};
   uint64_t segment_start = 0;  // the segment's first record
@@ -138,9 +162,9 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
     const uint64_t entry = segment_start + base, aligned = entry / kBlock * kBlock;
     pc.skew = uint32_t(entry - aligned);
     VkDescriptorBufferInfo infos[4] = {
-        {first_binding, aligned * first_stride, (count + pc.skew) * first_stride},
-        {plan.axes_, aligned * 4, (count + pc.skew) * 4},
-        {plan.targets_, base * 16, count * 16},
+        {b.buffer, first_binding + aligned * first_stride, (count + pc.skew) * first_stride},
+        {b.buffer, b.offset[kAxes] + aligned * 4, (count + pc.skew) * 4},
+        {b.buffer, b.offset[kTargets] + base * 16, count * 16},
         {output, offset + base * 16, count * 16},
     };
     m.pushBuffers(cmd, m.layout, infos, 4);
@@ -153,10 +177,13 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
 }
 
 GpuTopology::~GpuTopology() {
-  if (!owner_) return;
-  const Evaluator::Impl& m = *owner_->impl_;
-  const VkBuffer buffers[3] = {triangles_, offsets_, faces_};
-  for (int i = 0; i < 3; ++i) destroyBuffer(m.resources, buffers[i], memories_[i]);
+  if (owner_ && block_) destroyBlock(*owner_->impl_, block_.get());
+}
+
+bool GpuTopology::staged() const { return block_ && block_->staging; }
+
+void GpuTopology::releaseStaging() {
+  if (owner_ && block_) vk::releaseStaging(*owner_->impl_, block_.get());
 }
 
 Status Evaluator::uploadTopology(size_t vertex_count, const std::vector<Triangle>& triangles,
@@ -172,9 +199,13 @@ Status Evaluator::uploadTopology(size_t vertex_count, const std::vector<Triangle
   std::unique_ptr<GpuTopology> g(new GpuTopology());
   g->owner_ = this;
   g->count_ = uint32_t(vertex_count);
-  if (Status s = m.buffer("the topology", triangles.size() * 12, triangles.data(), &g->triangles_, &g->memories_[0]); !s) return s;
-  if (Status s = m.buffer("the topology", vf.offsets.size() * 4, vf.offsets.data(), &g->offsets_, &g->memories_[1]); !s) return s;
-  if (Status s = m.buffer("the topology", vf.faces.size() * 4, vf.faces.data(), &g->faces_, &g->memories_[2]); !s) return s;
+  const BlockPart parts[3] = {
+      {triangles.data(), triangles.size() * 12},
+      {vf.offsets.data(), vf.offsets.size() * 4},
+      {vf.faces.data(), vf.faces.size() * 4},
+  };
+  g->block_ = std::make_unique<DeviceBlock>();
+  if (Status s = createBlock(m, "the topology", parts, 3, g->block_.get()); !s) return s;
   *out = std::move(g);
   return Status::success();
 }
@@ -185,13 +216,14 @@ void Evaluator::cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkB
   const uint32_t n = topology.count_;
   if (n == 0) return;
   const VkDeviceSize size = VkDeviceSize(n) * 16;
+  const DeviceBlock& b = *topology.block_;
   m.barrierBeforeWrite(cmd, normals, normals_offset, size);
   m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m.normals);
   VkDescriptorBufferInfo infos[5] = {
       {positions, positions_offset, size},
-      {topology.triangles_, 0, VK_WHOLE_SIZE},
-      {topology.offsets_, 0, VK_WHOLE_SIZE},
-      {topology.faces_, 0, VK_WHOLE_SIZE},
+      {b.buffer, b.offset[kTriangles], b.range[kTriangles]},
+      {b.buffer, b.offset[kFaceOffsets], b.range[kFaceOffsets]},
+      {b.buffer, b.offset[kFaces], b.range[kFaces]},
       {normals, normals_offset, size},
   };
   m.pushBuffers(cmd, m.normals_layout, infos, 5);

@@ -39,6 +39,7 @@ namespace morph::vk {
   X(vkCmdDispatch)                   \
   X(vkCmdPipelineBarrier)            \
   X(vkCmdUpdateBuffer)               \
+  X(vkCmdCopyBuffer)                 \
   X(vkCmdPushDescriptorSetKHR)
 
 struct Evaluator::Impl {
@@ -180,26 +181,6 @@ struct Evaluator::Impl {
     vkDestroyShaderModule(info.device, module, info.allocator);
     if (r != VK_SUCCESS) return Status::failure(name + ": cannot create the " + what + " pipeline");
     return Status::success();
-  }
-
-  // A buffer with its own memory, host-visible (and device-local if possible),
-  // usable as a storage buffer, a transfer source and `extra_usage`, holding
-  // the `size` bytes at `data`; `what` names it in failure messages. The
-  // handles go to *out and *out_memory (the caller's to destroy, also after a
-  // failure to fill it).
-  Status buffer(const char* what, VkDeviceSize size, const void* data, VkBuffer* out, VkDeviceMemory* out_memory,
-                VkBufferUsageFlags extra_usage = 0) const {
-    BufferRequest request;
-    request.size = size;
-    request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | extra_usage;
-    request.required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    request.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-    request.what = what;
-    Buffer b;
-    if (Status s = createBuffer(resources, request, &b); !s) return s;
-    *out = b.buffer;
-    *out_memory = b.memory;
-    return writeBuffer(resources, what, b, data, size);
   }
 };
 

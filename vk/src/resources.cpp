@@ -24,6 +24,21 @@ uint32_t findMemoryType(const VkPhysicalDeviceMemoryProperties& memory, uint32_t
   return kNoMemoryType;
 }
 
+uint32_t findMappedDeviceLocalType(const VkPhysicalDeviceMemoryProperties& memory, uint32_t type_bits,
+                                   VkPhysicalDeviceType device_type) {
+  constexpr VkMemoryPropertyFlags kWant = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                          VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  const bool unified = device_type == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU || device_type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  const uint32_t count = std::min<uint32_t>(memory.memoryTypeCount, VK_MAX_MEMORY_TYPES);
+  for (uint32_t i = 0; i < count; ++i) {
+    const VkMemoryType& type = memory.memoryTypes[i];
+    if (!(type_bits & (1u << i)) || (type.propertyFlags & kWant) != kWant) continue;
+    if (unified || (type.heapIndex < VK_MAX_MEMORY_HEAPS && memory.memoryHeaps[type.heapIndex].size > kSmallBarHeapBytes))
+      return i;
+  }
+  return kNoMemoryType;
+}
+
 const char* resultName(VkResult result) {
   switch (result) {
     case VK_ERROR_DEVICE_LOST: return "VK_ERROR_DEVICE_LOST: the device was lost";

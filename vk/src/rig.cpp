@@ -3,6 +3,8 @@
 // evaluator_impl.h first: it defines VK_NO_PROTOTYPES before Vulkan's header.
 #include "evaluator_impl.h"
 
+#include "device_block.h"
+
 #include "morph/vk/rig.h"
 #include "morph/vk/rig_interface.h"
 #include "shaders/rig_comp.h"
@@ -33,13 +35,21 @@ RigEvaluator::~RigEvaluator() {
 }
 
 GpuRig::~GpuRig() {
-  if (!owner_) return;
-  const Evaluator::Impl& m = *owner_->evaluator_->impl_;
-  for (int i = 0; i < kBuffers; ++i) destroyBuffer(m.resources, buffers_[i], memories_[i]);
+  if (owner_ && block_) destroyBlock(*owner_->evaluator_->impl_, block_.get());
+}
+
+bool GpuRig::staged() const { return block_ && block_->staging; }
+
+void GpuRig::releaseStaging() {
+  if (owner_ && block_) vk::releaseStaging(*owner_->evaluator_->impl_, block_.get());
+}
+
+void RigEvaluator::cmdUpload(VkCommandBuffer cmd, const GpuRig& rig) const {
+  cmdUploadBlock(*evaluator_->impl_, cmd, *rig.block_);
 }
 
 namespace {
-// Indices into GpuRig::buffers_.
+// The parts of GpuRig's block.
 enum : int { kRecords, kAxes, kTargets, kOffsets, kEntryTargets, kWeights, kNeutral };
 }  // namespace
 
@@ -123,23 +133,17 @@ Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const 
   g->entries_ = uint32_t(entries);
   g->method_ = rig.method;
   g->segments_ = csr.segments;
-  struct Data {
-    uint64_t bytes;
-    const void* data;
+  const BlockPart parts[GpuRig::kParts] = {
+      {csr.records.data(), padded * segments * sizeof(gpu::MorphArcRecord)},
+      {csr.axes.data(), padded * segments * 4},
+      {targets.data(), padded * 16},
+      {offsets.data(), offsets.size() * 4},
+      {csr.entry_targets.data(), padded * 4},
+      {zeros.data(), k * sizeof(gpu::MorphRigWeight)},
+      {neutral.data(), n * 16},
   };
-  const Data data[GpuRig::kBuffers] = {
-      {padded * segments * sizeof(gpu::MorphArcRecord), csr.records.data()},
-      {padded * segments * 4, csr.axes.data()},
-      {padded * 16, targets.data()},
-      {offsets.size() * 4, offsets.data()},
-      {padded * 4, csr.entry_targets.data()},
-      {k * sizeof(gpu::MorphRigWeight), zeros.data()},
-      {n * 16, neutral.data()},
-  };
-  for (int i = 0; i < GpuRig::kBuffers; ++i) {
-    const VkBufferUsageFlags extra = i == kWeights ? VK_BUFFER_USAGE_TRANSFER_DST_BIT : 0;
-    if (Status s = m.buffer("the rig", data[i].bytes, data[i].data, &g->buffers_[i], &g->memories_[i], extra); !s) return s;
-  }
+  g->block_ = std::make_unique<DeviceBlock>();
+  if (Status s = createBlock(m, "the rig", parts, GpuRig::kParts, g->block_.get()); !s) return s;
   *out = std::move(g);
   return Status::success();
 }
@@ -149,7 +153,9 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
   const Evaluator::Impl& m = *evaluator_->impl_;
   const uint32_t n = rig.vertices_;
   if (n == 0) return;
-  const VkBuffer weight_buffer = rig.buffers_[kWeights];
+  const DeviceBlock& block = *rig.block_;
+  const VkBuffer weight_buffer = block.buffer;
+  const VkDeviceSize weight_offset = block.offset[kWeights];
   if (rig.targets_) {
     // An earlier frame's dispatch has read the weights before they change…
     VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
@@ -157,8 +163,8 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.buffer = weight_buffer;
-    b.offset = 0;
-    b.size = VK_WHOLE_SIZE;
+    b.offset = weight_offset;
+    b.size = block.range[kWeights];
     m.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
                            &b, 0, nullptr);
     // Each target's weight, segment and local time, once per frame (rig_layout.h
@@ -168,7 +174,7 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     constexpr VkDeviceSize kPiece = 65536;
     const VkDeviceSize bytes = VkDeviceSize(rig.targets_) * sizeof(gpu::MorphRigWeight);
     for (VkDeviceSize at = 0; at < bytes; at += kPiece)
-      m.vkCmdUpdateBuffer(cmd, weight_buffer, at, std::min(kPiece, bytes - at),
+      m.vkCmdUpdateBuffer(cmd, weight_buffer, weight_offset + at, std::min(kPiece, bytes - at),
                           reinterpret_cast<const char*>(frame.data()) + at);
     // … and this frame's dispatch reads the new ones.
     b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -186,15 +192,17 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     const VkDeviceSize v = c.first_vertex, nv = c.vertices;
     VkDescriptorBufferInfo infos[MORPH_RIG_BINDING_COUNT];
     const VkDeviceSize k = rig.segments_;  // records and axis words per entry
-    infos[MORPH_RIG_BINDING_RECORDS] = {rig.buffers_[kRecords], e * k * sizeof(gpu::MorphArcRecord),
+    const VkBuffer buf = block.buffer;
+    const VkDeviceSize* at = block.offset;
+    infos[MORPH_RIG_BINDING_RECORDS] = {buf, at[kRecords] + e * k * sizeof(gpu::MorphArcRecord),
                                         ne * k * sizeof(gpu::MorphArcRecord)};
-    infos[MORPH_RIG_BINDING_AXES] = {rig.buffers_[kAxes], e * k * 4, ne * k * 4};
-    infos[MORPH_RIG_BINDING_TARGETS] = {rig.buffers_[kTargets], e * 16, ne * 16};
+    infos[MORPH_RIG_BINDING_AXES] = {buf, at[kAxes] + e * k * 4, ne * k * 4};
+    infos[MORPH_RIG_BINDING_TARGETS] = {buf, at[kTargets] + e * 16, ne * 16};
     infos[MORPH_RIG_BINDING_OUTPUT] = {output, offset + v * 16, nv * 16};
-    infos[MORPH_RIG_BINDING_OFFSETS] = {rig.buffers_[kOffsets], c.offset_word * 4, (nv + 1) * 4};
-    infos[MORPH_RIG_BINDING_ENTRY_TARGETS] = {rig.buffers_[kEntryTargets], e * 4, ne * 4};
-    infos[MORPH_RIG_BINDING_WEIGHTS] = {weight_buffer, 0, VK_WHOLE_SIZE};
-    infos[MORPH_RIG_BINDING_NEUTRAL] = {rig.buffers_[kNeutral], v * 16, nv * 16};
+    infos[MORPH_RIG_BINDING_OFFSETS] = {buf, at[kOffsets] + c.offset_word * 4, (nv + 1) * 4};
+    infos[MORPH_RIG_BINDING_ENTRY_TARGETS] = {buf, at[kEntryTargets] + e * 4, ne * 4};
+    infos[MORPH_RIG_BINDING_WEIGHTS] = {buf, weight_offset, block.range[kWeights]};
+    infos[MORPH_RIG_BINDING_NEUTRAL] = {buf, at[kNeutral] + v * 16, nv * 16};
     m.pushBuffers(cmd, layout_, infos, MORPH_RIG_BINDING_COUNT);
     m.dispatchSplit(cmd, layout_, PushConstants{0.0f, uint32_t(rig.method_), 0, 0}, nv);
   }

@@ -201,6 +201,7 @@ class Runner {
                  std::vector<CaseResult>* out, bool keyed = false) {
     std::unique_ptr<GpuPlan> gp;
     if (Status s = ev_.upload(plan, &gp); !s) return s;
+    if (Status s = ctx_.finishUpload(ev_, gp.get()); !s) return s;
     const size_t n = plan.vertexCount();
     HostBuffer buf;
     if (Status s = ctx_.createHostBuffer((n + 2 * kPad) * 16, &buf); !s) return s;
@@ -243,6 +244,7 @@ class Runner {
       const Plan plan = randomPlan(n, seed + uint32_t(n));
       std::unique_ptr<GpuPlan> gp;
       if (status = ev_.upload(plan, &gp); !status) break;
+      if (status = ctx_.finishUpload(ev_, gp.get()); !status) break;
       HostBuffer buf;
       if (status = ctx_.createHostBuffer(std::max<size_t>(n, 1) * 16, &buf); !status) break;
       status = ctx_.submitAndWait([&](VkCommandBuffer cmd) {

@@ -320,6 +320,22 @@ Status Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record
   return Status::success();
 }
 
+namespace {
+template <typename Uploader, typename Gpu>
+Status finish(Context& context, const Uploader& uploader, Gpu* gpu) {
+  if (!gpu->staged()) return Status::success();
+  Status s = context.submitAndWait([&](VkCommandBuffer cmd) { uploader.cmdUpload(cmd, *gpu); });
+  if (s) gpu->releaseStaging();
+  return s;
+}
+}  // namespace
+
+Status Context::finishUpload(const Evaluator& evaluator, GpuPlan* plan) { return finish(*this, evaluator, plan); }
+Status Context::finishUpload(const Evaluator& evaluator, GpuTopology* topology) {
+  return finish(*this, evaluator, topology);
+}
+Status Context::finishUpload(const RigEvaluator& evaluator, GpuRig* rig) { return finish(*this, evaluator, rig); }
+
 Status Context::createHostBuffer(VkDeviceSize size, HostBuffer* out) {
   BufferRequest request;
   request.size = size;

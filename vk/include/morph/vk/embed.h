@@ -36,6 +36,15 @@
 // The call changes the command buffer's bound compute pipeline and push
 // constants; a host that relies on its own compute state must bind it again.
 // The plan's buffers must stay alive until the command buffer has completed.
+// A staged plan (GpuPlan::staged) must have had its cmdUpload recorded before
+// this call, earlier in submission order on the same queue (its barrier makes
+// the copy visible to the dispatch).
+//
+// ## Lifetimes
+// The host's instance and device outlive the Evaluator; the Evaluator
+// outlives every GpuPlan and GpuTopology it uploads and every RigEvaluator
+// made on it (morph/vk/rig.h); each plan, topology and rig stays alive until
+// the command buffers that use it have completed.
 //
 // ## Thread safety
 // An Evaluator may record into several command buffers from several threads at
@@ -77,6 +86,12 @@ struct EmbedCreateInfo {
   /// that the chunked binding of large plans and rigs can be exercised on
   /// small inputs.
   uint64_t max_binding_bytes = 0;
+  /// Take the staged path (device-local memory filled by a copy that
+  /// cmdUpload records) for every plan, topology and rig, also where
+  /// device-local memory is host-visible and they would be written through a
+  /// mapping: for tests of that path on integrated GPUs and lavapipe, and for
+  /// hosts that keep a small host-visible device-local heap for other data.
+  bool staged_upload = false;
 };
 
 /// Which kernel cmdEvaluate records.
@@ -87,34 +102,58 @@ enum class Kernel {
 };
 
 class Evaluator;
+struct DeviceBlock;  // vk/src/device_block.h: the buffer and memory of a plan, topology or rig
 
 /// A mesh's connectivity in device memory for the normals pass (triangles and
-/// the CSR vertex → face list of morph/smooth_normals.h). Created by
-/// Evaluator::uploadTopology; owns its buffers and memory.
+/// the CSR vertex → face list of morph/smooth_normals.h), in one buffer and
+/// one allocation, placed as a GpuPlan is (staged() and cmdUpload alike).
+/// Created by Evaluator::uploadTopology; owns its buffer and memory; must not
+/// outlive the Evaluator that made it.
 class GpuTopology {
  public:
   ~GpuTopology();
   GpuTopology(const GpuTopology&) = delete;
   GpuTopology& operator=(const GpuTopology&) = delete;
   uint32_t vertexCount() const { return count_; }
+  /// Whether the topology waits in a staging buffer for Evaluator::cmdUpload
+  /// (see GpuPlan::staged).
+  bool staged() const;
+  /// Frees the staging buffer, once the command buffer with cmdUpload has
+  /// completed (see GpuPlan::releaseStaging).
+  void releaseStaging();
 
  private:
   friend class Evaluator;
   GpuTopology() = default;
   const Evaluator* owner_ = nullptr;
   uint32_t count_ = 0;
-  VkBuffer triangles_ = VK_NULL_HANDLE, offsets_ = VK_NULL_HANDLE, faces_ = VK_NULL_HANDLE;
-  VkDeviceMemory memories_[3] = {VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE};
+  std::unique_ptr<DeviceBlock> block_;
 };
 
-/// A plan in device memory (host-visible, device-local where the device has
-/// such memory). Created by Evaluator::upload; owns its buffers and memory.
+/// A plan in device memory: all of it in one buffer and one allocation of
+/// device-local memory. Where that memory is host-visible (integrated GPUs,
+/// CPUs, resizable BAR: see EmbedCreateInfo::staged_upload) upload writes it
+/// through a mapping and it is ready at once; else (a discrete GPU) its
+/// contents wait in a host-visible staging buffer until the host records
+/// Evaluator::cmdUpload and, once that command buffer has completed, calls
+/// releaseStaging. Created by Evaluator::upload; owns its buffers and memory;
+/// must not outlive the Evaluator that made it, and must stay alive until
+/// every command buffer that uses it has completed.
 class GpuPlan {
  public:
   ~GpuPlan();
   GpuPlan(const GpuPlan&) = delete;
   GpuPlan& operator=(const GpuPlan&) = delete;
   uint32_t vertexCount() const { return count_; }
+  /// Whether the plan waits in a staging buffer for Evaluator::cmdUpload
+  /// (true from upload on the staged path until releaseStaging; false on the
+  /// mapped path).
+  bool staged() const;
+  /// Frees the staging buffer. Call it once the command buffer into which
+  /// cmdUpload recorded the copy has completed (the host's fence); nothing on
+  /// the mapped path or when already released. Not synchronised with
+  /// recording that uses the plan.
+  void releaseStaging();
   /// Plan::segments of the plan uploaded (1 but for keyed plans, whose
   /// segments are all uploaded; a frame reads one).
   uint32_t segments() const { return segments_; }
@@ -127,9 +166,8 @@ class GpuPlan {
   const Evaluator* owner_ = nullptr;
   uint32_t count_ = 0;
   uint32_t segments_ = 1;
-  VkBuffer records_ = VK_NULL_HANDLE, axes_ = VK_NULL_HANDLE, targets_ = VK_NULL_HANDLE,
-           initial_ = VK_NULL_HANDLE;
-  VkDeviceMemory memories_[4] = {VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE};
+  bool baselines_ = false;
+  std::unique_ptr<DeviceBlock> block_;  // parts: records, axes, targets, initial (with baselines)
 };
 
 /// The compute pipelines on a borrowed device.
@@ -142,12 +180,31 @@ class Evaluator {
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
 
-  /// Copies the plan into new device buffers (through a mapping: no commands,
-  /// no submission). Fails on an allocation the device refuses (the message
+  /// Copies the plan into a new device buffer (see GpuPlan): through a
+  /// mapping where device-local memory is host-visible, else into a staging
+  /// buffer, the copy to be recorded by cmdUpload. No commands, no
+  /// submission. Fails on an allocation the device refuses (the message
   /// names the device and the size).
   /// With `baselines`, also uploads the initial positions as vec4 for the
   /// Lerp and Copy kernels (16 more bytes per vertex).
   Status upload(const Plan& plan, std::unique_ptr<GpuPlan>* out, bool baselines = false) const;
+
+  /// Records the copy of a staged plan from its staging buffer into its
+  /// device-local buffer into `cmd` (recording, outside a render pass, on a
+  /// queue of the family given at creation), with two buffer memory barriers
+  /// on the plan's buffer: before the copy, from COMPUTE_SHADER | TRANSFER
+  /// (TRANSFER_WRITE) to TRANSFER (TRANSFER_WRITE), so that a copy recorded
+  /// again waits for earlier frames' use of the plan; after it, from TRANSFER
+  /// (TRANSFER_WRITE) to COMPUTE_SHADER | TRANSFER (SHADER_READ |
+  /// TRANSFER_WRITE), so that every cmdEvaluate recorded after it, in this or
+  /// a later command buffer of the queue, reads the plan. Record it before
+  /// the plan's first cmdEvaluate (once, or every frame until the release);
+  /// call releaseStaging once a command buffer with it has completed. Records
+  /// nothing when the plan is not staged (mapped, or released): a host may
+  /// call it always.
+  void cmdUpload(VkCommandBuffer cmd, const GpuPlan& plan) const;
+  /// The same for a topology, before its first cmdNormals.
+  void cmdUpload(VkCommandBuffer cmd, const GpuTopology& topology) const;
 
   /// Records the evaluation of `plan` at `t` into `cmd` (which must be in the
   /// recording state, outside a render pass, on a queue of the family given at
@@ -162,7 +219,8 @@ class Evaluator {
                    VkBuffer output, VkDeviceSize offset, Kernel kernel = Kernel::Arc) const;
 
   /// Copies a mesh's triangles and its vertex → face lists to the device, for
-  /// cmdNormals. Fails like upload, or when a buffer would exceed the
+  /// cmdNormals, as upload does a plan (mapped, or staged for cmdUpload).
+  /// Fails like upload, or when a buffer would exceed the
   /// device's maxStorageBufferRange.
   Status uploadTopology(size_t vertex_count, const std::vector<Triangle>& triangles,
                         std::unique_ptr<GpuTopology>* out) const;

@@ -73,6 +73,20 @@ constexpr uint32_t kNoMemoryType = UINT32_MAX;
 uint32_t findMemoryType(const VkPhysicalDeviceMemoryProperties& memory, uint32_t type_bits,
                         VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
 
+/// Bytes of a host-visible device-local heap above which it is taken for
+/// resizable BAR (all of VRAM mapped) rather than the 256 MiB window a
+/// discrete GPU without it exposes, which hosts keep for their own data.
+constexpr VkDeviceSize kSmallBarHeapBytes = VkDeviceSize(256) << 20;
+
+/// The memory type a plan (topology, rig) is written to through a mapping,
+/// with no staged copy: the lowest index allowed by `type_bits` that is
+/// DEVICE_LOCAL | HOST_VISIBLE | HOST_COHERENT, on a device of `device_type`
+/// INTEGRATED_GPU or CPU (one memory), or whose heap is larger than
+/// kSmallBarHeapBytes (resizable BAR); else kNoMemoryType: the plan then goes
+/// to device-local memory through a staging buffer. A pure function.
+uint32_t findMappedDeviceLocalType(const VkPhysicalDeviceMemoryProperties& memory, uint32_t type_bits,
+                                   VkPhysicalDeviceType device_type);
+
 /// A short name of a VkResult for messages: "VK_ERROR_OUT_OF_DEVICE_MEMORY",
 /// "VK_ERROR_DEVICE_LOST: the device was lost", …, else "VkResult error". A
 /// pure function; the string is static.

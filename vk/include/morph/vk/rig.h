@@ -58,9 +58,11 @@ enum class RigKernel {
 
 class RigEvaluator;
 
-/// A rig in device memory (host-visible, device-local where possible): the
-/// vertex-major entries, the neutral positions and a weight buffer. Created
-/// by RigEvaluator::upload; owns its buffers and memory.
+/// A rig in device memory: the vertex-major entries, the neutral positions
+/// and the weights, in one buffer and one allocation of device-local memory,
+/// written through a mapping or staged for RigEvaluator::cmdUpload as a
+/// GpuPlan is (morph/vk/embed.h). Created by RigEvaluator::upload; owns its
+/// buffers and memory; must not outlive the RigEvaluator that made it.
 class GpuRig {
  public:
   ~GpuRig();
@@ -70,6 +72,12 @@ class GpuRig {
   uint32_t targetCount() const { return targets_; }
   uint32_t entryCount() const { return entries_; }
   Evaluation method() const { return method_; }
+  /// Whether the rig waits in a staging buffer for RigEvaluator::cmdUpload
+  /// (as GpuPlan::staged).
+  bool staged() const;
+  /// Frees the staging buffer once the command buffer with cmdUpload has
+  /// completed (as GpuPlan::releaseStaging).
+  void releaseStaging();
   /// Records per entry: K for a keyed rig (Rig::segments), else 1.
   uint32_t segments() const { return segments_; }
   /// Bytes the arc kernel reads per entry of an active target (record 32,
@@ -102,10 +110,9 @@ class GpuRig {
   uint32_t vertices_ = 0, targets_ = 0, entries_ = 0;
   Evaluation method_ = Evaluation::Uniform;
   uint32_t segments_ = 1;
-  static constexpr int kBuffers = 7;  // records, axes, targets, offsets, entry targets, weights, neutral
+  static constexpr int kParts = 7;  // records, axes, targets, offsets, entry targets, weights, neutral
   std::vector<Chunk> chunks_;
-  VkBuffer buffers_[kBuffers] = {};
-  VkDeviceMemory memories_[kBuffers] = {};
+  std::unique_ptr<DeviceBlock> block_;
 };
 
 /// The rig pipelines on an Evaluator's borrowed device.
@@ -119,8 +126,9 @@ class RigEvaluator {
   RigEvaluator& operator=(const RigEvaluator&) = delete;
 
   /// Copies the rig, vertex-major (morph/rig.h rigVertexMajor: a keyed rig's
-  /// K segments of every entry, all of them), into new device buffers through
-  /// a mapping (no commands). Buffers larger than the device's
+  /// K segments of every entry, all of them), into a new device buffer,
+  /// through a mapping or into a staging buffer for cmdUpload, as
+  /// Evaluator::upload does a plan (no commands). Buffers larger than the device's
   /// maxStorageBufferRange are bound in chunks of vertices (GpuRig::Chunk; the
   /// records, 32·K bytes per entry, are the largest: 128 MiB on lavapipe is
   /// about 4.2 million entries, 2.1 million for K = 2). Fails, naming the device, on
@@ -142,6 +150,13 @@ class RigEvaluator {
   /// synchronisation contract above. A rig of 0 vertices records nothing.
   void cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, VkBuffer output,
                    VkDeviceSize offset, RigKernel kernel = RigKernel::Arc) const;
+
+  /// Records the copy of a staged rig into its device-local buffer and the
+  /// barrier that orders it before the rig's later weight updates and
+  /// dispatches, as Evaluator::cmdUpload does a plan's; record it once before
+  /// the rig's first cmdEvaluate, then GpuRig::releaseStaging once `cmd` has
+  /// completed. Records nothing when the rig is not staged.
+  void cmdUpload(VkCommandBuffer cmd, const GpuRig& rig) const;
 
  private:
   friend class GpuRig;

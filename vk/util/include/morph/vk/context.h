@@ -21,6 +21,7 @@
 
 #include "morph/vk/embed.h"
 #include "morph/vk/resources.h"
+#include "morph/vk/rig.h"
 
 namespace morph::vk {
 
@@ -63,6 +64,14 @@ class Context {
   /// device: "llvmpipe (…): the submission failed (VK_ERROR_DEVICE_LOST: the
   /// device was lost)". After a loss the context is unusable: destroy it.
   Status submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+
+  /// Readies a plan (topology, rig) just uploaded for every later submission:
+  /// where it is staged, records `evaluator`'s cmdUpload into a command
+  /// buffer of its own, submits and waits (as submitAndWait, failing as it
+  /// does) and releases the staging buffer; nothing where it was mapped.
+  Status finishUpload(const Evaluator& evaluator, GpuPlan* plan);
+  Status finishUpload(const Evaluator& evaluator, GpuTopology* topology);
+  Status finishUpload(const RigEvaluator& evaluator, GpuRig* rig);
 
   /// A host-visible, host-coherent buffer, mapped, usable as a storage,
   /// vertex or index buffer and as a transfer source or destination
