@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -67,6 +69,21 @@ inline glm::vec3 randomArc(std::mt19937& rng, const glm::vec3& p, double scale, 
   const glm::vec3 q(arcPointUniform(arc, glm::dvec3(p), glm::dvec3(p) + glm::dvec3(u(rng), u(rng), u(rng)) * scale, 1.0));
   packArc(arc, p, q, arc.isArc() ? gpu::MORPH_KIND_OWN : gpu::MORPH_KIND_LINE, record, axis_word);
   return q;
+}
+
+/// The words of `count` vec4 that `record` writes into a fresh host buffer
+/// (filled with 0xff bytes first), recorded into one command buffer,
+/// submitted and waited for.
+inline std::vector<uint32_t> recordedWords(vk::Context* context, size_t count,
+                                           const std::function<void(VkCommandBuffer, VkBuffer)>& record) {
+  vk::HostBuffer out;
+  EXPECT_TRUE(context->createHostBuffer(count * 16, &out).ok());
+  std::memset(out.mapped, 0xff, count * 16);
+  EXPECT_TRUE(context->submitAndWait([&](VkCommandBuffer cmd) { record(cmd, out.buffer); }).ok());
+  std::vector<uint32_t> words(count * 4);
+  std::memcpy(words.data(), out.mapped, count * 16);
+  context->destroyHostBuffer(&out);
+  return words;
 }
 
 /// A host buffer for `count` vec4 outputs with `pad` sentinel vec4s before

@@ -15,37 +15,13 @@
 #include "morph/rig.h"
 #include "morph/shapes.h"
 #include "morph/vk/rig.h"
+#include "support/memory_counter.h"
 
 namespace morph {
 namespace {
 
-// The counts of the wrapped entry points (tests run one at a time).
-int g_allocations = 0, g_frees = 0;
-PFN_vkAllocateMemory g_allocate = nullptr;
-PFN_vkFreeMemory g_free = nullptr;
-
-VKAPI_ATTR VkResult VKAPI_CALL countingAllocate(VkDevice d, const VkMemoryAllocateInfo* info,
-                                                const VkAllocationCallbacks* a, VkDeviceMemory* out) {
-  ++g_allocations;
-  return g_allocate(d, info, a, out);
-}
-
-VKAPI_ATTR void VKAPI_CALL countingFree(VkDevice d, VkDeviceMemory memory, const VkAllocationCallbacks* a) {
-  if (memory) ++g_frees;
-  g_free(d, memory, a);
-}
-
-VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL countingProcAddr(VkDevice d, const char* name) {
-  if (std::strcmp(name, "vkAllocateMemory") == 0) {
-    g_allocate = reinterpret_cast<PFN_vkAllocateMemory>(vkGetDeviceProcAddr(d, name));
-    return reinterpret_cast<PFN_vkVoidFunction>(&countingAllocate);
-  }
-  if (std::strcmp(name, "vkFreeMemory") == 0) {
-    g_free = reinterpret_cast<PFN_vkFreeMemory>(vkGetDeviceProcAddr(d, name));
-    return reinterpret_cast<PFN_vkVoidFunction>(&countingFree);
-  }
-  return vkGetDeviceProcAddr(d, name);
-}
+using test::g_memory_allocations;
+using test::g_memory_frees;
 
 // The bent, twisted rod of the other GPU tests, its plan and triangles.
 struct RodCase {
@@ -72,22 +48,14 @@ class Upload : public test::ValidatedGpuTest {
     if (IsSkipped() || HasFatalFailure()) return;
     vk::EmbedCreateInfo info = context_->embedInfo();
     info.staged_upload = true;
-    info.get_device_proc_addr = &countingProcAddr;
+    info.get_device_proc_addr = &test::countingDeviceProcAddr;
     ASSERT_TRUE(vk::Evaluator::create(info, &staged_).ok());
     info.staged_upload = false;
     ASSERT_TRUE(vk::Evaluator::create(info, &mapped_).ok());
   }
 
-  // The words of `count` vec4 written by `record` into a fresh host buffer.
   std::vector<uint32_t> frame(size_t count, const std::function<void(VkCommandBuffer, VkBuffer)>& record) {
-    vk::HostBuffer out;
-    EXPECT_TRUE(context_->createHostBuffer(count * 16, &out).ok());
-    std::memset(out.mapped, 0xff, count * 16);
-    EXPECT_TRUE(context_->submitAndWait([&](VkCommandBuffer cmd) { record(cmd, out.buffer); }).ok());
-    std::vector<uint32_t> words(count * 4);
-    std::memcpy(words.data(), out.mapped, count * 16);
-    context_->destroyHostBuffer(&out);
-    return words;
+    return test::recordedWords(context_.get(), count, record);
   }
 
   std::unique_ptr<vk::Evaluator> staged_, mapped_;
@@ -193,24 +161,24 @@ TEST_F(Upload, EachPlanTopologyAndRigIsOneAllocation) {
     const int per = ev == staged_.get() ? 2 : 1;  // the block, and the staging buffer while staged
     std::unique_ptr<vk::RigEvaluator> own;
     ASSERT_TRUE(vk::RigEvaluator::create(*ev, &own).ok());
-    g_allocations = g_frees = 0;
+    g_memory_allocations = g_memory_frees = 0;
     std::unique_ptr<vk::GpuPlan> plan;
     std::unique_ptr<vk::GpuTopology> topology;
     std::unique_ptr<vk::GpuRig> gpu_rig;
     ASSERT_TRUE(ev->upload(c.plan, &plan, true).ok());
-    EXPECT_EQ(g_allocations, per) << "a plan with baselines";
+    EXPECT_EQ(g_memory_allocations, per) << "a plan with baselines";
     ASSERT_TRUE(ev->uploadTopology(c.plan.vertexCount(), c.pair.triangles, &topology).ok());
-    EXPECT_EQ(g_allocations, 2 * per) << "a topology";
+    EXPECT_EQ(g_memory_allocations, 2 * per) << "a topology";
     ASSERT_TRUE(own->upload(rig, &gpu_rig).ok());
-    EXPECT_EQ(g_allocations, 3 * per) << "a rig";
+    EXPECT_EQ(g_memory_allocations, 3 * per) << "a rig";
     plan->releaseStaging();
     topology->releaseStaging();
     gpu_rig->releaseStaging();
-    EXPECT_EQ(g_frees, 3 * (per - 1)) << "the staging buffers";
+    EXPECT_EQ(g_memory_frees, 3 * (per - 1)) << "the staging buffers";
     plan.reset();
     topology.reset();
     gpu_rig.reset();
-    EXPECT_EQ(g_frees, 3 * per);
+    EXPECT_EQ(g_memory_frees, 3 * per);
   }
 }
 

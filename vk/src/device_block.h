@@ -31,16 +31,24 @@ struct DeviceBlock {
   VkDeviceSize offset[kMaxParts] = {};         ///< where each part starts in `buffer`
   VkDeviceSize range[kMaxParts] = {};          ///< each part's bytes, at least 16 (a binding's range)
   int parts = 0;
-  /// The staged path: the host-visible copy of the contents, until
-  /// releaseStaging; null on the mapped path and after the release.
+  /// The staged path: the host-visible copy of the contents, from byte
+  /// staging_offset of `staging`, until releaseStaging; null on the mapped
+  /// path and after the release.
   VkBuffer staging = VK_NULL_HANDLE;
   VkDeviceMemory staging_memory = VK_NULL_HANDLE;
+  VkDeviceSize staging_offset = 0;
   bool staged = false;  ///< made on the staged path (cmdUpload records a copy)
+  /// With EmbedCreateInfo::buffer_allocator: the host's ranges holding the
+  /// block and its staging copy (buffer null when there is none); `memory`
+  /// and `staging_memory` then stay null.
+  BufferAllocation host, host_staging;
 };
 
 /// Creates the block of `count` parts (≤ DeviceBlock::kMaxParts), usable as
 /// storage buffers, transfer source and destination, into *out (destroyBlock
-/// it, also after a failure). `what` names it in failure messages.
+/// it, also after a failure): from the host's BufferAllocator when the
+/// create-info has one, else a buffer and an allocation of its own. `what`
+/// names it in failure messages.
 Status createBlock(const Evaluator::Impl& m, const char* what, const BlockPart* parts, int count, DeviceBlock* out);
 
 /// Records, on the whole block, a barrier from COMPUTE_SHADER | TRANSFER

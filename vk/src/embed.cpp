@@ -15,6 +15,8 @@ namespace morph::vk {
 Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>* out) {
   if (!info.instance || !info.physical_device || !info.device || !info.get_instance_proc_addr)
     return Status::failure("morph::vk::Evaluator: instance, physical device, device and vkGetInstanceProcAddr are required");
+  if (!info.buffer_allocator.allocate != !info.buffer_allocator.free)
+    return Status::failure("morph::vk::Evaluator: buffer_allocator needs both allocate and free, or neither");
   std::unique_ptr<Evaluator> e(new Evaluator());
   e->impl_ = std::make_unique<Impl>();
   Impl& m = *e->impl_;

@@ -61,6 +61,7 @@
 #include <string>
 #include <vector>
 
+#include "morph/vk/allocation.h"
 #include "morph/morph.h"
 #include "morph/mesh.h"
 #include "morph/plan.h"
@@ -77,7 +78,12 @@ struct EmbedCreateInfo {
   PFN_vkGetInstanceProcAddr get_instance_proc_addr = nullptr;
   /// Optional; loaded through get_instance_proc_addr when null.
   PFN_vkGetDeviceProcAddr get_device_proc_addr = nullptr;
+  /// Optional; passed to every Vulkan call that takes allocation callbacks.
   const VkAllocationCallbacks* allocator = nullptr;
+  /// Optional (allocate null: the library allocates itself): the host's
+  /// allocator for the device memory of plans, topologies and rigs
+  /// (morph/vk/allocation.h); it must outlive the Evaluator and all it uploads.
+  BufferAllocator buffer_allocator;
   /// For tests: cap on workgroups per dispatch (0: the device's limit), so
   /// that the splitting of large dispatches can be exercised on small inputs.
   uint32_t max_workgroups_per_dispatch = 0;
