@@ -42,6 +42,8 @@ Status bindAndFill(const Evaluator::Impl& m, const std::string& what, VkBuffer b
   if (VkResult r = d.fn.vkAllocateMemory(d.device, &a, d.allocator, memory); r != VK_SUCCESS)
     return Status::failure(m.name + ": cannot allocate " + std::to_string(req.size) + " bytes for " + what + " (" +
                            resultName(r) + ")");
+  m.setName(VK_OBJECT_TYPE_BUFFER, uint64_t(buffer), what);
+  m.setName(VK_OBJECT_TYPE_DEVICE_MEMORY, uint64_t(*memory), what);
   if (VkResult r = d.fn.vkBindBufferMemory(d.device, buffer, *memory, 0); r != VK_SUCCESS)
     return Status::failure(m.name + ": cannot bind the memory of " + what + " (" + resultName(r) + ")");
   if (!parts) return Status::success();

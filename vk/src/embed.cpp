@@ -25,6 +25,9 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   MORPH_VK_INSTANCE_FUNCTIONS(MORPH_LOAD_INSTANCE)
 #undef MORPH_LOAD_INSTANCE
   if (info.get_device_proc_addr) m.vkGetDeviceProcAddr = info.get_device_proc_addr;
+  if (info.debug_utils)
+    m.vkSetDebugUtilsObjectNameEXT = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        info.get_instance_proc_addr(info.instance, "vkSetDebugUtilsObjectNameEXT"));
   if (!m.vkGetPhysicalDeviceProperties || !m.vkGetDeviceProcAddr)
     return Status::failure("morph::vk::Evaluator: vkGetInstanceProcAddr returned no instance functions");
   m.vkGetPhysicalDeviceProperties(info.physical_device, &m.properties);
@@ -57,8 +60,8 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   m.binding_range = m.properties.limits.maxStorageBufferRange;
   if (info.max_binding_bytes) m.binding_range = std::min<uint64_t>(m.binding_range, std::max<uint64_t>(info.max_binding_bytes, 8192));
 
-  if (Status s = m.layouts(4, &m.set_layout, &m.layout); !s) return s;
-  if (Status s = m.layouts(5, &m.normals_set_layout, &m.normals_layout); !s) return s;
+  if (Status s = m.layouts("evaluation", 4, &m.set_layout, &m.layout); !s) return s;
+  if (Status s = m.layouts("normals", 5, &m.normals_set_layout, &m.normals_layout); !s) return s;
   if (Status s = m.pipeline(kArcComp, sizeof(kArcComp), "arc", m.layout, &m.arc); !s) return s;
   if (Status s = m.pipeline(kLerpComp, sizeof(kLerpComp), "lerp", m.layout, &m.lerp); !s) return s;
   if (Status s = m.pipeline(kCopyComp, sizeof(kCopyComp), "copy", m.layout, &m.copy); !s) return s;

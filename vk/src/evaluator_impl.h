@@ -57,6 +57,8 @@ struct Evaluator::Impl {
   /// Bytes one storage-buffer binding may span: maxStorageBufferRange, or
   /// less with EmbedCreateInfo::max_binding_bytes.
   uint64_t binding_range = 1u << 27;
+  /// vkSetDebugUtilsObjectNameEXT where EmbedCreateInfo::debug_utils is set.
+  PFN_vkSetDebugUtilsObjectNameEXT vkSetDebugUtilsObjectNameEXT = nullptr;
   /// Whether the queue family has graphics: only then may barriers name the
   /// vertex stages and vertex-attribute reads (a compute-only family cannot).
   bool graphics_queue = true;
@@ -67,6 +69,18 @@ struct Evaluator::Impl {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
   VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
+
+  // Names `handle` "morph: WHAT" for capture tools and validation messages,
+  // where the host enabled VK_EXT_debug_utils (EmbedCreateInfo::debug_utils).
+  void setName(VkObjectType type, uint64_t handle, const std::string& what) const {
+    if (!vkSetDebugUtilsObjectNameEXT || !handle) return;
+    const std::string name = "morph: " + what;
+    VkDebugUtilsObjectNameInfoEXT n{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+    n.objectType = type;
+    n.objectHandle = handle;
+    n.pObjectName = name.c_str();
+    vkSetDebugUtilsObjectNameEXT(info.device, &n);
+  }
 
   void destroy() {
     VkDevice d = info.device;
@@ -80,8 +94,8 @@ struct Evaluator::Impl {
   }
 
   // A push-descriptor set layout of `count` storage buffers and a pipeline
-  // layout with the PushConstants range.
-  Status layouts(uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
+  // layout with the PushConstants range, named after `what`'s kernels.
+  Status layouts(const char* what, uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
     std::vector<VkDescriptorSetLayoutBinding> bindings(count);
     for (uint32_t i = 0; i < count; ++i) {
       bindings[i] = {};
@@ -104,6 +118,8 @@ struct Evaluator::Impl {
     pl.pPushConstantRanges = &range;
     if (vkCreatePipelineLayout(info.device, &pl, info.allocator, pipeline_layout) != VK_SUCCESS)
       return Status::failure(name + ": cannot create a pipeline layout");
+    setName(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, uint64_t(*set), std::string(what) + " set layout");
+    setName(VK_OBJECT_TYPE_PIPELINE_LAYOUT, uint64_t(*pipeline_layout), std::string(what) + " pipeline layout");
     return Status::success();
   }
 
@@ -177,9 +193,10 @@ struct Evaluator::Impl {
     c.stage.module = module;
     c.stage.pName = "main";
     c.layout = pipeline_layout;
-    VkResult r = vkCreateComputePipelines(info.device, VK_NULL_HANDLE, 1, &c, info.allocator, out);
+    VkResult r = vkCreateComputePipelines(info.device, info.pipeline_cache, 1, &c, info.allocator, out);
     vkDestroyShaderModule(info.device, module, info.allocator);
     if (r != VK_SUCCESS) return Status::failure(name + ": cannot create the " + what + " pipeline");
+    setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(*out), std::string(what) + " pipeline");
     return Status::success();
   }
 };

@@ -16,7 +16,7 @@ Status RigEvaluator::create(const Evaluator& evaluator, std::unique_ptr<RigEvalu
   std::unique_ptr<RigEvaluator> r(new RigEvaluator());
   r->evaluator_ = &evaluator;
   const Evaluator::Impl& m = *evaluator.impl_;
-  if (Status s = m.layouts(MORPH_RIG_BINDING_COUNT, &r->set_layout_, &r->layout_); !s) return s;
+  if (Status s = m.layouts("rig", MORPH_RIG_BINDING_COUNT, &r->set_layout_, &r->layout_); !s) return s;
   if (Status s = m.pipeline(kRigComp, sizeof(kRigComp), "rig", r->layout_, &r->arc_); !s) return s;
   if (Status s = m.pipeline(kRigLinearComp, sizeof(kRigLinearComp), "linear rig", r->layout_, &r->linear_); !s)
     return s;

@@ -84,6 +84,16 @@ struct EmbedCreateInfo {
   /// allocator for the device memory of plans, topologies and rigs
   /// (morph/vk/allocation.h); it must outlive the Evaluator and all it uploads.
   BufferAllocator buffer_allocator;
+  /// Optional: the host's pipeline cache, passed to vkCreateComputePipelines
+  /// (it must outlive Evaluator::create and RigEvaluator::create; the host
+  /// saves and restores its data).
+  VkPipelineCache pipeline_cache = VK_NULL_HANDLE;
+  /// Set when the host enabled VK_EXT_debug_utils on the instance: the
+  /// library then names its pipelines, layouts, buffers and memory "morph: …"
+  /// (vkSetDebugUtilsObjectNameEXT, loaded through get_instance_proc_addr)
+  /// for capture tools and validation messages. Ranges of the host's
+  /// buffer_allocator are the host's to name.
+  bool debug_utils = false;
   /// For tests: cap on workgroups per dispatch (0: the device's limit), so
   /// that the splitting of large dispatches can be exercised on small inputs.
   uint32_t max_workgroups_per_dispatch = 0;
