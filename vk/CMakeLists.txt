@@ -61,7 +61,7 @@ target_include_directories(morph_graphics_shaders INTERFACE ${MORPH_GENERATED} $
 add_dependencies(morph_graphics_shaders morph_graphics_shader_headers)
 set(MORPH_SPIRV_FILES ${MORPH_SPIRV_FILES} PARENT_SCOPE)
 
-add_library(morph_vk STATIC src/embed.cpp src/rig.cpp src/resources.cpp src/device_block.cpp ${MORPH_SHADER_HEADERS})
+add_library(morph_vk STATIC src/embed.cpp src/rig.cpp src/resources.cpp src/device_block.cpp src/descriptor_frames.cpp ${MORPH_SHADER_HEADERS})
 add_library(morph::vk ALIAS morph_vk)
 target_include_directories(morph_vk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -18,6 +18,8 @@
 #include "stages/circle.h"
 #include "morph/morph.h"
 #include "morph/plan.h"
+#include "morph/rig.h"
+#include "morph/shapes.h"
 #include "stages/pack.h"
 #include "morph/vk/context.h"
 #include "morph/vk/embed.h"
@@ -69,6 +71,25 @@ inline glm::vec3 randomArc(std::mt19937& rng, const glm::vec3& p, double scale, 
   const glm::vec3 q(arcPointUniform(arc, glm::dvec3(p), glm::dvec3(p) + glm::dvec3(u(rng), u(rng), u(rng)) * scale, 1.0));
   packArc(arc, p, q, arc.isArc() ? gpu::MORPH_KIND_OWN : gpu::MORPH_KIND_LINE, record, axis_word);
   return q;
+}
+
+/// The bent, twisted capsule of the GPU tests (1,298 vertices): the pair, its
+/// plan, and a rig of it with the one target "to".
+struct BentRod {
+  Mesh from, to;
+  MeshPair pair;
+  Plan plan;
+  Rig rig;
+};
+
+inline BentRod bentRod() {
+  BentRod r;
+  r.from = capsuleMesh(24, 40, 8, 0.3, 4.0);
+  r.to = bent(twisted(r.from, 1.0, 4.0), kPi / 2, 1.0, 4.0);
+  EXPECT_TRUE(validatePair(r.from, r.to, &r.pair).ok());
+  EXPECT_TRUE(buildPlan(r.pair, PlanOptions{}, &r.plan).ok());
+  EXPECT_TRUE(buildRig(r.from, {{"to", r.to}}, PlanOptions{}, Evaluation::Uniform, &r.rig).ok());
+  return r;
 }
 
 /// The words of `count` vec4 that `record` writes into a fresh host buffer

@@ -93,13 +93,10 @@ class HostAllocator : public test::ValidatedGpuTest {
 };
 
 TEST_F(HostAllocator, HostRangesGiveTheFramesOfTheLibrarysOwnMemory) {
-  const Mesh rod = capsuleMesh(24, 40, 8, 0.3, 4.0), to = bent(twisted(rod, 1.0, 4.0), kPi / 2, 1.0, 4.0);
-  MeshPair pair;
-  ASSERT_TRUE(validatePair(rod, to, &pair).ok());
-  Plan plan;
-  ASSERT_TRUE(buildPlan(pair, PlanOptions{}, &plan).ok());
-  Rig rig;
-  ASSERT_TRUE(buildRig(rod, {{"to", to}}, PlanOptions{}, Evaluation::Uniform, &rig).ok());
+  const test::BentRod rod = test::bentRod();
+  const MeshPair& pair = rod.pair;
+  const Plan& plan = rod.plan;
+  const Rig& rig = rod.rig;
   const size_t n = plan.vertexCount();
   std::unique_ptr<vk::RigEvaluator> own_rigs, hosted_rigs;
   ASSERT_TRUE(vk::RigEvaluator::create(*evaluator_, &own_rigs).ok());

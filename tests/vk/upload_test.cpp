@@ -23,17 +23,14 @@ namespace {
 using test::g_memory_allocations;
 using test::g_memory_frees;
 
-// The bent, twisted rod of the other GPU tests, its plan and triangles.
-struct RodCase {
-  MeshPair pair;
-  Plan plan, keyed;
+// The bent, twisted rod of the other GPU tests, and its keyed plan.
+struct RodCase : test::BentRod {
+  Plan keyed;
 };
 
 RodCase rodCase() {
   RodCase c;
-  const Mesh rod = capsuleMesh(24, 40, 8, 0.3, 4.0);
-  EXPECT_TRUE(validatePair(rod, bent(twisted(rod, 1.0, 4.0), kPi / 2, 1.0, 4.0), &c.pair).ok());
-  EXPECT_TRUE(buildPlan(c.pair, PlanOptions{}, &c.plan).ok());
+  static_cast<test::BentRod&>(c) = test::bentRod();
   PlanOptions keyed;
   keyed.centres = Centres::ArapKeys;
   keyed.segments = 3;

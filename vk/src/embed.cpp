@@ -44,8 +44,8 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   res.fn.name = reinterpret_cast<PFN_##name>(m.vkGetDeviceProcAddr(info.device, #name));
   MORPH_VK_MEMORY_FUNCTIONS(MORPH_LOAD_RESOURCE)
 #undef MORPH_LOAD_RESOURCE
-  if (!m.vkCmdPushDescriptorSetKHR)
-    return Status::failure(m.name + ": the device was not created with VK_KHR_push_descriptor enabled");
+  m.push = m.vkCmdPushDescriptorSetKHR && !info.no_push_descriptor;
+  m.frame_pools.resize(info.frames_in_flight ? info.frames_in_flight : 2);
   if (!m.vkCreateComputePipelines || !m.vkCmdDispatch)
     return Status::failure(m.name + ": vkGetDeviceProcAddr returned no device functions");
   uint32_t families = 0;
@@ -76,6 +76,10 @@ Evaluator::~Evaluator() {
 }
 
 const std::string& Evaluator::deviceName() const { return impl_->name; }
+
+void Evaluator::beginFrame() const { impl_->nextFrame(); }
+
+bool Evaluator::pushDescriptors() const { return impl_->push; }
 
 namespace {
 // The parts of a GpuPlan's block.
@@ -172,7 +176,7 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
         {b.buffer, b.offset[kTargets] + base * 16, count * 16},
         {output, offset + base * 16, count * 16},
     };
-    m.pushBuffers(cmd, m.layout, infos, 4);
+    if (!m.pushBuffers(cmd, m.set_layout, m.layout, infos, 4)) continue;  // no set: the fallback's pool refused
     // Past maxComputeWorkGroupCount[0] workgroups, several dispatches, each
     // told its first vertex within the chunk.
     m.dispatchSplit(cmd, m.layout, pc, count);
@@ -231,8 +235,8 @@ void Evaluator::cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkB
       {b.buffer, b.offset[kFaces], b.range[kFaces]},
       {normals, normals_offset, size},
   };
-  m.pushBuffers(cmd, m.normals_layout, infos, 5);
-  m.dispatchSplit(cmd, m.normals_layout, PushConstants{0.0f, 0, 0, 0}, n);
+  if (m.pushBuffers(cmd, m.normals_set_layout, m.normals_layout, infos, 5))
+    m.dispatchSplit(cmd, m.normals_layout, PushConstants{0.0f, 0, 0, 0}, n);
   m.barrierAfterWrite(cmd, normals, normals_offset, size);
 }
 

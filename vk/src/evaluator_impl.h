@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,13 @@ namespace morph::vk {
   X(vkCmdPipelineBarrier)            \
   X(vkCmdUpdateBuffer)               \
   X(vkCmdCopyBuffer)                 \
-  X(vkCmdPushDescriptorSetKHR)
+  X(vkCmdPushDescriptorSetKHR)      \
+  X(vkCreateDescriptorPool)         \
+  X(vkDestroyDescriptorPool)        \
+  X(vkResetDescriptorPool)          \
+  X(vkAllocateDescriptorSets)       \
+  X(vkUpdateDescriptorSets)         \
+  X(vkCmdBindDescriptorSets)
 
 struct Evaluator::Impl {
 #define MORPH_DECLARE(name) PFN_##name name = nullptr;
@@ -57,6 +64,23 @@ struct Evaluator::Impl {
   /// Bytes one storage-buffer binding may span: maxStorageBufferRange, or
   /// less with EmbedCreateInfo::max_binding_bytes.
   uint64_t binding_range = 1u << 27;
+  /// Whether buffers are bound by push descriptors (VK_KHR_push_descriptor
+  /// enabled, and not EmbedCreateInfo::no_push_descriptor); else by
+  /// descriptor sets from the frames' pools (descriptor_frames.cpp).
+  bool push = true;
+  /// The fallback's pools: frames_in_flight lists, sets of the current one
+  /// handed out, beginFrame moving on and resetting the next. Guarded by
+  /// pool_mutex (recording may happen on several threads).
+  mutable std::mutex pool_mutex;
+  mutable std::vector<std::vector<VkDescriptorPool>> frame_pools;
+  mutable size_t current_frame = 0;
+  /// A descriptor set of `layout` from the current frame's pools (a new pool
+  /// when they are full), or VK_NULL_HANDLE when the device refuses one.
+  VkDescriptorSet allocateSet(VkDescriptorSetLayout layout) const;
+  /// Moves to the next frame's pools and resets them.
+  void nextFrame() const;
+  void destroyPools();
+
   /// vkSetDebugUtilsObjectNameEXT where EmbedCreateInfo::debug_utils is set.
   PFN_vkSetDebugUtilsObjectNameEXT vkSetDebugUtilsObjectNameEXT = nullptr;
   /// Whether the queue family has graphics: only then may barriers name the
@@ -83,6 +107,7 @@ struct Evaluator::Impl {
   }
 
   void destroy() {
+    destroyPools();
     VkDevice d = info.device;
     const VkAllocationCallbacks* a = info.allocator;
     for (VkPipeline p : {arc, lerp, copy, normals})
@@ -105,7 +130,7 @@ struct Evaluator::Impl {
       bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     }
     VkDescriptorSetLayoutCreateInfo dl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dl.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    dl.flags = push ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
     dl.bindingCount = count;
     dl.pBindings = bindings.data();
     if (vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, set) != VK_SUCCESS)
@@ -154,9 +179,13 @@ struct Evaluator::Impl {
                          0, 0, nullptr, 1, &b, 0, nullptr);
   }
 
-  // Binds storage buffers 0 … count−1 of set 0 by push descriptors.
-  void pushBuffers(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, const VkDescriptorBufferInfo* infos,
-                   uint32_t count) const {
+  // Binds storage buffers 0 … count−1 of set 0 of `set_layout`: by push
+  // descriptors, else in a set of the current frame's pools. False (nothing
+  // bound) when the device refuses a set.
+  bool pushBuffers(VkCommandBuffer cmd, VkDescriptorSetLayout set_layout, VkPipelineLayout pipeline_layout,
+                   const VkDescriptorBufferInfo* infos, uint32_t count) const {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    if (!push && !(set = allocateSet(set_layout))) return false;
     VkWriteDescriptorSet writes[8];
     for (uint32_t i = 0; i < count; ++i) {
       writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -164,8 +193,15 @@ struct Evaluator::Impl {
       writes[i].descriptorCount = 1;
       writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       writes[i].pBufferInfo = &infos[i];
+      writes[i].dstSet = set;
     }
-    vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, count, writes);
+    if (push) {
+      vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, count, writes);
+      return true;
+    }
+    vkUpdateDescriptorSets(info.device, count, writes, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 1, &set, 0, nullptr);
+    return true;
   }
 
   // Dispatches `count` invocations in pieces of at most max_groups workgroups.

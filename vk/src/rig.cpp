@@ -203,7 +203,7 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     infos[MORPH_RIG_BINDING_ENTRY_TARGETS] = {buf, at[kEntryTargets] + e * 4, ne * 4};
     infos[MORPH_RIG_BINDING_WEIGHTS] = {buf, weight_offset, block.range[kWeights]};
     infos[MORPH_RIG_BINDING_NEUTRAL] = {buf, at[kNeutral] + v * 16, nv * 16};
-    m.pushBuffers(cmd, layout_, infos, MORPH_RIG_BINDING_COUNT);
+    if (!m.pushBuffers(cmd, set_layout_, layout_, infos, MORPH_RIG_BINDING_COUNT)) continue;
     m.dispatchSplit(cmd, layout_, PushConstants{0.0f, uint32_t(rig.method_), 0, 0}, nv);
   }
   m.barrierAfterWrite(cmd, output, offset, out_size);

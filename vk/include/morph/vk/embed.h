@@ -9,10 +9,16 @@
 // and memory of the plans it uploads.
 //
 // ## Requirements on the host's device
-// - Vulkan 1.1 or later, and the extension VK_KHR_push_descriptor enabled on
-//   the device (the dispatch binds the caller's output buffer by push
-//   descriptors, so nothing has to be updated between frames).
+// - Vulkan 1.1 or later.
 // - The queue family passed must support compute.
+// - VK_KHR_push_descriptor is used where the host enabled it on the device
+//   (the dispatch binds the caller's output buffer by push descriptors, so
+//   nothing has to be updated between frames). Without it the library binds
+//   ordinary descriptor sets, taken from pools of its own, one list of pools
+//   per frame in flight (EmbedCreateInfo::frames_in_flight): the host then
+//   calls Evaluator::beginFrame at the start of each frame's recording, once
+//   the command buffers recorded frames_in_flight frames before have
+//   completed (beginFrame resets that frame's pools).
 //
 // ## Synchronisation contract of cmdEvaluate
 // Before: the caller must not have the output range in use by commands that
@@ -94,6 +100,12 @@ struct EmbedCreateInfo {
   /// for capture tools and validation messages. Ranges of the host's
   /// buffer_allocator are the host's to name.
   bool debug_utils = false;
+  /// For tests: bind by descriptor sets (the fallback for devices without
+  /// VK_KHR_push_descriptor) even where push descriptors are enabled.
+  bool no_push_descriptor = false;
+  /// Without push descriptors: the frames the host records before waiting
+  /// for the oldest (0: 2); see Evaluator::beginFrame.
+  uint32_t frames_in_flight = 0;
   /// For tests: cap on workgroups per dispatch (0: the device's limit), so
   /// that the splitting of large dispatches can be exercised on small inputs.
   uint32_t max_workgroups_per_dispatch = 0;
@@ -252,6 +264,19 @@ class Evaluator {
   /// host reads.
   void cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkBuffer positions,
                   VkDeviceSize positions_offset, VkBuffer normals, VkDeviceSize normals_offset) const;
+
+  /// Without push descriptors (see the requirements above): moves to the
+  /// next frame's descriptor pools and resets them. Call it before recording
+  /// each frame, once the frame recorded frames_in_flight frames before has
+  /// completed (a host that waits for every frame may call it any time
+  /// between frames). Not to be called while another thread records with this
+  /// Evaluator or a RigEvaluator on it. Does nothing where push descriptors
+  /// are used, so a host may call it always.
+  void beginFrame() const;
+
+  /// Whether buffers are bound by push descriptors (else by descriptor sets:
+  /// beginFrame matters).
+  bool pushDescriptors() const;
 
   /// The device's name, as reported by the driver.
   const std::string& deviceName() const;
