@@ -5,8 +5,10 @@
 // physical device, device, queue family and vkGetInstanceProcAddr; the library
 // loads its own function pointers from them (it defines no global vk* symbol
 // and links no Vulkan loader) and never creates a device, never submits, never
-// waits. It owns only what it creates: pipelines, its layout, and the buffers
-// and memory of the plans it uploads.
+// waits. It owns only what it creates: pipelines, its layouts, the buffers
+// and memory of the plans it uploads (unless the host's buffer_allocator
+// hands out their ranges: morph/vk/allocation.h) and, without push
+// descriptors, its descriptor pools.
 //
 // ## Requirements on the host's device
 // - Vulkan 1.1 or later.
@@ -54,8 +56,10 @@
 //
 // ## Thread safety
 // An Evaluator may record into several command buffers from several threads at
-// once (it keeps no per-call state). Creating and destroying plans is not
-// synchronised with recording that uses the same plan.
+// once (it keeps no per-call state but the fallback's descriptor pools, which
+// a mutex guards; beginFrame must not run while another thread records).
+// Creating and destroying plans is not synchronised with recording that uses
+// the same plan.
 #pragma once
 
 // Vulkan's types only: the library calls no vk* prototype (embed.cpp defines
