@@ -57,6 +57,7 @@ Status GpuFrames::create(const Plan& plan, const ContextOptions& options, std::u
   Impl& m = *g->impl_;
   if (Status s = m.host.open(options, ""); !s) return s;
   if (Status s = m.host.evaluator->upload(plan, &m.plan); !s) return s;
+  if (Status s = m.host.context->finishUpload(*m.host.evaluator, m.plan.get()); !s) return s;
   if (Status s = m.host.allocate(plan.vertexCount()); !s) return s;
   *out = std::move(g);
   return Status::success();
@@ -93,6 +94,7 @@ Status GpuRigFrames::create(const Rig& rig, const ContextOptions& options, std::
   if (Status s = m.host.open(options, "no Vulkan device: "); !s) return s;
   if (Status s = RigEvaluator::create(*m.host.evaluator, &m.rig_evaluator); !s) return s;
   if (Status s = m.rig_evaluator->upload(rig, &m.rig); !s) return s;
+  if (Status s = m.host.context->finishUpload(*m.rig_evaluator, m.rig.get()); !s) return s;
   if (Status s = m.host.allocate(rig.vertexCount()); !s) return s;
   *out = std::move(g);
   return Status::success();
