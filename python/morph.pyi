@@ -36,13 +36,30 @@ class Morph:
         scope: str = "mesh",
         threads: int = 0,
         segments: int = 4,
+        device: str = "cpu",
+        validation: bool = False,
     ) -> None: ...
     def frame(self, t: float, out: npt.NDArray[np.float32] | None = None) -> npt.NDArray[np.float32]:
-        """The (V, 3) float32 shape at t (rounded to float32), new or in `out`."""
+        """The (V, 3) float32 shape at t (rounded to float32), new or in `out`,
+        on m.device ("gpu": within gpu_tolerance(t) of the CPU's)."""
     def frames(self, ts: Sequence[float] | npt.ArrayLike) -> npt.NDArray[np.float32]:
         """The (N, V, 3) float32 shapes at every t of ts."""
-    def quality(self, frames: int = 41, reference: _Positions | None = None) -> dict[str, object]:
-        """Volume, area and edge-length measures over t = k/(frames - 1)."""
+    def quality(
+        self, frames: int = 41, reference: _Positions | None = None, path: bool = True
+    ) -> dict[str, object]:
+        """Volume, area, edge-length, collapse measures and the distance to the
+        ARAP path (path=True) over t = k/(frames - 1)."""
+    def gpu_tolerance(self, t: float) -> npt.NDArray[np.float64]:
+        """Per vertex, the largest |GPU - CPU| of frame(t) (morph/vk/tolerance.h)."""
+    @property
+    def device(self) -> str:
+        """Where frames are evaluated: "gpu" or "cpu" (device="auto" chose or fell back)."""
+    @property
+    def device_info(self) -> str:
+        """As report.json's "device": "gpu: NAME (DRIVER)", "cpu", "cpu (device auto: WHY)"."""
+    @property
+    def validation_messages(self) -> int:
+        """Vulkan validation messages so far (validation=True); 0 on the CPU."""
     @property
     def method(self) -> str:
         """The method's name."""
@@ -66,6 +83,8 @@ class Rig:
         normals: str = "paper",
         threads: int = 0,
         segments: int = 2,
+        device: str = "cpu",
+        validation: bool = False,
     ) -> None: ...
     def frame(
         self,
@@ -73,6 +92,19 @@ class Rig:
         out: npt.NDArray[np.float32] | None = None,
     ) -> npt.NDArray[np.float32]:
         """The (V, 3) float32 shape for the weights (by name or in target order)."""
+    def gpu_tolerance(
+        self, weights: Mapping[str, float] | Sequence[float] | npt.ArrayLike
+    ) -> npt.NDArray[np.float64]:
+        """Per vertex, the largest |GPU - CPU| of frame(weights) (morph/vk/rig_tolerance.h)."""
+    @property
+    def device(self) -> str:
+        """Where frames are evaluated: "gpu" or "cpu"."""
+    @property
+    def device_info(self) -> str:
+        """"gpu: NAME (DRIVER)", "cpu" or "cpu (device auto: WHY)"."""
+    @property
+    def validation_messages(self) -> int:
+        """Vulkan validation messages so far (validation=True); 0 on the CPU."""
     @property
     def targets(self) -> list[str]:
         """The target names, in order."""

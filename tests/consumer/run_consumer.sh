@@ -73,6 +73,8 @@ case $mode in
     # What must and must not be there.
     [ -n "$(find "$prefix" -name morphConfig.cmake)" ] || die "no morphConfig.cmake under $prefix"
     [ -n "$(find "$prefix" -path '*/morph/vk/embed.h')" ] || die "no morph/vk/embed.h under $prefix"
+    [ -x "$prefix/bin/morph" ] || die "no executable bin/morph under $prefix"
+    "$prefix/bin/morph" --version | grep -q "^morph [0-9]" || die "the installed morph does not run: $("$prefix/bin/morph" --version 2>&1)"
     bad=$(find "$prefix" \( -name '*.spv' -o -iname '*volk*' -o -name '*morph_vk_util*' \))
     [ -z "$bad" ] || die "installed but should not be: $bad"
     libs=$(find "$prefix" -name 'libmorph_vk.a')
@@ -82,6 +84,22 @@ case $mode in
     syms=$(find "$prefix" -name '*.a' -exec "$nm" {} + | grep -iE ' [A-Zvw] _?volk' || true)
     [ -z "$syms" ] || die "installed libraries have volk symbols:"$'\n'"$syms"
     echo "installed tree: no SPIR-V, no volk, no global vk* symbol in $(basename "$libs")"
+    # The Python module, where the build has one (docs/python.md "Install"):
+    # installed with its stub, importable from there, exporting no volk symbol.
+    if compgen -G "$build/python/morph.cpython-*.so" >/dev/null; then
+      module=$(find "$prefix" -name 'morph.cpython-*.so')
+      [ "$(echo "$module" | grep -c .)" = 1 ] || die "expected one Python module under $prefix, found: '$module'"
+      [ -f "$(dirname "$module")/morph.pyi" ] || die "no morph.pyi beside $module"
+      syms=$("$nm" -D --defined-only "$module" | grep -iE ' (vk|volk)[A-Z]' || true)
+      [ -z "$syms" ] || die "the Python module exports Vulkan or volk symbols:"$'\n'"$syms"
+      step python_import env PYTHONPATH="$(dirname "$module")" /usr/bin/python3 -c "
+import numpy as np, morph
+assert morph.__file__ == '$module', morph.__file__
+v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], np.float32)
+t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]], np.uint32)
+assert (morph.Morph(v, 2 * v, t, method='linear').frame(0.5) == 1.5 * v).all()"
+      echo "Python module: installed as $module, imported from there"
+    fi
     path=$prefix
     [ -n "$prefix_path" ] && path="$prefix;$prefix_path"
     step configure "$cmake" "${args[@]}" -DCMAKE_PREFIX_PATH="$path"

@@ -8,11 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "options.h"
 #include "commands.h"
 #include "morph/io.h"
 #include "morph/vk/conformance.h"
 #include "morph/vk/context.h"
 #include "output_commit.h"
+#include "interrupt.h"
 
 namespace morph::tools {
 namespace {
@@ -42,6 +44,7 @@ std::vector<std::string> caseFiles(const std::string& dir) {
 }
 
 int run(const ConformanceCli& o) {
+  InterruptScope interrupt_scope("morph conformance");  // SIGINT/SIGTERM: nothing written (interrupt.h)
   OutputCommit outputs(caseFiles(o.cases));
   std::string json;
   if (!o.json.empty()) {
@@ -144,7 +147,7 @@ void registerConformance(CLI::App& app, int* exit_code) {
   cmd->add_option("--cases", o->cases,
                   "directory of *.json edge cases (the source tree's tests/cases); without it only the generated "
                   "cases run: the random records of each method and the invocation counts");
-  cmd->add_option("--json", o->json, "also write the results, device and driver to this JSON file");
+  cmd->add_option("--json", o->json, "also write the results, device and driver to this JSON file")->check(outputExtension(".json", "JSON"));
   cmd->add_option("--records", o->records, "random plan records per method")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random records")->capture_default_str();
   cmd->add_flag("--validation", o->validation,

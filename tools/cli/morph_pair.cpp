@@ -13,7 +13,7 @@
 #include "morph/obj_frame.h"
 #include "morph/quality.h"
 #include "morph/smooth_normals.h"
-#include "gpu_frames.h"
+#include "morph/vk/gpu_frames.h"
 #include "interrupt.h"
 #include "output.h"
 #include "progress.h"
@@ -24,6 +24,8 @@ namespace fs = std::filesystem;
 namespace morph::tools {
 namespace {
 
+using vk::GpuFrames;
+
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -32,8 +34,9 @@ double msSince(Clock::time_point start) {
 // Evaluates and measures every frame, writing each to `sink`. A device error
 // of `gpu` returns its status with *gpu_failed set, so that the caller may
 // start again on the CPU (all frames then come from one device).
+// `inputs` names the pair in messages.
 Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, int frames, const FrameFolder& sink,
-                      FrameMeasures* r, bool* gpu_failed) {
+                      const std::string& inputs, FrameMeasures* r, bool* gpu_failed) {
   *r = FrameMeasures{};
   *gpu_failed = false;
   const Plan& plan = morph.plan();
@@ -74,16 +77,20 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     }
     method_meter.add(t, shape);
     linear_meter.add(t, line);
+    char what[64];
+    std::snprintf(what, sizeof what, ", frame %d (t = %.9g)", k, double(t));
+    if (Status s = checkFrameFinite(shape, inputs + what, morph.method().name()); !s) return s;
     if (!sink.staged.empty()) {
       const std::string path = sink.staged + "/" + frameName(size_t(k));
       char comment[96];
       std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.evaluation()), k,
                     frames, double(t));
       if (normals_needed) smoothNormals(shape.data(), pair.triangles, faces, normals.data());
+      // The message names the staged path; the caller shows the output's own.
       if (Status s = sink.layout != nullptr ? writeObjFrame(path, shape, normals, *sink.layout, comment)
                                             : writeObj(path, shape, pair.triangles, comment);
           !s)
-        return Status::failure(sink.shown + "/" + frameName(size_t(k)) + ": cannot write");
+        return s;
     }
   }
   r->method = method_meter.result();
@@ -138,28 +145,31 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
     std::fprintf(stderr, "morph run: --device auto: %s; evaluating on the CPU\n", why.c_str());
   };
   if (device != "cpu") {
-    if (Status s = GpuFrames::create(r->morph.plan(), vk_device, &gpu); !s) {
+    vk::ContextOptions context_options;
+    context_options.device = vk_device;
+    if (Status s = GpuFrames::create(r->morph.plan(), context_options, &gpu); !s) {
       if (device == "gpu") return Status::failure("--device gpu: " + s.message);
       fallBack(s.message);
     }
   }
   bool gpu_failed = false;
-  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, out, &r->frames, &gpu_failed);
+  const std::string named = inputs.contains("to") ? from + " and " + inputs["to"].get<std::string>() : from;
+  Status s = evaluateFrames(pair, r->morph, gpu.get(), frames, out, named, &r->frames, &gpu_failed);
   if (!s && gpu_failed && device == "auto") {
     fallBack(s.message);
-    s = evaluateFrames(pair, r->morph, nullptr, frames, out, &r->frames, &gpu_failed);
+    s = evaluateFrames(pair, r->morph, nullptr, frames, out, named, &r->frames, &gpu_failed);
   }
   if (!s) return s;
   r->device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")"
                   : fallback.empty() ? std::string("cpu") : "cpu (--device auto: " + fallback + ")";
+  r->straight = straightPaths(pair, r->morph);
   r->report = runReport(pair, *r, frames, inputs);
   if (Status s = checkInterrupted(); !s) return s;
   if (before_commit) {
     if (Status s = before_commit(r->morph.plan(), &r->report); !s) return s;
   }
   if (!out.staged.empty()) {
-    if (Status s = writeFileAtomic(out.staged + "/report.json", r->report.dump(2) + "\n"); !s)
-      return Status::failure(out.shown + "/report.json: cannot write");
+    if (Status s = writeFileAtomic(out.staged + "/report.json", r->report.dump(2) + "\n"); !s) return s;
   }
   return checkInterrupted();
 }

@@ -1,11 +1,25 @@
 // tools/cli/options.cpp — option values shared by the subcommands.
 #include "options.h"
 
+#include <filesystem>
+
+#include <cctype>
 #include <cstdio>
 
 #include "morph/morph.h"
 
 namespace morph::tools {
+
+CLI::Validator outputExtension(const std::string& extension, const std::string& format) {
+  return CLI::Validator(
+      [extension, format](std::string& path) -> std::string {
+        std::string tail = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
+        for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (tail == extension) return {};
+        return path + ": this writes " + format + "; give a name ending in " + extension;
+      },
+      "FILE" + extension);
+}
 
 void addPairOptions(CLI::App* cmd, PairCli* o) {
   cmd->add_option("FROM", o->input.from, "initial mesh (.obj, .ply), or a glTF/GLB file with --target")->required();
@@ -36,6 +50,12 @@ Status planOptionsFrom(const PairCli& cli, PlanOptions* out) {
   }
   *out = o;
   return Status::success();
+}
+
+std::string pairTitle(const RunOptions& input) {
+  const std::string from = std::filesystem::path(input.from).filename().string();
+  if (input.to.empty()) return from + " (target " + input.target + ")";
+  return from + " \u2192 " + std::filesystem::path(input.to).filename().string();
 }
 
 Status parseSize(const std::string& text, int min_w, int min_h, int max_w, int max_h, int* w, int* h) {

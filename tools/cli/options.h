@@ -20,6 +20,11 @@ struct PairCli {
   std::string plane, normals = "paper";
 };
 
+/// A CLI11 validator for an output file that must end in `extension`
+/// (".png", case-insensitive), for files of `format` ("PNG"): "x.jpg: this
+/// writes PNG; give a name ending in .png", a usage error (exit 2).
+CLI::Validator outputExtension(const std::string& extension, const std::string& format);
+
 /// Adds FROM, TO, --target, --planes, --plane, --segments and --normals to `cmd`, bound
 /// to *o (which must outlive the parse).
 void addPairOptions(CLI::App* cmd, PairCli* o);
@@ -29,6 +34,10 @@ void addPairOptions(CLI::App* cmd, PairCli* o);
 /// angle, area); the rest of *out is kept. Fails with a one-line message
 /// naming the option, leaving *out untouched.
 Status planOptionsFrom(const PairCli& cli, PlanOptions* out);
+
+/// A picture's default title for the pair: the inputs' file names, not their
+/// folders — "from.obj → to.obj", or "rig.glb (target smile)" for a glTF.
+std::string pairTitle(const RunOptions& input);
 
 /// "WxH" (or "WXH") with min_w ≤ W ≤ max_w and min_h ≤ H ≤ max_h → *w, *h.
 /// Fails with a one-line message naming --size and the bounds.

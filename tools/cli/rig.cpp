@@ -5,6 +5,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -15,8 +16,7 @@
 #include "morph/morph.h"
 #include "morph/rig.h"
 #include "morph/rig_io.h"
-#include "morph/vk/context.h"
-#include "morph/vk/rig.h"
+#include "morph/vk/gpu_frames.h"
 #include "interrupt.h"
 #include "output.h"
 #include "output_commit.h"
@@ -27,54 +27,18 @@
 namespace morph::tools {
 namespace {
 
+using vk::GpuRigFrames;
+
 struct RigOptions {
   std::string neutral;
   std::vector<std::string> targets;
-  std::string weights, out_dir;
+  std::string weights, map, out_dir;
+  double timecode_fps = 60.0;
   std::string method = "keyed";
   int plane_count = 12;
   int segments = 2;
   std::string device = "cpu", vk_device;
   bool quiet = false;
-};
-
-// The GPU side: the standalone context as host, the rig uploaded once, each
-// frame evaluated and read back.
-class GpuRigFrames {
- public:
-  Status create(const Rig& rig, const std::string& device) {
-    vk::ContextOptions options;
-    options.device = device;
-    if (Status s = vk::Context::create(options, &context_); !s) return Status::failure("no Vulkan device: " + s.message);
-    if (Status s = vk::Evaluator::create(context_->embedInfo(), &evaluator_); !s) return s;
-    if (Status s = vk::RigEvaluator::create(*evaluator_, &rig_evaluator_); !s) return s;
-    if (Status s = rig_evaluator_->upload(rig, &rig_); !s) return s;
-    return context_->createHostBuffer(std::max<size_t>(rig.vertexCount(), 1) * 16, &output_);
-  }
-  ~GpuRigFrames() {
-    rig_.reset();
-    rig_evaluator_.reset();
-    evaluator_.reset();
-    if (context_) context_->destroyHostBuffer(&output_);
-  }
-  Status evaluate(const std::vector<float>& weights, glm::vec3* out) {
-    if (Status s = context_->submitAndWait([&](VkCommandBuffer cmd) {
-          rig_evaluator_->cmdEvaluate(cmd, *rig_, weights.data(), output_.buffer, 0);
-        });
-        !s)
-      return s;
-    const float* f = static_cast<const float*>(output_.mapped);
-    for (size_t i = 0; i < rig_->vertexCount(); ++i) out[i] = glm::vec3(f[4 * i], f[4 * i + 1], f[4 * i + 2]);
-    return Status::success();
-  }
-  std::string describe() const { return "gpu: " + context_->deviceName() + " (" + context_->driverInfo() + ")"; }
-
- private:
-  std::unique_ptr<vk::Context> context_;
-  std::unique_ptr<vk::Evaluator> evaluator_;
-  std::unique_ptr<vk::RigEvaluator> rig_evaluator_;
-  std::unique_ptr<vk::GpuRig> rig_;
-  vk::HostBuffer output_;
 };
 
 bool isGltf(const std::string& path) {
@@ -114,6 +78,14 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
   plan_options->planes = candidatePlanes(o.plane_count);
   if (plan_options->planes.empty()) {
     std::fprintf(stderr, "morph rig: --planes must be 3, 9 or 12 (got %d)\n", o.plane_count);
+    return 2;
+  }
+  if (!o.map.empty() && o.weights.empty()) {
+    std::fprintf(stderr, "morph rig: --map names the columns of a weights CSV: give --weights FILE.csv too\n");
+    return 2;
+  }
+  if (!(o.timecode_fps >= 1.0 && o.timecode_fps <= 1000.0)) {
+    std::fprintf(stderr, "morph rig: --timecode-fps must be 1 to 1000 (got %g)\n", o.timecode_fps);
     return 2;
   }
   if (o.device != "cpu" && o.device != "gpu") {
@@ -166,7 +138,14 @@ Status readRigInputs(const RigOptions& o, RigInputs* in) {
   std::vector<std::string> names;
   for (const NamedMesh& t : in->targets) names.push_back(t.name);
   if (!o.weights.empty()) {
-    if (Status s = readRigWeights(o.weights, names, &in->weights); !s) return s;
+    RigNameMap map;
+    RigWeightsOptions options;
+    options.timecode_fps = o.timecode_fps;
+    if (!o.map.empty()) {
+      if (Status s = readRigNameMap(o.map, &map); !s) return s;
+      options.map = &map;
+    }
+    if (Status s = readRigWeights(o.weights, names, &in->weights, options); !s) return s;
   } else if (isGltf(o.neutral)) {
     if (Status s = readGltfRigWeights(o.neutral, &in->weights); !s)
       return Status::failure(s.message + " (give --weights)");
@@ -210,22 +189,44 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigInputs& in, 
       evaluateRig(rig, weights.frames[f].data(), shape.data());
     }
     *eval_total += msSince(t1);
+    if (Status s = checkFrameFinite(shape, "frame " + std::to_string(f), "the rig (" + o.method + ")"); !s) return s;
     const std::string path = out + "/" + frameName(f);
-    char comment[96];
+    char comment[128];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
                   o.method.c_str());
+    if (!weights.times.empty())
+      std::snprintf(comment + std::strlen(comment), sizeof comment - std::strlen(comment), ", time %.6f s",
+                    weights.times[f]);
     if (normals_needed) smoothNormals(shape.data(), rig.triangles, faces, normals.data());
     if (Status s = structured ? writeObjFrame(path, shape, normals, in.layout, comment)
                               : writeObj(path, shape, rig.triangles, comment);
         !s)
-      return Status::failure(o.out_dir + "/" + frameName(f) + ": cannot write");
+      return s;  // shown by the caller
   }
   return Status::success();
 }
 
+/// report.json's "inputs": the files read.
+nlohmann::ordered_json inputsReport(const RigOptions& o) {
+  nlohmann::ordered_json in = {{"neutral", o.neutral},
+                               {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}};
+  if (!o.map.empty()) in["map"] = o.map;
+  return in;
+}
+
+/// report.json's "weights": what the CSV's time and ignored columns gave.
+nlohmann::ordered_json weightsReport(const RigWeights& weights) {
+  nlohmann::ordered_json time_column;  // null without one
+  if (!weights.time_column.empty()) time_column = weights.time_column;
+  return {{"time_column", time_column},
+          {"frame_times_s", weights.times},
+          {"ignored_columns", weights.ignored_columns}};
+}
+
 /// report.json of `morph rig`.
 nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std::vector<std::string>& target_files,
-                                 const std::string& device, size_t frames, double preprocess_ms, double eval_total) {
+                                 const RigWeights& weights, const std::string& device, size_t frames,
+                                 double preprocess_ms, double eval_total) {
   nlohmann::ordered_json target_list = nlohmann::ordered_json::array();
   for (size_t k = 0; k < rig.targets.size(); ++k)
     target_list.push_back({{"name", rig.targets[k].name},
@@ -233,11 +234,12 @@ nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std:
                            {"moved_vertices", rig.targets[k].vertices.size()},
                            {"plane", rig.targets[k].plane}});
   return {
-      {"inputs", {{"neutral", o.neutral}, {"weights", o.weights.empty() ? o.neutral + " (its weights animation)" : o.weights}}},
+      {"inputs", inputsReport(o)},
       {"method", o.method},
       {"segments", rig.segments},
       {"device", device},
       {"frames", frames},
+      {"weights", weightsReport(weights)},
       {"vertices", rig.vertexCount()},
       {"triangles", rig.triangles.size()},
       {"entries", rig.entryCount()},
@@ -247,7 +249,7 @@ nlohmann::ordered_json rigReport(const RigOptions& o, const Rig& rig, const std:
 }
 
 int runRig(const RigOptions& o) {
-  InterruptScope interrupt_scope;  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
+  InterruptScope interrupt_scope("morph rig");  // SIGINT/SIGTERM: the staged frames go, DIR stays as it was
   enableProgress(!o.quiet);
   PlanOptions plan_options;
   Evaluation method{};
@@ -256,6 +258,7 @@ int runRig(const RigOptions& o) {
   std::vector<std::string> input_files = o.targets;
   input_files.push_back(o.neutral);
   input_files.push_back(o.weights);
+  if (!o.map.empty()) input_files.push_back(o.map);
   OutputCommit outputs(input_files);
   std::string out;
   if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &out); !s)
@@ -270,20 +273,22 @@ int runRig(const RigOptions& o) {
   in.targets.clear();
   std::unique_ptr<GpuRigFrames> gpu;
   if (o.device == "gpu") {
-    gpu = std::make_unique<GpuRigFrames>();
-    if (Status s = gpu->create(rig, o.vk_device); !s) return fail("--device gpu: " + s.message);
+    vk::ContextOptions options;
+    options.device = o.vk_device;
+    if (Status s = GpuRigFrames::create(rig, options, &gpu); !s) return fail("--device gpu: " + s.message);
   }
 
   const size_t frames = in.weights.frames.size();
   double eval_total = 0.0;
   auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
   if (Status s = writeRigFrames(o, rig, in, gpu.get(), out, *progress, &eval_total); !s)
-    return fail(s.message);
-  nlohmann::ordered_json report = rigReport(o, rig, in.target_files, gpu ? gpu->describe() : std::string("cpu"),
-                                            frames, preprocess_ms, eval_total);
+    return fail(outputs.shown(s.message));
+  const std::string device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu");
+  nlohmann::ordered_json report =
+      rigReport(o, rig, in.target_files, in.weights, device, frames, preprocess_ms, eval_total);
   if (in.layout.faceCount() > 0) report["inputs"]["frame_structure"] = objStructureJson(in.layout);
   if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
-    return fail(o.out_dir + "/report.json: cannot write");
+    return fail(outputs.shown(s.message));
   if (Status s = checkInterrupted(); !s) return fail(s.message);
   if (Status s = outputs.commit(); !s) return fail(s.message);
   if (!o.quiet)
@@ -311,6 +316,13 @@ void registerRig(CLI::App& app, int* exit_code) {
                   "CSV: a header row of target names (file stems; unnamed targets weigh 0), then one row of "
                   "weights in [0, 1] per frame (default for a glTF input: its weights animation, one frame per "
                   "keyframe)");
+  cmd->add_option("--map", o->map,
+                  "with --weights: a CSV of COLUMN,TARGET lines mapping the weights CSV's column names (e.g. ARKit's "
+                  "eyeBlinkLeft, ignoring case) to target names (eyeBlink_L); COLUMN alone ignores the column "
+                  "(docs/rigs.md)");
+  cmd->add_option("--timecode-fps", o->timecode_fps,
+                  "frames per second of a Timecode column's HH:MM:SS:FF (Live Link Face), 1 to 1000")
+      ->capture_default_str();
   cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json")->required();
   cmd->add_option("--method", o->method,
                   "every target's arcs: keyed (default: an ARAP interpolation per target, --segments records per "

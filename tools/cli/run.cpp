@@ -194,7 +194,7 @@ bool stretchesMoreThanLinear(const FrameMeasures& f) {
 /// What to try instead of a method that stretches edges more than linear.
 const char* betterMethod(const MethodSpec& method) {
   switch (method.id) {
-    case MethodId::Keyed: return "--segments 4 (closer to the as-rigid-as-possible path) or --method arap";
+    case MethodId::Keyed: return "--segments 8 (closer to the as-rigid-as-possible path) or --method arap";
     case MethodId::Arap: return nullptr;  // the reference itself
     default: return "--method keyed (arcs along the as-rigid-as-possible path, GPU) or arap";
   }
@@ -213,6 +213,7 @@ void printShapeSummary(const MorphResult& result) {
               100.0 * f.method.max_volume_deviation, 100.0 * f.linear.max_volume_deviation,
               100.0 * f.method.max_area_deviation, 100.0 * f.linear.max_area_deviation, result.preprocess_ms,
               f.evaluate_ms_mean);
+  if (!result.straight.message.empty()) std::printf("morph run: %s\n", result.straight.message.c_str());
   if (result.morph.method().id == MethodId::Linear || !stretchesMoreThanLinear(f)) return;
   const char* better = betterMethod(result.morph.method());
   std::printf("morph run: %s stretches edges more than linear does (%.3g %% against %.3g %%)%s%s\n",
@@ -243,9 +244,10 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
     plan_note = std::to_string(report.keyed.segments) + (report.keyed.segments == 1 ? " segment" : " segments");
   else
     plan_note = report.chosenTrial().plane.name;
-  std::printf("morph run: wrote %d frames and report.json to %s%s in %.2f s (%zu vertices, %zu triangles; %s on %s; "
-              "%s)\n",
-              o.frames, o.out_dir.c_str(), gltf_note.c_str(), ms / 1000.0, pair.vertexCount(),
+  const std::string written = o.out_given ? std::to_string(o.frames) + " frames and report.json to " + o.out_dir + gltf_note
+                                         : gltf_note.substr(2);  // --gltf alone
+  std::printf("morph run: wrote %s in %.2f s (%zu vertices, %zu triangles; %s on %s; %s)\n", written.c_str(),
+              ms / 1000.0, pair.vertexCount(),
               pair.triangles.size(), method.c_str(), result.report["device"].get<std::string>().c_str(),
               plan_note.c_str());
 }
@@ -267,7 +269,7 @@ nlohmann::ordered_json objStructureJson(const ObjLayout& layout) {
 }
 
 int runCommand(const RunOptions& o) {
-  InterruptScope interrupt_scope;
+  InterruptScope interrupt_scope("morph run");
   enableProgress(!o.quiet);
   PlanOptions plan_options;
   if (int code = runPlanOptions(o, &plan_options)) return code;
@@ -280,8 +282,14 @@ int runCommand(const RunOptions& o) {
     std::fprintf(stderr, "morph run: %s\n", outputs.shown(s.message).c_str());
     return exitCodeAfterFailure(code);
   };
-  if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &frames.staged); !s)
-    return fail(s, outputs.failureCode());
+  if (!o.out_given && o.gltf.empty()) {
+    std::fprintf(stderr, "morph run: give -o DIR (the frames and report.json), --gltf FILE, or both\n");
+    return 2;
+  }
+  if (o.out_given) {
+    if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &frames.staged); !s)
+      return fail(s, outputs.failureCode());
+  }
   if (!o.gltf.empty()) {
     if (Status s = outputs.addFile("--gltf", o.gltf, &gltf.staged); !s) return fail(s, outputs.failureCode());
   }

@@ -10,6 +10,7 @@
 
 #include "morph/morph.h"
 #include "morph/obj_frame.h"
+#include "morph/straight_paths.h"
 #include "morph/quality.h"
 #include "morph/status.h"
 
@@ -20,6 +21,7 @@ struct RunOptions {
   std::string from, to;     ///< input files; `to` empty for a glTF with `target`
   std::string target;       ///< glTF morph target name or index
   std::string out_dir;
+  bool out_given = false;   ///< -o was on the command line (it may be omitted when --gltf is given)
   int frames = 30;
   MethodSpec method = defaultMethod();
   int plane_count = 12;     ///< used when `plane` is empty
@@ -71,6 +73,7 @@ struct MorphResult {
   double preprocess_ms = 0.0;
   FrameMeasures frames;
   std::string device;  ///< report.json's "device": "cpu", "gpu: NAME (DRIVER)", "cpu (--device auto: WHY)"
+  StraightPaths straight;  ///< vertices sent along straight lines, and why (morph/straight_paths.h)
   nlohmann::ordered_json report;
 };
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,14 @@ namespace morph::vk {
   X(vkCmdDispatch)                   \
   X(vkCmdPipelineBarrier)            \
   X(vkCmdUpdateBuffer)               \
-  X(vkCmdPushDescriptorSetKHR)
+  X(vkCmdCopyBuffer)                 \
+  X(vkCmdPushDescriptorSetKHR)      \
+  X(vkCreateDescriptorPool)         \
+  X(vkDestroyDescriptorPool)        \
+  X(vkResetDescriptorPool)          \
+  X(vkAllocateDescriptorSets)       \
+  X(vkUpdateDescriptorSets)         \
+  X(vkCmdBindDescriptorSets)
 
 struct Evaluator::Impl {
 #define MORPH_DECLARE(name) PFN_##name name = nullptr;
@@ -56,6 +64,25 @@ struct Evaluator::Impl {
   /// Bytes one storage-buffer binding may span: maxStorageBufferRange, or
   /// less with EmbedCreateInfo::max_binding_bytes.
   uint64_t binding_range = 1u << 27;
+  /// Whether buffers are bound by push descriptors (VK_KHR_push_descriptor
+  /// enabled, and not EmbedCreateInfo::no_push_descriptor); else by
+  /// descriptor sets from the frames' pools (descriptor_frames.cpp).
+  bool push = true;
+  /// The fallback's pools: frames_in_flight lists, sets of the current one
+  /// handed out, beginFrame moving on and resetting the next. Guarded by
+  /// pool_mutex (recording may happen on several threads).
+  mutable std::mutex pool_mutex;
+  mutable std::vector<std::vector<VkDescriptorPool>> frame_pools;
+  mutable size_t current_frame = 0;
+  /// A descriptor set of `layout` from the current frame's pools (a new pool
+  /// when they are full), or VK_NULL_HANDLE when the device refuses one.
+  VkDescriptorSet allocateSet(VkDescriptorSetLayout layout) const;
+  /// Moves to the next frame's pools and resets them.
+  void nextFrame() const;
+  void destroyPools();
+
+  /// vkSetDebugUtilsObjectNameEXT where EmbedCreateInfo::debug_utils is set.
+  PFN_vkSetDebugUtilsObjectNameEXT vkSetDebugUtilsObjectNameEXT = nullptr;
   /// Whether the queue family has graphics: only then may barriers name the
   /// vertex stages and vertex-attribute reads (a compute-only family cannot).
   bool graphics_queue = true;
@@ -67,7 +94,20 @@ struct Evaluator::Impl {
   VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
   VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
 
+  // Names `handle` "morph: WHAT" for capture tools and validation messages,
+  // where the host enabled VK_EXT_debug_utils (EmbedCreateInfo::debug_utils).
+  void setName(VkObjectType type, uint64_t handle, const std::string& what) const {
+    if (!vkSetDebugUtilsObjectNameEXT || !handle) return;
+    const std::string name = "morph: " + what;
+    VkDebugUtilsObjectNameInfoEXT n{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+    n.objectType = type;
+    n.objectHandle = handle;
+    n.pObjectName = name.c_str();
+    vkSetDebugUtilsObjectNameEXT(info.device, &n);
+  }
+
   void destroy() {
+    destroyPools();
     VkDevice d = info.device;
     const VkAllocationCallbacks* a = info.allocator;
     for (VkPipeline p : {arc, lerp, copy, normals})
@@ -79,8 +119,8 @@ struct Evaluator::Impl {
   }
 
   // A push-descriptor set layout of `count` storage buffers and a pipeline
-  // layout with the PushConstants range.
-  Status layouts(uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
+  // layout with the PushConstants range, named after `what`'s kernels.
+  Status layouts(const char* what, uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
     std::vector<VkDescriptorSetLayoutBinding> bindings(count);
     for (uint32_t i = 0; i < count; ++i) {
       bindings[i] = {};
@@ -90,7 +130,7 @@ struct Evaluator::Impl {
       bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     }
     VkDescriptorSetLayoutCreateInfo dl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dl.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    dl.flags = push ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
     dl.bindingCount = count;
     dl.pBindings = bindings.data();
     if (vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, set) != VK_SUCCESS)
@@ -103,6 +143,8 @@ struct Evaluator::Impl {
     pl.pPushConstantRanges = &range;
     if (vkCreatePipelineLayout(info.device, &pl, info.allocator, pipeline_layout) != VK_SUCCESS)
       return Status::failure(name + ": cannot create a pipeline layout");
+    setName(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, uint64_t(*set), std::string(what) + " set layout");
+    setName(VK_OBJECT_TYPE_PIPELINE_LAYOUT, uint64_t(*pipeline_layout), std::string(what) + " pipeline layout");
     return Status::success();
   }
 
@@ -137,9 +179,13 @@ struct Evaluator::Impl {
                          0, 0, nullptr, 1, &b, 0, nullptr);
   }
 
-  // Binds storage buffers 0 … count−1 of set 0 by push descriptors.
-  void pushBuffers(VkCommandBuffer cmd, VkPipelineLayout pipeline_layout, const VkDescriptorBufferInfo* infos,
-                   uint32_t count) const {
+  // Binds storage buffers 0 … count−1 of set 0 of `set_layout`: by push
+  // descriptors, else in a set of the current frame's pools. False (nothing
+  // bound) when the device refuses a set.
+  bool pushBuffers(VkCommandBuffer cmd, VkDescriptorSetLayout set_layout, VkPipelineLayout pipeline_layout,
+                   const VkDescriptorBufferInfo* infos, uint32_t count) const {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    if (!push && !(set = allocateSet(set_layout))) return false;
     VkWriteDescriptorSet writes[8];
     for (uint32_t i = 0; i < count; ++i) {
       writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -147,8 +193,15 @@ struct Evaluator::Impl {
       writes[i].descriptorCount = 1;
       writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       writes[i].pBufferInfo = &infos[i];
+      writes[i].dstSet = set;
     }
-    vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, count, writes);
+    if (push) {
+      vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, count, writes);
+      return true;
+    }
+    vkUpdateDescriptorSets(info.device, count, writes, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 1, &set, 0, nullptr);
+    return true;
   }
 
   // Dispatches `count` invocations in pieces of at most max_groups workgroups.
@@ -176,30 +229,11 @@ struct Evaluator::Impl {
     c.stage.module = module;
     c.stage.pName = "main";
     c.layout = pipeline_layout;
-    VkResult r = vkCreateComputePipelines(info.device, VK_NULL_HANDLE, 1, &c, info.allocator, out);
+    VkResult r = vkCreateComputePipelines(info.device, info.pipeline_cache, 1, &c, info.allocator, out);
     vkDestroyShaderModule(info.device, module, info.allocator);
     if (r != VK_SUCCESS) return Status::failure(name + ": cannot create the " + what + " pipeline");
+    setName(VK_OBJECT_TYPE_PIPELINE, uint64_t(*out), std::string(what) + " pipeline");
     return Status::success();
-  }
-
-  // A buffer with its own memory, host-visible (and device-local if possible),
-  // usable as a storage buffer, a transfer source and `extra_usage`, holding
-  // the `size` bytes at `data`; `what` names it in failure messages. The
-  // handles go to *out and *out_memory (the caller's to destroy, also after a
-  // failure to fill it).
-  Status buffer(const char* what, VkDeviceSize size, const void* data, VkBuffer* out, VkDeviceMemory* out_memory,
-                VkBufferUsageFlags extra_usage = 0) const {
-    BufferRequest request;
-    request.size = size;
-    request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | extra_usage;
-    request.required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    request.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-    request.what = what;
-    Buffer b;
-    if (Status s = createBuffer(resources, request, &b); !s) return s;
-    *out = b.buffer;
-    *out_memory = b.memory;
-    return writeBuffer(resources, what, b, data, size);
   }
 };
 

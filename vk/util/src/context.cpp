@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "driver_files.h"
+
 namespace morph::vk {
 namespace {
 
@@ -65,6 +67,12 @@ Status createInstance(const ContextOptions& options, PFN_vkDebugUtilsMessengerCa
     ci.pNext = &messenger;
   }
   const VkResult r = vkCreateInstance(&ci, nullptr, instance);
+  if (r != VK_SUCCESS) {
+    // The loader's code hides a broken driver file (garbage reads as
+    // VK_ERROR_OUT_OF_HOST_MEMORY): name the file and its fault instead.
+    if (const std::string problem = driverFileProblem(); !problem.empty())
+      return Status::failure("no usable Vulkan driver: " + problem + " (vkCreateInstance: " + resultName(r) + ")");
+  }
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
     return Status::failure("no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER; install "
                            "mesa-vulkan-drivers for lavapipe, or check VK_DRIVER_FILES / VK_ICD_FILENAMES)");
@@ -319,6 +327,22 @@ Status Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record
   if (r != VK_SUCCESS) return Status::failure(device_name_ + ": the submission failed (" + resultName(r) + ")");
   return Status::success();
 }
+
+namespace {
+template <typename Uploader, typename Gpu>
+Status finish(Context& context, const Uploader& uploader, Gpu* gpu) {
+  if (!gpu->staged()) return Status::success();
+  Status s = context.submitAndWait([&](VkCommandBuffer cmd) { uploader.cmdUpload(cmd, *gpu); });
+  if (s) gpu->releaseStaging();
+  return s;
+}
+}  // namespace
+
+Status Context::finishUpload(const Evaluator& evaluator, GpuPlan* plan) { return finish(*this, evaluator, plan); }
+Status Context::finishUpload(const Evaluator& evaluator, GpuTopology* topology) {
+  return finish(*this, evaluator, topology);
+}
+Status Context::finishUpload(const RigEvaluator& evaluator, GpuRig* rig) { return finish(*this, evaluator, rig); }
 
 Status Context::createHostBuffer(VkDeviceSize size, HostBuffer* out) {
   BufferRequest request;
