@@ -65,13 +65,19 @@ check "--gltf onto the input glTF: exit 2, one line" '[ $? -eq 2 ] && one_line "
 "$morph" run m.glb --target 0 -o o2 -n 3 -q --gltf same.glb 2>err.txt
 check "--gltf onto a hard link of the input: exit 2" '[ $? -eq 2 ] && one_line "same.glb: is an input of this run (m.glb)"'
 check "--gltf onto an input: input untouched, no -o" 'cmp -s g.glb m.glb && [ ! -e o2 ] && clean'
-cp a.obj r.obj
-"$morph" render r.obj b.obj -o r.obj -q 2>err.txt
-check "render -o onto an input: exit 2, input untouched" '[ $? -eq 2 ] && one_line "-o r.obj: is an input" && cmp -s a.obj r.obj'
-"$morph" plot a.obj b.obj -o c.png --svg c.png 2>err.txt
-check "plot --svg equal to -o: exit 2, nothing written" '[ $? -eq 2 ] && one_line "is also -o c.png" && [ ! -e c.png ]'
-"$morph" quality a.obj b.obj --method linear --plot q.png --json ./q.png -q 2>err.txt
-check "quality --json equal to --plot: exit 2" '[ $? -eq 2 ] && one_line "is also --plot" && [ ! -e q.png ]'
+# (Output names must end in their format's extension, so the collisions
+# below come through an input named .png and symbolic links.)
+cp a.obj r.png
+"$morph" render r.png b.obj -o r.png -q 2>err.txt
+check "render -o onto an input: exit 2, input untouched" '[ $? -eq 2 ] && one_line "-o r.png: is an input" && cmp -s a.obj r.png'
+echo old > c.png && ln c.png c.svg
+"$morph" plot a.obj b.obj -o c.png --svg c.svg 2>err.txt
+check "plot --svg the same file as -o: exit 2, nothing written" '[ $? -eq 2 ] && one_line "is also -o c.png" && [ "$(cat c.png)" = old ]'
+rm -f c.png c.svg
+echo old > q.png && ln q.png q.json
+"$morph" quality a.obj b.obj --method linear --plot q.png --json ./q.json -q 2>err.txt
+check "quality --json the same file as --plot: exit 2" '[ $? -eq 2 ] && one_line "is also --plot" && [ "$(cat q.png)" = old ]'
+rm -f q.png q.json
 "$morph" run a.obj b.obj -o out -n 2 -q --gltf out/x.glb 2>err.txt
 check "--gltf inside -o: exit 2" '[ $? -eq 2 ] && one_line "overlaps -o out"'
 

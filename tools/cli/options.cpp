@@ -13,6 +13,7 @@ namespace morph::tools {
 CLI::Validator outputExtension(const std::string& extension, const std::string& format) {
   return CLI::Validator(
       [extension, format](std::string& path) -> std::string {
+        if (path.empty()) return {};  // the output's own check says "needs a path"
         std::string tail = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
         for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
         if (tail == extension) return {};
