@@ -141,8 +141,9 @@ void registerBench(CLI::App& app, int* exit_code) {
       "bench",
       "time the arc kernel against the lerp and copy kernels and the CPU reference (GPU timestamps; "
       "on lavapipe the GPU time is CPU time)");
-  cmd->add_option("--device", o->device,
-                  "Vulkan device: 0-based index or name substring (default: $MORPH_DEVICE, else lavapipe, else 0)");
+  cmd->add_option("--vk-device", o->device,
+                  "Vulkan device: 0-based index or name substring (default: $MORPH_DEVICE, else a discrete GPU, else an "
+                  "integrated one, else lavapipe, else 0)");
   cmd->add_option("--sizes", o->sizes, "vertex counts of the generated bent capsules")
       ->delimiter(',')
       ->capture_default_str();

@@ -142,8 +142,9 @@ void registerConformance(CLI::App& app, int* exit_code) {
       "check the GPU kernel against the CPU reference on random records and, with --cases DIR, the edge "
       "corpus: per case the max error against the bound of morph/vk/tolerance.h, bit-exact endpoints, "
       "sentinels, repeat runs, invocation counts");
-  cmd->add_option("--device", o->device,
-                  "Vulkan device: 0-based index or name substring (default: $MORPH_DEVICE, else lavapipe, else 0)");
+  cmd->add_option("--vk-device", o->device,
+                  "Vulkan device: 0-based index or name substring (default: $MORPH_DEVICE, else a discrete GPU, else an "
+                  "integrated one, else lavapipe, else 0)");
   cmd->add_option("--cases", o->cases,
                   "directory of *.json edge cases (the source tree's tests/cases); without it only the generated "
                   "cases run: the random records of each method and the invocation counts");

@@ -116,8 +116,8 @@ void registerRender(CLI::App& app, int* exit_code) {
                   "colour each vertex by its distance to this method's vertex at the same t (e.g. arap; one of " +
                       methodNames() + "), a scale from 0 to the largest distance, with its legend");
   cmd->add_option("--vk-device", o->vk_device,
-                  "Vulkan device index or name substring (default: MORPH_DEVICE, else lavapipe if present, else "
-                  "device 0)");
+                  "Vulkan device index or name substring (default: MORPH_DEVICE, else a discrete GPU, else an "
+                  "integrated one, else lavapipe if present, else device 0)");
   cmd->add_flag("--validation", o->validation,
                 "enable the Khronos validation layer (with synchronisation validation); any message fails the "
                 "command and writes nothing");

@@ -93,10 +93,12 @@ Status chooseDevice(VkInstance instance, const std::string& option, VkPhysicalDe
   std::vector<VkPhysicalDevice> devices(n);
   vkEnumeratePhysicalDevices(instance, &n, devices.data());
   std::vector<std::string> names(n);
+  std::vector<VkPhysicalDeviceType> types(n);
   for (uint32_t i = 0; i < n; ++i) {
     VkPhysicalDeviceProperties p;
     vkGetPhysicalDeviceProperties(devices[i], &p);
     names[i] = p.deviceName;
+    types[i] = p.deviceType;
   }
   std::string want = option;
   if (want.empty()) {
@@ -104,6 +106,10 @@ Status chooseDevice(VkInstance instance, const std::string& option, VkPhysicalDe
   }
   int chosen = -1;
   if (want.empty()) {
+    // A real GPU first (discrete, then integrated), else lavapipe, else device 0.
+    for (VkPhysicalDeviceType type : {VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU})
+      for (uint32_t i = 0; i < n && chosen < 0; ++i)
+        if (types[i] == type) chosen = int(i);
     for (uint32_t i = 0; i < n && chosen < 0; ++i)
       if (lower(names[i]).find("llvmpipe") != std::string::npos) chosen = int(i);
     if (chosen < 0) chosen = 0;

@@ -5,9 +5,10 @@
 // (morph/vk/embed.h) never links it.
 //
 // Device choice: `ContextOptions::device`, else the environment variable
-// MORPH_DEVICE, else the first device whose name contains "llvmpipe" (Mesa's
-// lavapipe, a CPU implementation that every CI machine can have), else device
-// 0. A choice is a 0-based index or a case-insensitive substring of the name.
+// MORPH_DEVICE, else the first discrete GPU, else the first integrated GPU,
+// else the first device whose name contains "llvmpipe" (Mesa's lavapipe, a
+// CPU implementation that every CI machine can have), else device 0. A choice
+// is a 0-based index or a case-insensitive substring of the name.
 #pragma once
 
 #include <cstdint>
