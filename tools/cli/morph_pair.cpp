@@ -77,9 +77,7 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     }
     method_meter.add(t, shape);
     linear_meter.add(t, line);
-    char what[64];
-    std::snprintf(what, sizeof what, ", frame %d (t = %.9g)", k, double(t));
-    if (Status s = checkFrameFinite(shape, inputs + what, morph.method().name()); !s) return s;
+    if (Status s = checkFrameFinite(shape, inputs, size_t(k), t, morph.method().name()); !s) return s;
     if (!sink.staged.empty()) {
       const std::string path = sink.staged + "/" + frameName(size_t(k));
       char comment[96];

@@ -1,5 +1,6 @@
 #include "output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -11,19 +12,22 @@ std::string frameName(size_t index) {
   return buf;
 }
 
-Status checkFrameFinite(const std::vector<glm::vec3>& frame, const std::string& what, const std::string& method) {
-  size_t first = frame.size();
+Status checkFrameFinite(const std::vector<glm::vec3>& frame, const std::string& inputs, size_t index, float t,
+                        const std::string& method) {
+  const auto finite = [](const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); };
+  const auto bad = std::find_if_not(frame.begin(), frame.end(), finite);
+  if (bad == frame.end()) return Status::success();
   float largest = 0.0f;
-  for (size_t i = 0; i < frame.size(); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const float x = frame[i][c];
-      if (std::isfinite(x))
-        largest = std::max(largest, std::fabs(x));
-      else if (first == frame.size())
-        first = i;
-    }
-  }
-  if (first == frame.size()) return Status::success();
+  for (const glm::vec3& p : frame)
+    for (int c = 0; c < 3; ++c)
+      if (std::isfinite(p[c])) largest = std::max(largest, std::fabs(p[c]));
+  char where[96];
+  if (inputs.empty())
+    std::snprintf(where, sizeof where, "frame %zu", index);
+  else
+    std::snprintf(where, sizeof where, ", frame %zu (t = %.9g)", index, double(t));
+  const std::string what = inputs + where;
+  const size_t first = size_t(bad - frame.begin());
   std::vector<std::string> names;
   for (const char* name : {"keyed", "arap", "linear"})
     if (method != name) names.push_back(name);

@@ -15,11 +15,14 @@ namespace morph::tools {
 std::string frameName(size_t index);
 
 /// Success when every position of a frame is finite; otherwise a failure
-/// naming the frame `what` (e.g. "frame 3 (t = 0.5)"), the first vertex that
-/// is not, and why that happens: the arithmetic of `method` overflowed float
-/// for coordinates as large as the frame's largest finite one. Such a frame
-/// is never written (an OBJ cannot hold it and a renderer would show
-/// nothing), so the run fails with this line instead of "cannot write".
-Status checkFrameFinite(const std::vector<glm::vec3>& frame, const std::string& what, const std::string& method);
+/// naming the frame — "`inputs`, frame `index` (t = `t`)", or "frame
+/// `index`" when `inputs` is empty — the first vertex that is not, and why
+/// that happens: the arithmetic of `method` overflowed float for coordinates
+/// as large as the frame's largest finite one. Such a frame is never written
+/// (an OBJ cannot hold it and a renderer would show nothing), so the run
+/// fails with this line instead of "cannot write". Called once per frame:
+/// one pass over the positions, the message built only on failure.
+Status checkFrameFinite(const std::vector<glm::vec3>& frame, const std::string& inputs, size_t index, float t,
+                        const std::string& method);
 
 }  // namespace morph::tools

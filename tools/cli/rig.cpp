@@ -189,7 +189,7 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigInputs& in, 
       evaluateRig(rig, weights.frames[f].data(), shape.data());
     }
     *eval_total += msSince(t1);
-    if (Status s = checkFrameFinite(shape, "frame " + std::to_string(f), "the rig (" + o.method + ")"); !s) return s;
+    if (Status s = checkFrameFinite(shape, {}, f, 0.0f, o.method); !s) return s;
     const std::string path = out + "/" + frameName(f);
     char comment[128];
     std::snprintf(comment, sizeof comment, "morph rig frame %zu of %zu (%s)", f, weights.frames.size(),
