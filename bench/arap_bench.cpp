@@ -9,7 +9,7 @@
 // 10,002, 100,002 and 1,000,002 vertices. One iteration each (the 1M case
 // takes seconds); wall time, with the CPU time of the whole process (all its
 // threads) beside it; the counters split the wall time into create_s and
-// keys_s.
+// keys_s. BM_KeyedMorph times the whole keyed preprocessing (Morph::create).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -68,6 +68,24 @@ void BM_ArapCreateAndKeys(benchmark::State& state) {
 BENCHMARK(BM_ArapCreateAndKeys)
     ->ArgName("vertices")->Arg(10002)->Arg(100002)->Arg(1000002)
     ->Iterations(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// The whole keyed preprocessing through the public API (morph::Morph::create:
+// ARAP create, the 2K − 1 keys, the arcs, the checks), K = state.range(1).
+void BM_KeyedMorph(benchmark::State& state) {
+  const MeshPair& pair = bentCapsule(int(state.range(0)));
+  MethodSpec method;  // keyed
+  PlanOptions options;
+  options.segments = uint32_t(state.range(1));
+  for (auto _ : state) {
+    Morph m;
+    if (!Morph::create(pair, method, options, &m)) std::abort();
+    benchmark::DoNotOptimize(&m);
+  }
+  state.counters["vertices"] = double(pair.vertexCount());
+}
+BENCHMARK(BM_KeyedMorph)
+    ->ArgNames({"vertices", "segments"})->Args({10002, 2})->Args({100002, 2})->Args({100002, 4})
+    ->Args({1000002, 2})->Iterations(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 
