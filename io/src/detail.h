@@ -86,8 +86,14 @@ Status guarded(const std::string& path, const char* what, Read&& read) {
   }
 }
 
-/// Loads a .gltf or .glb file and the buffers it needs (images skipped);
-/// fails with "PATH: reason" (defined in gltf.cpp).
-Status loadGltfModel(const std::string& path, tinygltf::Model* model);
+/// Loads a .gltf or .glb file and the buffers it needs; fails with "PATH:
+/// reason" (defined in gltf.cpp). Images are skipped, or with `keep_images`
+/// a data-URI image's bytes are kept as they are in Image::image (as_is; one
+/// in a bufferView stays there, an external one keeps its uri and no bytes).
+Status loadGltfModel(const std::string& path, tinygltf::Model* model, bool keep_images = false);
+
+/// The index of the first mesh with a primitive with morph targets, or −1:
+/// the mesh readGltfPair and readGltfRig read (defined in gltf.cpp).
+int firstMorphMesh(const tinygltf::Model& model);
 
 }  // namespace morph::io_detail

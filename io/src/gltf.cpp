@@ -98,6 +98,17 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
   return true;  // images are not needed for geometry
 }
 
+// Keeps an image's file bytes as they are (for writing the asset back); one in
+// a bufferView stays there.
+bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void*) {
+  if (image->bufferView < 0 && bytes != nullptr && size > 0) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+  }
+  return true;
+}
+
 // The format from the first bytes: GLB's magic, or JSON's opening brace.
 std::string checkStart(bool glb, const char* data, size_t size, uint64_t offset) {
   if (offset > 0) return {};
@@ -107,7 +118,7 @@ std::string checkStart(bool glb, const char* data, size_t size, uint64_t offset)
   return i < size && data[i] == '{' ? "" : "is not valid glTF (JSON that does not start with '{')";
 }
 
-Status loadModelImpl(const std::string& path, tinygltf::Model* model) {
+Status loadModelImpl(const std::string& path, tinygltf::Model* model, bool keep_images = false) {
   const std::string extension = io_detail::lowerExtension(path);
   if (extension != ".gltf" && extension != ".glb")
     return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
@@ -123,7 +134,7 @@ Status loadModelImpl(const std::string& path, tinygltf::Model* model) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max())
     return Status::failure(path + ": file too large for the glTF reader");
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&skipImage, nullptr);
+  loader.SetImageLoader(keep_images ? &keepImageBytes : &skipImage, nullptr);
   loader.SetFsCallbacks(resources.callbacks());
   std::string err, warn;
   bool loaded = false;
@@ -233,8 +244,15 @@ Status addPrimitive(const std::string& path, const tinygltf::Model& model, Acces
 
 }  // namespace
 
-Status io_detail::loadGltfModel(const std::string& path, tinygltf::Model* model) {
-  return loadModelImpl(path, model);
+Status io_detail::loadGltfModel(const std::string& path, tinygltf::Model* model, bool keep_images) {
+  return loadModelImpl(path, model, keep_images);
+}
+
+int io_detail::firstMorphMesh(const tinygltf::Model& model) {
+  for (size_t m = 0; m < model.meshes.size(); ++m)
+    for (const tinygltf::Primitive& primitive : model.meshes[m].primitives)
+      if (!primitive.targets.empty()) return int(m);
+  return -1;
 }
 
 namespace {
@@ -248,18 +266,11 @@ struct MorphMesh {
 };
 
 Status findMorphMesh(const std::string& path, const tinygltf::Model& model, MorphMesh* out) {
-  size_t meshIndex = 0;
-  for (size_t m = 0; m < model.meshes.size() && out->mesh == nullptr; ++m) {
-    for (const tinygltf::Primitive& primitive : model.meshes[m].primitives) {
-      if (!primitive.targets.empty()) {
-        out->mesh = &model.meshes[m];
-        meshIndex = m;
-        break;
-      }
-    }
-  }
+  const int found = io_detail::firstMorphMesh(model);
+  if (found < 0) return Status::failure(path + ": no mesh has morph targets");
+  const size_t meshIndex = size_t(found);
+  out->mesh = &model.meshes[meshIndex];
   const tinygltf::Mesh* mesh = out->mesh;
-  if (mesh == nullptr) return Status::failure(path + ": no mesh has morph targets");
   out->name = "mesh " + std::to_string(meshIndex) +
               (mesh->name.empty() ? "" : " '" + io_detail::printable(mesh->name, 60) + "'");
   const size_t targetCount = mesh->primitives.front().targets.size();

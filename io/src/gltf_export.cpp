@@ -10,13 +10,14 @@
 #include <cstring>
 #include <exception>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "morph/gltf_export.h"
 #include "morph/io.h"
 #include "detail.h"
+#include "gltf_bake.h"
+#include "gltf_builder.h"
 #include "gltf_targets.h"
 
 namespace morph {
@@ -32,58 +33,6 @@ const char* const kAxis = "_MORPH_AXIS";
 const char* const kTarget = "_MORPH_TARGET";
 
 // ---- writing -------------------------------------------------------------
-
-struct Builder {
-  tinygltf::Model model;
-  std::vector<unsigned char> bytes;
-
-  // Appends `size` bytes as a new bufferView, 4-byte aligned; returns its index.
-  int view(const void* data, size_t size, int target) {
-    while (bytes.size() % 4 != 0) bytes.push_back(0);
-    tinygltf::BufferView v;
-    v.buffer = 0;
-    v.byteOffset = bytes.size();
-    v.byteLength = size;
-    v.target = target;
-    const auto* p = static_cast<const unsigned char*>(data);
-    bytes.insert(bytes.end(), p, p + size);
-    model.bufferViews.push_back(v);
-    return int(model.bufferViews.size() - 1);
-  }
-
-  int accessor(int view_index, int component_type, size_t count, int type, std::vector<double> min = {},
-               std::vector<double> max = {}) {
-    tinygltf::Accessor a;
-    a.bufferView = view_index;
-    a.byteOffset = 0;
-    a.componentType = component_type;
-    a.count = count;
-    a.type = type;
-    a.minValues = std::move(min);
-    a.maxValues = std::move(max);
-    model.accessors.push_back(a);
-    return int(model.accessors.size() - 1);
-  }
-
-  // A VEC3 float vertex attribute with its min/max.
-  int positions(const std::vector<glm::vec3>& values) {
-    std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -lo[0]);
-    for (const glm::vec3& p : values) {
-      for (int c = 0; c < 3; ++c) {
-        lo[c] = std::min(lo[c], double(p[c]));
-        hi[c] = std::max(hi[c], double(p[c]));
-      }
-    }
-    const int v = view(values.data(), values.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
-    return accessor(v, kFloat, values.size(), TINYGLTF_TYPE_VEC3, lo, hi);
-  }
-};
-
-std::string targetName(int k, int count) {
-  char name[32];
-  std::snprintf(name, sizeof name, "t=%g", double(k) / double(count));
-  return name;
-}
 
 tinygltf::Value number(double x) { return tinygltf::Value(x); }
 
@@ -110,7 +59,7 @@ Status checkExport(const Plan& plan, const std::vector<Triangle>& triangles, con
 }
 
 // The triangles as 16-bit indices below 65535 vertices, else 32-bit.
-void writeIndices(const std::vector<Triangle>& triangles, size_t n, Builder* b, tinygltf::Primitive* primitive) {
+void writeIndices(const std::vector<Triangle>& triangles, size_t n, io_detail::GltfBuilder* b, tinygltf::Primitive* primitive) {
   if (n < 65535) {  // 65535 is the primitive-restart value: keep it out of 16-bit indices
     std::vector<uint16_t> indices;
     indices.reserve(triangles.size() * 3);
@@ -129,7 +78,7 @@ void writeIndices(const std::vector<Triangle>& triangles, size_t n, Builder* b, 
 }
 
 // The `_MORPH_*` attributes: the plan itself, for importGltfPlan.
-void writePlanAttributes(const Plan& plan, Builder* b, tinygltf::Primitive* primitive) {
+void writePlanAttributes(const Plan& plan, io_detail::GltfBuilder* b, tinygltf::Primitive* primitive) {
   const size_t n = plan.vertexCount();
   std::vector<glm::vec4> origin(n), radius(n);
   std::vector<uint16_t> axis(2 * n);
@@ -151,20 +100,14 @@ void writePlanAttributes(const Plan& plan, Builder* b, tinygltf::Primitive* prim
 
 // The K morph targets (the deltas at t = k/K) and their names; fails on a
 // non-finite position.
-Status writeTargets(const Plan& plan, int count, Evaluation method, const std::string& path, Builder* b,
-                    tinygltf::Primitive* primitive, tinygltf::Value::Array* names) {
-  const size_t n = plan.vertexCount();
+Status writeTargets(int count, const io_detail::BakedDeltas& deltas, const std::string& path,
+                    io_detail::GltfBuilder* b, tinygltf::Primitive* primitive, tinygltf::Value::Array* names) {
   std::vector<glm::vec3> delta;
   for (int k = 1; k <= count; ++k) {
-    io_detail::gltfTargetDeltas(plan, k, count, method, &delta);
-    for (size_t i = 0; i < n; ++i) {
-      const glm::vec3& d = delta[i];
-      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z))
-        return Status::failure(path + ": vertex " + std::to_string(i) + " has a non-finite position at " +
-                               targetName(k, count));
-    }
-    primitive->targets.push_back({{"POSITION", b->positions(delta)}});
-    names->push_back(tinygltf::Value(targetName(k, count)));
+    deltas(k, &delta);
+    if (Status s = io_detail::checkFinite(delta, k, count, path); !s) return s;
+    primitive->targets.push_back({{"POSITION", b->vectors(delta)}});
+    names->push_back(tinygltf::Value(io_detail::bakedTargetName(k, count)));
   }
   return Status::success();
 }
@@ -213,24 +156,11 @@ void addMeshAndScene(tinygltf::Primitive primitive, int count, tinygltf::Value::
   m->defaultScene = 0;
 }
 
-// The animation: keyframe j at seconds·j/K with weight 1 on target j alone.
-void addAnimation(int count, float seconds, Builder* b) {
-  std::vector<float> times(size_t(count) + 1), weights(size_t(count + 1) * size_t(count), 0.0f);
-  for (int j = 0; j <= count; ++j) {
-    times[size_t(j)] = j == count ? seconds : float(double(seconds) * j / count);
-    if (j > 0) weights[size_t(j) * size_t(count) + size_t(j - 1)] = 1.0f;
-  }
-  const int input_view = b->view(times.data(), times.size() * 4, 0);
-  const int input = b->accessor(input_view, kFloat, times.size(), TINYGLTF_TYPE_SCALAR, {0.0}, {double(seconds)});
-  const int output_view = b->view(weights.data(), weights.size() * 4, 0);
-  const int output = b->accessor(output_view, kFloat, weights.size(), TINYGLTF_TYPE_SCALAR);
+// The animation "morph" of node 0's weights (gltf_builder.h).
+void addAnimation(int count, float seconds, io_detail::GltfBuilder* b) {
   tinygltf::Animation animation;
   animation.name = "morph";
-  tinygltf::AnimationSampler sampler;
-  sampler.input = input;
-  sampler.output = output;
-  sampler.interpolation = "LINEAR";
-  animation.samplers.push_back(sampler);
+  animation.samplers.push_back(io_detail::bakedWeightsSampler(0, count, count, seconds, b));
   tinygltf::AnimationChannel channel;
   channel.sampler = 0;
   channel.target_node = 0;
@@ -239,23 +169,42 @@ void addAnimation(int count, float seconds, Builder* b) {
   b->model.animations.push_back(animation);
 }
 
-// The model as .gltf (pretty JSON) or .glb text, into *contents.
-Status encode(tinygltf::Model* m, const std::string& extension, const std::string& path, std::string* contents) {
-  std::ostringstream stream;
-  tinygltf::TinyGLTF writer;
-  bool written = false;
-  try {
-    written = writer.WriteGltfSceneToStream(m, stream, /*prettyPrint=*/extension == ".gltf",
-                                            /*writeBinary=*/extension == ".glb");
-  } catch (const std::exception& e) {
-    return Status::failure(path + ": cannot encode glTF (" + std::string(e.what()) + ")");
-  }
-  if (!written || !stream) return Status::failure(path + ": cannot encode glTF");
-  *contents = stream.str();
+}  // namespace
+
+Status io_detail::writeMinimalGltf(const std::vector<glm::vec3>& base, const std::vector<Triangle>& triangles,
+                                  const BakedDeltas& deltas, tinygltf::Value::Object info, const Plan* plan,
+                                  const GltfExportOptions& options, const std::string& path, GltfExportReport* r) {
+  const std::string extension = io_detail::lowerExtension(path);
+  const size_t n = base.size();
+  const int count = r->targets;
+  // A GLB's length is 32-bit; stay well inside it.
+  const double estimate = double(n) * 12.0 * (count + 1) + double(triangles.size()) * 12.0 +
+                          (plan != nullptr ? double(n) * 48.0 : 0.0) + double(count + 1) * (count + 1) * 4.0;
+  if (estimate > double(1u << 31))
+    return Status::failure(path + ": too large for one glTF buffer (" + std::to_string(count) +
+                           " targets of " + std::to_string(n) + " vertices)");
+
+  io_detail::GltfBuilder b;
+  tinygltf::Model& m = b.model;
+  m.asset.version = "2.0";
+  m.asset.generator = "morph (circular-arc mesh morphing)";
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  writeIndices(triangles, n, &b, &primitive);
+  primitive.attributes["POSITION"] = b.vectors(base);
+  if (plan != nullptr) writePlanAttributes(*plan, &b, &primitive);
+  tinygltf::Value::Array names;
+  if (Status s = writeTargets(count, deltas, path, &b, &primitive, &names); !s) return s;
+  addMeshAndScene(std::move(primitive), count, std::move(names), std::move(info), &m);
+  addAnimation(count, options.seconds, &b);
+  b.finishBuffer();
+
+  std::string contents;
+  if (Status s = io_detail::encodeGltf(&m, extension, path, &contents); !s) return s;
+  if (Status s = writeFileAtomic(path, contents); !s) return s;
+  r->bytes = contents.size();
   return Status::success();
 }
-
-}  // namespace
 
 Status exportGltf(const Plan& plan, const std::vector<Triangle>& triangles, const GltfExportOptions& options,
                   const std::string& path, GltfExportReport* report) {
@@ -267,38 +216,15 @@ Status exportGltf(const Plan& plan, const std::vector<Triangle>& triangles, cons
   const size_t n = plan.vertexCount();
   GltfExportReport r;
   if (Status s = chooseGltfTargetCount(plan, options, &r); !s) return Status::failure(path + ": " + s.message);
-  const int count = r.targets;
-  // A GLB's length is 32-bit; stay well inside it.
-  const double estimate = double(n) * 12.0 * (count + 1) + double(triangles.size()) * 12.0 +
-                          (options.plan_attributes ? double(n) * 48.0 : 0.0) + double(count + 1) * (count + 1) * 4.0;
-  if (estimate > double(1u << 31))
-    return Status::failure(path + ": too large for one glTF buffer (" + std::to_string(count) +
-                           " targets of " + std::to_string(n) + " vertices)");
-
-  Builder b;
-  tinygltf::Model& m = b.model;
-  m.asset.version = "2.0";
-  m.asset.generator = "morph (circular-arc mesh morphing)";
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  writeIndices(triangles, n, &b, &primitive);
   std::vector<glm::vec3> base(n);
   for (size_t i = 0; i < n; ++i) base[i] = glm::vec3(plan.records[i].origin_angle);
-  primitive.attributes["POSITION"] = b.positions(base);
-  if (options.plan_attributes) writePlanAttributes(plan, &b, &primitive);
-  tinygltf::Value::Array names;
-  if (Status s = writeTargets(plan, count, options.method, path, &b, &primitive, &names); !s) return s;
-  addMeshAndScene(std::move(primitive), count, std::move(names), morphInfo(plan, options, count, r), &m);
-  addAnimation(count, options.seconds, &b);
-  while (b.bytes.size() % 4 != 0) b.bytes.push_back(0);
-  tinygltf::Buffer buffer;
-  buffer.data = std::move(b.bytes);
-  m.buffers.push_back(std::move(buffer));
-
-  std::string contents;
-  if (Status s = encode(&m, extension, path, &contents); !s) return s;
-  if (Status s = writeFileAtomic(path, contents); !s) return s;
-  r.bytes = contents.size();
+  const io_detail::BakedDeltas deltas = [&](int k, std::vector<glm::vec3>* delta) {
+    io_detail::gltfTargetDeltas(plan, k, r.targets, options.method, delta);
+  };
+  if (Status s = io_detail::writeMinimalGltf(base, triangles, deltas, morphInfo(plan, options, r.targets, r),
+                                             options.plan_attributes ? &plan : nullptr, options, path, &r);
+      !s)
+    return s;
   if (report != nullptr) *report = r;
   return Status::success();
 }

@@ -96,11 +96,16 @@ int morphMain(int argc, char** argv) {
                       "lavapipe if present, else device 0)");
   run_cmd->add_option("--gltf", run.gltf,
                       "also write a glTF 2.0 asset (.glb or .gltf) that plays the morph in any viewer: the base "
-                      "mesh, K in-between shapes as morph targets and a weights animation");
+                      "mesh, K in-between shapes as morph targets and a weights animation; from a glTF FROM, that "
+                      "asset itself (nodes, materials, skins, animations kept) with the morph added; any method");
   run_cmd->add_option("--gltf-tolerance", run.gltf_tolerance,
                       "with --gltf: largest chord error of the baked arcs, relative to the bounding diagonal "
                       "(chooses K, at most 64)")
       ->capture_default_str();
+  run_cmd->add_option("--duration", run.gltf_duration,
+                      "with --gltf: the animation's length in seconds (default 2)");
+  run_cmd->add_option("--fps", run.gltf_fps,
+                      "with --gltf: the animation plays the -n frames at this rate: (N - 1)/FPS seconds");
   run_cmd->add_flag("--gltf-plan", run.gltf_plan,
                     "with --gltf: also store the plan as _MORPH_* vertex attributes (lossless round trip)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");

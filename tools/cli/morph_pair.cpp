@@ -164,7 +164,7 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
   r->report = runReport(pair, *r, frames, inputs);
   if (Status s = checkInterrupted(); !s) return s;
   if (before_commit) {
-    if (Status s = before_commit(r->morph.plan(), &r->report); !s) return s;
+    if (Status s = before_commit(r->morph, &r->report); !s) return s;
   }
   if (!out.staged.empty()) {
     if (Status s = writeFileAtomic(out.staged + "/report.json", r->report.dump(2) + "\n"); !s) return s;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "morph/gltf_asset.h"
 #include "morph/gltf_export.h"
 #include "morph/io.h"
 #include "interrupt.h"
@@ -124,10 +125,19 @@ int runPlanOptions(const RunOptions& o, PlanOptions* plan_options) {
 /// --gltf's flags, checked before the work so that a bad option costs
 /// nothing; prints the error and returns 2, or 0 when they are good.
 int checkGltfOptions(const RunOptions& o) {
+  if (o.gltf.empty() && (o.gltf_duration != 0.0 || o.gltf_fps != 0.0)) {
+    std::fprintf(stderr, "morph run: --duration and --fps set the glTF animation: give --gltf FILE too\n");
+    return 2;
+  }
   if (o.gltf.empty()) return 0;
-  if (!o.method.hasGpuPlan()) {
-    std::fprintf(stderr, "morph run: %s: --gltf bakes a plan's arcs, not --method arap's solves (use --method midpoint)\n",
-                 o.gltf.c_str());
+  if (o.gltf_plan && !o.method.hasGpuPlan()) {
+    std::fprintf(stderr, "morph run: %s: --gltf-plan stores a plan's records, --method arap's frames come from no plan "
+                 "(drop --gltf-plan, or use --method midpoint)\n", o.gltf.c_str());
+    return 2;
+  }
+  if (o.gltf_plan && endsWithGltf(o.from)) {
+    std::fprintf(stderr, "morph run: %s: --gltf-plan writes a minimal asset, not into the input asset %s (drop "
+                 "--gltf-plan, or give an OBJ or PLY pair)\n", o.gltf.c_str(), o.from.c_str());
     return 2;
   }
   if (o.gltf_plan && o.method.id == MethodId::Keyed) {
@@ -138,6 +148,17 @@ int checkGltfOptions(const RunOptions& o) {
   if (!endsWithGltf(o.gltf)) {
     std::fprintf(stderr, "morph run: %s: --gltf needs a .glb or .gltf file name\n", o.gltf.c_str());
     return 2;
+  }
+  if (o.gltf_duration != 0.0 && o.gltf_fps != 0.0) {
+    std::fprintf(stderr, "morph run: %s: give --duration or --fps, not both\n", o.gltf.c_str());
+    return 2;
+  }
+  for (const auto& [flag, value] : {std::pair{"--duration", o.gltf_duration}, std::pair{"--fps", o.gltf_fps}}) {
+    if (value != 0.0 && !(value > 0.0 && value <= 1e6)) {
+      std::fprintf(stderr, "morph run: %s: %s must be a positive number up to 1e6 (got %g)\n", o.gltf.c_str(), flag,
+                   value);
+      return 2;
+    }
   }
   if (!(o.gltf_tolerance > 0.0) || !std::isfinite(o.gltf_tolerance)) {
     std::fprintf(stderr, "morph run: %s: --gltf-tolerance must be a positive number (got %g)\n", o.gltf.c_str(),
@@ -159,16 +180,26 @@ struct GltfStage {
     options.tolerance = o.gltf_tolerance;
     options.method = o.method.evaluation();
     options.plan_attributes = o.gltf_plan;
+    options.seconds = float(o.gltf_duration > 0.0 ? o.gltf_duration
+                            : o.gltf_fps > 0.0    ? double(o.frames - 1) / o.gltf_fps
+                                                  : 2.0);
   }
 
   /// morphPair's BeforeCommit: exports to the hidden name and adds "gltf" to
   /// the report; none without --gltf. Keeps a reference to this stage.
   BeforeCommit exporter(const RunOptions& o, const MeshPair& pair) {
     if (o.gltf.empty()) return {};
-    return [this, &o, &pair](const Plan& plan, nlohmann::ordered_json* out) {
-      if (Status s = exportGltf(plan, pair.triangles, options, staged, &report); !s) return s;
+    return [this, &o, &pair](const Morph& morph, nlohmann::ordered_json* out) {
+      // A glTF input: its own asset with the morph added; else a minimal one.
+      const bool into = endsWithGltf(o.from);
+      if (Status s = into ? exportMorphIntoGltf(morph, pair, o.from, options, staged, &report)
+                          : exportMorphGltf(morph, pair, options, staged, &report);
+          !s)
+        return s;
       (*out)["gltf"] = {{"path", o.gltf},
-                        {"method", toString(options.method)},
+                        {"asset", into ? o.from + " with the morph added" : std::string("minimal")},
+                        {"method", morph.method().name()},
+                        {"duration_s", options.seconds},
                         {"targets", report.targets},
                         {"targets_needed", report.targets_needed},
                         {"capped", report.capped},

@@ -40,6 +40,11 @@ struct RunOptions {
   std::string gltf;
   /// `--gltf-tolerance`: chord error relative to the bounding diagonal.
   double gltf_tolerance = 1e-3;
+  /// `--duration SECONDS`: the glTF animation's length (0: not given).
+  double gltf_duration = 0.0;
+  /// `--fps F`: the glTF animation plays the N frames at F per second, its
+  /// length (N − 1)/F (0: not given; neither: 2 s).
+  double gltf_fps = 0.0;
   /// `--gltf-plan`: also store the plan as `_MORPH_*` vertex attributes.
   bool gltf_plan = false;
   /// `--per-part-planes`: every connected part its own plane
@@ -105,7 +110,7 @@ struct FrameFolder {
 /// failure fails the whole run (the caller then commits nothing). --method arap (CPU only: fails on "gpu"
 /// before any work) takes the frames from the ARAP solve and also times the
 /// arc evaluation of its midpoint plan per frame, for comparison.
-using BeforeCommit = std::function<Status(const Plan& plan, nlohmann::ordered_json* report)>;
+using BeforeCommit = std::function<Status(const Morph& morph, nlohmann::ordered_json* report)>;
 Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const MethodSpec& method, int frames,
                  const FrameFolder& out, nlohmann::ordered_json inputs, MorphResult* result,
                  const std::string& device = "cpu", const std::string& vk_device = {},
