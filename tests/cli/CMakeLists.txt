@@ -48,6 +48,10 @@ set_tests_properties(cli.plot PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 add_test(NAME cli.gltf_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator.sh $<TARGET_FILE:morph> ${PROJECT_BINARY_DIR}/npm)
 set_tests_properties(cli.gltf_validator PROPERTIES LABELS "cpu;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# glTF in -> glTF out: the input asset kept and the morph added, every method,
+# --duration/--fps, errors; the shared robot too (skipped when absent).
+add_test(NAME cli.gltf_asset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_asset.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.gltf_asset PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 # `morph run --gltf` in a real viewer: three.js's GLTFLoader in headless
 # Chromium (Debian's chromium; three and playwright-core from npm in
 # BUILD/npm) plays the animation; the positions and a screenshot's silhouette

@@ -56,7 +56,7 @@ expect range     "out of range"          range.obj    -- range.obj range.obj
 expect notarget  "needs --target"        good.gltf    -- good.gltf
 expect frames    "at least 2"            "-n"         -- good.obj good2.obj -n 1
 expect arapgpu   "CPU only"              "--method arap" -- good.obj good2.obj --method arap --device gpu
-expect arapgltf  "not --method arap"     x.glb        -- good.obj good2.obj --method arap --gltf x.glb
+expect arapplan  "stores a plan's records" x.glb     -- good.obj good2.obj --method arap --gltf x.glb --gltf-plan
 
 # An output directory that cannot be written (a file is in the way).
 echo x > blocker

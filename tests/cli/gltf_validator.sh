@@ -62,19 +62,42 @@ check "the linear method: one target" \
 check "one triangle" '"$morph" run tri.obj tri_turned.obj -o out6 -n 3 --gltf tri.glb -q'
 check "67600 vertices (32-bit indices)" \
   '"$morph" run grid.obj grid_turned.obj -o out7 -n 2 --planes 3 --gltf grid.glb --gltf-tolerance 1e-2 -q'
+check "the arap method (its own frames baked)" '"$morph" run rod.obj rod_twisted.obj --method arap --gltf rod_arap.glb -q'
+# glTF in -> glTF out: gltf_asset_make.py's textured asset with nodes, as a
+# GLB (keyed) and as a .gltf (arap); the input itself is valid too.
+python3 "$here/gltf_asset_make.py" asset.gltf
+check "glTF in, glTF out (keyed)" '"$morph" run asset.gltf --target bend --gltf asset_out.glb -q'
+check "glTF in, glTF out (arap, .gltf)" '"$morph" run asset.gltf --target bend --method arap --gltf asset_arap.gltf -q'
 check "the engine reads its own export back" '"$morph" run rod.glb --target 0 -o back -n 2 -q'
 check "a bad --gltf path fails naming it, leaving nothing" \
   '! "$morph" run rod.obj rod_twisted.obj -o out8 --gltf nodir/x.glb 2>err && grep -q "nodir/x.glb" err && [ "$(wc -l < err)" -eq 1 ] && [ ! -e out8 ]'
 check "a bad --gltf extension fails before any work" \
   '! "$morph" run rod.obj rod_twisted.obj -o out9 --gltf x.obj 2>err && grep -q "x.obj" err && [ ! -e out9 ]'
 
-files="rod.glb rod.gltf rod_paper.glb rod_axis.glb rod_linear.glb tri.glb grid.glb"
+files="rod.glb rod.gltf rod_paper.glb rod_axis.glb rod_linear.glb tri.glb grid.glb rod_arap.glb asset.gltf asset_out.glb asset_arap.gltf"
 echo "--- glTF Validator"
 validate $files > validator.txt 2>&1
 status=$?
 cat validator.txt
-check "the validator reports no errors" '[ $status -eq 0 ] && [ "$(grep -c ": 0 errors," validator.txt)" -eq 7 ]'
-if grep -q -E ": [1-9][0-9]* warnings" validator.txt; then echo "note: the validator reported warnings (above)"; fi
+check "the validator reports no errors and no warnings" \
+  '[ $status -eq 0 ] && [ "$(grep -c ": 0 errors, 0 warnings," validator.txt)" -eq 11 ]'
+# The shared robot (skipped when absent) is not clean itself (752 errors:
+# skin weights that do not sum to 1; 4 warnings: skinned meshes below the
+# root): its export must have exactly the input's issues, nothing new.
+robot=${MORPH_SHARED_DATA:-$here/../../../shared/data}/robot-expressive/RobotExpressive.glb
+if [ -f "$robot" ]; then
+  check "the robot: glTF in, glTF out" '"$morph" run "$robot" --target Surprised --gltf robot.glb -q'
+  check "the robot with arap" '"$morph" run "$robot" --target Angry --method arap --gltf robot_arap.glb -q'
+  for f in robot.glb robot_arap.glb; do
+    node "$here/gltf_validate.js" "$npm_dir/node_modules" --issues "$robot" > robot_in.txt 2>&1
+    node "$here/gltf_validate.js" "$npm_dir/node_modules" --issues "$f" > robot_out.txt 2>&1
+    check "$f: the validator's issues are exactly the input's ($(wc -l < robot_in.txt) of them)" \
+      '[ -s robot_in.txt ] && cmp -s robot_in.txt robot_out.txt'
+    diff robot_in.txt robot_out.txt | head -5
+  done
+else
+  echo "SKIP the robot: $robot is absent"
+fi
 # The validator really checks: a broken copy (a count past its bufferView) is an error.
 sed '0,/"count": /s/"count": \([0-9]*\)/"count": 1\1/' rod.gltf > broken.gltf
 check "the validator catches a broken file" '! validate broken.gltf > broken.txt 2>&1 && grep -q "error" broken.txt'

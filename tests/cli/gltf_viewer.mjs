@@ -10,110 +10,22 @@
 // same pair (linear), which must fail the t = 0.5 checks. The pictures are
 // written into WORK.
 import fs from 'node:fs';
-import http from 'node:http';
-import os from 'node:os';
 import path from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { check, finish, maxDistance, objPositions, openViewer, positionBound } from './gltf_viewer_lib.mjs';
 
 const [modules, page, work, glb, frames, view, controlGlb] = process.argv.slice(2);
-const { chromium } = await import(pathToFileURL(path.join(path.resolve(modules), 'playwright-core', 'index.mjs')));
-
-let passed = 0, failed = 0;
-function check(what, ok, detail) {
-  if (ok) passed++; else failed++;
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ': ' + detail : ''}`);
-}
-
-// "v x y z" lines of an OBJ file, as numbers (the engine writes %.9g: the
-// float it computed, exactly).
-function objPositions(file) {
-  const out = [];
-  for (const line of fs.readFileSync(file, 'utf8').split('\n')) {
-    const f = line.trim().split(/\s+/);
-    if (f[0] === 'v') out.push(+f[1], +f[2], +f[3]);
-  }
-  return out;
-}
 const objFile = (k) => path.join(frames, `frame_000${k}.obj`);
 const engine = [0, 1, 2].map((k) => objPositions(objFile(k)));
 
-// Largest distance between corresponding vertices.
-function maxDistance(a, b) {
-  let d = 0;
-  for (let i = 0; i < a.length; i += 3)
-    d = Math.max(d, Math.hypot(a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]));
-  return d;
-}
-
-// The bound, derived here and not read from the report. The export promises a
-// chord error (sagitta of one step of each arc) of at most tolerance × the
-// bounding diagonal of the from and to shapes (default tolerance 1e-3, as
-// `morph run` is called here). On top of that, float: the target deltas are
-// float32 (one rounding of a difference of two floats: ≤ 2⁻²⁴·|delta|), the
-// weights are float32 (≤ 2⁻²⁴ each, times |delta|), three.js sums in double,
-// and the engine's frame is one float per coordinate (≤ 2⁻²⁴·|x|). With M the
-// largest |coordinate| of the three frames, |delta| ≤ 2M, so per coordinate
-// ≤ 2⁻²⁴·(2M + 2·2M + M) < 8·2⁻²⁴·M, and per vertex √3 times that.
+// The bound (gltf_viewer_lib.mjs positionBound): the export's chord tolerance
+// (default 1e-3, as `morph run` is called here) plus float rounding.
 const tolerance = 1e-3;
-const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-let M = 0;
-for (const f of [engine[0], engine[2]])
-  for (let i = 0; i < f.length; ++i) {
-    lo[i % 3] = Math.min(lo[i % 3], f[i]);
-    hi[i % 3] = Math.max(hi[i % 3], f[i]);
-  }
-for (const f of engine) for (const x of f) M = Math.max(M, Math.abs(x));
-const diagonal = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-const floatBound = Math.sqrt(3) * 8 * 2 ** -24 * M;
-const bound = tolerance * diagonal + floatBound;
+const { diagonal, floatBound, bound } = positionBound(engine, tolerance);
 console.log(`bound at t = 0.5: ${tolerance} × diagonal ${diagonal.toPrecision(6)} + float ${floatBound.toExponential(3)}` +
             ` = ${bound.toExponential(4)}; at t = 0 and 1: float ${floatBound.toExponential(3)}`);
 
-// A tiny static server: / is the page, /three/ the three package, /work/ the test's files.
-const roots = { '/three/': path.join(path.resolve(modules), 'three'), '/work/': path.resolve(work) };
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.json': 'application/json',
-                '.glb': 'model/gltf-binary', '.gltf': 'model/gltf+json', '.obj': 'text/plain', '.png': 'image/png' };
-// Anything else is a 404, and fails the test ("no errors in the page"); the
-// browser's own favicon request gets an empty answer.
-const notFound = [];
-const server = http.createServer((req, res) => {
-  const url = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-  if (url === '/favicon.ico') { res.writeHead(204); res.end(); return; }
-  let file = null;
-  if (url === '/' || url === '/index.html') file = path.resolve(page);
-  for (const [prefix, root] of Object.entries(roots)) {
-    if (!url.startsWith(prefix)) continue;
-    const f = path.resolve(root, '.' + url.slice(prefix.length - 1));
-    if (f.startsWith(root + path.sep)) file = f;
-  }
-  fs.readFile(file || '/nonexistent', (err, data) => {
-    if (err) { notFound.push(url); res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
-    res.end(data);
-  });
-});
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-const base = `http://127.0.0.1:${server.address().port}`;
-const workUrl = (file) => `${base}/work/${path.relative(path.resolve(work), path.resolve(file))}`;
-
-// Debian's chromium, as root, headless, no network beyond loopback; WebGL on
-// SwiftShader (no GPU here).
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'morph-chromium-'));
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.MORPH_CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  timeout: 60000,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-         '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
-const errors = [];
+const { tab, errors, workUrl, close } = await openViewer(modules, page, work);
 try {
-  const tab = await context.newPage();
-  tab.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-  tab.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
-  await tab.goto(base + '/');
-  await tab.waitForFunction(() => window.viewerReady === true, null, { timeout: 30000 });
-
   const info = await tab.evaluate(([u, d]) => window.viewer.load(u, d), [workUrl(glb), view.split(',').map(Number)]);
   console.log(`three r${info.three}, WebGL: ${info.renderer}`);
   console.log(`loaded: ${info.vertices} vertices, ${info.targets} morph targets (relative: ${info.relative}), ` +
@@ -193,12 +105,8 @@ try {
   check('control: its picture at t = 0.5 (control_t0.5.png) fails the silhouette check', iou(cOther) < 0.98,
         describe(cOther));
 
-  for (const url of notFound) errors.push(`not found: ${url}`);
   check('no errors in the page', errors.length === 0, errors.join(' | '));
 } finally {
-  await context.close();
-  server.close();
-  fs.rmSync(profile, { recursive: true, force: true });
+  await close();
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+finish();

@@ -5,7 +5,8 @@
 # animation, and what it shows at mid-animation is compared with the engine's
 # own t = 0.5 frame: the positions three.js computes (within the export's
 # chord tolerance plus float error) and the silhouette in a screenshot (IoU),
-# with negative controls (gltf_viewer.mjs). The pictures stay in WORK for a
+# with negative controls (gltf_viewer.mjs); then an asset with a texture and
+# nodes, glTF in -> glTF out (gltf_asset_viewer.mjs). The pictures stay in WORK for a
 # person to look at. Without node, chromium or the npm tools this test skips
 # (exit 77) — but under CI=true (or MORPH_REQUIRE_NPM=1) it fails instead.
 #   gltf_viewer.sh MORPH NPM_DIR WORK
@@ -46,3 +47,15 @@ rm -rf demo frames_linear
 # Viewed along y, across the bend (it is in XOZ), a little from the side.
 timeout 240 node "$here/gltf_viewer.mjs" "$npm_dir/node_modules" "$here/gltf_viewer.html" "$work" morph.glb frames \
   0.2,-1,0.3 linear.glb
+status=$?
+
+# glTF in -> glTF out: gltf_asset_make.py's textured asset with nodes, its
+# morph added by `morph run`, played by three.js with its own materials
+# (gltf_asset_viewer.mjs: hierarchy, texture, attributes, both clips, the
+# engine's frames, normals; the picture asset_t0.5.png stays in WORK).
+python3 "$here/gltf_asset_make.py" asset.gltf || { echo "FAIL gltf_asset_make.py"; exit 1; }
+"$morph" run asset.gltf --target bend --gltf asset_out.glb -o asset_frames -n 3 -q ||
+  { echo "FAIL morph run asset.gltf --gltf"; exit 1; }
+timeout 240 node "$here/gltf_asset_viewer.mjs" "$npm_dir/node_modules" "$here/gltf_viewer.html" "$work" asset_out.glb \
+  asset_frames || status=1
+exit $status
