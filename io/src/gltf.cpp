@@ -16,6 +16,7 @@
 #include "detail.h"
 #include "gltf_accessor.h"
 #include "gltf_resources.h"
+#include "gltf_rig_layout.h"
 
 namespace morph {
 namespace {
@@ -323,17 +324,36 @@ Status readRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* t
   if (Status s = loadModelImpl(path, &model); !s) return s;
   MorphMesh m;
   if (Status s = findMorphMesh(path, model, &m); !s) return s;
+  // A file of exportRigGltf (morph/gltf_rig.h): the rig's targets are the
+  // last in-between of each.
+  bool layered = false;
+  io_detail::GltfRigLayout layout;
+  if (Status s = io_detail::readGltfRigLayout(*m.mesh, m.targets.size(), &layered, &layout); !s)
+    return Status::failure(path + ": " + m.name + " " + s.message);
   Mesh base;
   std::vector<NamedMesh> list;
-  for (size_t k = 0; k < m.targets.size(); ++k) {
+  for (size_t k = 0; k < (layered ? layout.targets.size() : m.targets.size()); ++k) {
     NamedMesh t;
-    t.name = m.targets[k].empty() ? std::to_string(k) : m.targets[k];
-    if (Status s = readTarget(path, model, m, k, &base, &t.mesh); !s) return s;
+    const size_t index = layered ? layout.targets[k].first + layout.targets[k].count - 1 : k;
+    t.name = layered ? layout.targets[k].name : m.targets[k].empty() ? std::to_string(k) : m.targets[k];
+    if (Status s = readTarget(path, model, m, index, &base, &t.mesh); !s) return s;
     list.push_back(std::move(t));
   }
   *neutral = std::move(base);
   *targets = std::move(list);
   return Status::success();
+}
+
+// The rig weights of one keyframe of an exportRigGltf file: target k's is
+// Σ_j (j/M)·u_j over its M in-betweens' weights u_j, at most 1.
+std::vector<float> rigWeights(const std::vector<float>& u, const io_detail::GltfRigLayout& layout) {
+  std::vector<float> w;
+  for (const io_detail::GltfRigLayout::Target& t : layout.targets) {
+    double sum = 0.0;
+    for (size_t j = 1; j <= t.count; ++j) sum += double(j) / double(t.count) * u[t.first + j - 1];
+    w.push_back(float(std::min(sum, 1.0)));
+  }
+  return w;
 }
 
 Status readWeightsAnimation(const std::string& path, RigWeights* out) {
@@ -368,6 +388,10 @@ Status readWeightsAnimation(const std::string& path, RigWeights* out) {
       if (keys == 0 || values.size() != keys * per_key)
         return Status::failure(path + ": " + where + " has " + std::to_string(values.size()) + " weights for " +
                                std::to_string(keys) + " keyframes of " + std::to_string(k_count) + " targets");
+      bool layered = false;
+      io_detail::GltfRigLayout layout;
+      if (Status s = io_detail::readGltfRigLayout(*m.mesh, k_count, &layered, &layout); !s)
+        return Status::failure(path + ": " + m.name + " " + s.message);
       RigWeights w;
       for (size_t f = 0; f < keys; ++f) {
         std::vector<float> frame(k_count);
@@ -379,6 +403,7 @@ Status readWeightsAnimation(const std::string& path, RigWeights* out) {
                                    std::to_string(v) + " of target " + std::to_string(k) + " is outside [0, 1]");
           frame[k] = float(v);
         }
+        if (layered) frame = rigWeights(frame, layout);
         w.frames.push_back(std::move(frame));
       }
       // The keyframes' times, from the first, where they are what glTF

@@ -258,20 +258,13 @@ void nameTargets(int mesh_index, int old, const io_detail::MorphBake& bake, tiny
 
 // The animation "morph": every node showing the mesh, the baked targets in turn.
 Status addMorphAnimation(const std::string& path, int mesh, int old, int added, float seconds, GltfBuilder* b) {
-  tinygltf::Animation animation;
-  animation.name = "morph";
-  for (size_t n = 0; n < b->model.nodes.size(); ++n) {
-    if (b->model.nodes[n].mesh != mesh) continue;
-    tinygltf::AnimationChannel channel;
-    channel.sampler = 0;
-    channel.target_node = int(n);
-    channel.target_path = "weights";
-    animation.channels.push_back(channel);
-  }
-  if (animation.channels.empty())
+  std::vector<int> nodes;
+  for (size_t n = 0; n < b->model.nodes.size(); ++n)
+    if (b->model.nodes[n].mesh == mesh) nodes.push_back(int(n));
+  if (nodes.empty())
     return Status::failure(path + ": mesh " + std::to_string(mesh) + " (the morphed one) is shown by no node");
-  animation.samplers.push_back(io_detail::bakedWeightsSampler(old, added, old + added, seconds, b));
-  b->model.animations.push_back(std::move(animation));
+  b->model.animations.push_back(
+      io_detail::weightsAnimation("morph", io_detail::bakedWeightsSampler(old, added, old + added, seconds, b), nodes));
   return Status::success();
 }
 

@@ -16,6 +16,24 @@ bool keepImage(const std::string*, const std::string*, const tinygltf::Image*, b
 
 }  // namespace
 
+void writeGltfIndices(const std::vector<Triangle>& triangles, size_t n, GltfBuilder* b, tinygltf::Primitive* primitive) {
+  if (n < 65535) {  // 65535 is the primitive-restart value: keep it out of 16-bit indices
+    std::vector<uint16_t> indices;
+    indices.reserve(triangles.size() * 3);
+    for (const Triangle& t : triangles)
+      for (uint32_t i : t) indices.push_back(uint16_t(i));
+    const int v = b->view(indices.data(), indices.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive->indices = b->accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, indices.size(), TINYGLTF_TYPE_SCALAR);
+  } else {
+    std::vector<uint32_t> indices;
+    indices.reserve(triangles.size() * 3);
+    for (const Triangle& t : triangles)
+      for (uint32_t i : t) indices.push_back(i);
+    const int v = b->view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive->indices = b->accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, indices.size(), TINYGLTF_TYPE_SCALAR);
+  }
+}
+
 std::string bakedTargetName(int k, int count) {
   char name[32];
   std::snprintf(name, sizeof name, "t=%g", double(k) / double(count));
@@ -33,6 +51,21 @@ tinygltf::AnimationSampler bakedWeightsSampler(int first, int count, int total, 
   sampler.output = b->scalars(weights, /*bounds=*/false);
   sampler.interpolation = "LINEAR";
   return sampler;
+}
+
+tinygltf::Animation weightsAnimation(const std::string& name, tinygltf::AnimationSampler sampler,
+                                     const std::vector<int>& nodes) {
+  tinygltf::Animation animation;
+  animation.name = name;
+  animation.samplers.push_back(std::move(sampler));
+  for (int node : nodes) {
+    tinygltf::AnimationChannel channel;
+    channel.sampler = 0;
+    channel.target_node = node;
+    channel.target_path = "weights";
+    animation.channels.push_back(channel);
+  }
+  return animation;
 }
 
 Status encodeGltf(tinygltf::Model* m, const std::string& extension, const std::string& path, std::string* contents) {

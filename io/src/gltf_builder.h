@@ -13,6 +13,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "morph/mesh.h"
 #include "morph/status.h"
 
 namespace morph::io_detail {
@@ -100,10 +101,20 @@ struct GltfBuilder {
 /// Appends the input and output accessors; returns the sampler.
 tinygltf::AnimationSampler bakedWeightsSampler(int first, int count, int total, float seconds, GltfBuilder* b);
 
+/// An animation `name` whose one sampler drives the weights of every node
+/// in `nodes` (one channel each).
+tinygltf::Animation weightsAnimation(const std::string& name, tinygltf::AnimationSampler sampler,
+                                     const std::vector<int>& nodes);
+
 /// The model as .gltf (pretty JSON, buffers as data URIs) or .glb bytes,
 /// into *contents; images are written as they are (their URI or bufferView).
 Status encodeGltf(tinygltf::Model* model, const std::string& extension, const std::string& path,
                   std::string* contents);
+
+/// The triangles as the primitive's indices: UNSIGNED_SHORT below 65535
+/// vertices (65535 is the primitive-restart value), else UNSIGNED_INT.
+void writeGltfIndices(const std::vector<Triangle>& triangles, size_t n, GltfBuilder* b,
+                      tinygltf::Primitive* primitive);
 
 /// "t=0.125": the name of baked target k of count.
 std::string bakedTargetName(int k, int count);

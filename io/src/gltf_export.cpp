@@ -24,7 +24,6 @@ namespace morph {
 namespace {
 
 constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 
 const char* const kOriginAngle = "_MORPH_ORIGIN_ANGLE";
@@ -56,25 +55,6 @@ Status checkExport(const Plan& plan, const std::vector<Triangle>& triangles, con
     }
   }
   return Status::success();
-}
-
-// The triangles as 16-bit indices below 65535 vertices, else 32-bit.
-void writeIndices(const std::vector<Triangle>& triangles, size_t n, io_detail::GltfBuilder* b, tinygltf::Primitive* primitive) {
-  if (n < 65535) {  // 65535 is the primitive-restart value: keep it out of 16-bit indices
-    std::vector<uint16_t> indices;
-    indices.reserve(triangles.size() * 3);
-    for (const Triangle& t : triangles)
-      for (uint32_t i : t) indices.push_back(uint16_t(i));
-    const int v = b->view(indices.data(), indices.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    primitive->indices = b->accessor(v, kUnsignedShort, indices.size(), TINYGLTF_TYPE_SCALAR);
-  } else {
-    std::vector<uint32_t> indices;
-    indices.reserve(triangles.size() * 3);
-    for (const Triangle& t : triangles)
-      for (uint32_t i : t) indices.push_back(i);
-    const int v = b->view(indices.data(), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    primitive->indices = b->accessor(v, kUnsignedInt, indices.size(), TINYGLTF_TYPE_SCALAR);
-  }
 }
 
 // The `_MORPH_*` attributes: the plan itself, for importGltfPlan.
@@ -158,15 +138,8 @@ void addMeshAndScene(tinygltf::Primitive primitive, int count, tinygltf::Value::
 
 // The animation "morph" of node 0's weights (gltf_builder.h).
 void addAnimation(int count, float seconds, io_detail::GltfBuilder* b) {
-  tinygltf::Animation animation;
-  animation.name = "morph";
-  animation.samplers.push_back(io_detail::bakedWeightsSampler(0, count, count, seconds, b));
-  tinygltf::AnimationChannel channel;
-  channel.sampler = 0;
-  channel.target_node = 0;
-  channel.target_path = "weights";
-  animation.channels.push_back(channel);
-  b->model.animations.push_back(animation);
+  b->model.animations.push_back(
+      io_detail::weightsAnimation("morph", io_detail::bakedWeightsSampler(0, count, count, seconds, b), {0}));
 }
 
 }  // namespace
@@ -190,7 +163,7 @@ Status io_detail::writeMinimalGltf(const std::vector<glm::vec3>& base, const std
   m.asset.generator = "morph (circular-arc mesh morphing)";
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  writeIndices(triangles, n, &b, &primitive);
+  io_detail::writeGltfIndices(triangles, n, &b, &primitive);
   primitive.attributes["POSITION"] = b.vectors(base);
   if (plan != nullptr) writePlanAttributes(*plan, &b, &primitive);
   tinygltf::Value::Array names;

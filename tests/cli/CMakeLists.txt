@@ -52,6 +52,10 @@ set_tests_properties(cli.gltf_validator PROPERTIES LABELS "cpu;cli" TIMEOUT 300 
 # --duration/--fps, errors; the shared robot too (skipped when absent).
 add_test(NAME cli.gltf_asset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_asset.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.gltf_asset PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
+# Rigs to glTF: in-betweens per target, the weights animation, the round trip
+# back through `morph rig FILE.glb`; the ICT face too (skipped when absent).
+add_test(NAME cli.gltf_rig COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_rig.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.gltf_rig PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 # `morph run --gltf` in a real viewer: three.js's GLTFLoader in headless
 # Chromium (Debian's chromium; three and playwright-core from npm in
 # BUILD/npm) plays the animation; the positions and a screenshot's silhouette

@@ -13,11 +13,7 @@ set -u
 morph=$1
 here=$(cd "$(dirname "$0")" && pwd)
 data=${MORPH_SHARED_DATA:-$here/../../../shared/data}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+. "$here/lib.sh"  # the work folder, check, finish
 asset_check() { python3 "$here/gltf_asset_check.py" "$@"; }
 # The largest distance between corresponding vertices of two OBJ files.
 distance() {
@@ -62,20 +58,14 @@ check "--fps 30 -n 61: a 2 s clip" '"$morph" run asset.gltf --target bend --gltf
 check "an OBJ pair still gives a minimal asset" \
   '"$morph" run frames/frame_0000.obj frames/frame_0002.obj --method arap --gltf minimal.glb -q && [ "$(grep -c "\"nodes\"" <(strings minimal.glb))" -ge 1 ]'
 
-usage() {  # name, expected substring, command…: exit 2, one line, no output
-  local name=$1 want=$2; shift 2
-  "$@" >out.txt 2>err.txt
-  local rc=$?
-  check "$name" '[ $rc -eq 2 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -qF -- "$want" err.txt && [ ! -e bad.glb ]'
-}
-usage "--gltf-plan into an asset" "--gltf-plan writes a minimal asset" \
+usage_error "--gltf-plan into an asset" "--gltf-plan writes a minimal asset" \
   "$morph" run asset.gltf --target bend --gltf bad.glb --gltf-plan
-usage "--gltf-plan with arap" "--gltf-plan stores a plan's records" \
+usage_error "--gltf-plan with arap" "--gltf-plan stores a plan's records" \
   "$morph" run frames/frame_0000.obj frames/frame_0002.obj --method arap --gltf bad.glb --gltf-plan
-usage "--duration and --fps" "give --duration or --fps, not both" \
+usage_error "--duration and --fps" "give --duration or --fps, not both" \
   "$morph" run asset.gltf --target bend --gltf bad.glb --duration 1 --fps 30
-usage "--duration without --gltf" "give --gltf FILE too" "$morph" run asset.gltf --target bend -o bad --duration 1
-usage "--fps 0" "--fps must be a positive number" "$morph" run asset.gltf --target bend --gltf bad.glb --fps -1
+usage_error "--duration without --gltf" "give --gltf FILE too" "$morph" run asset.gltf --target bend -o bad --duration 1
+usage_error "--fps -1" "--fps must be a positive number" "$morph" run asset.gltf --target bend --gltf bad.glb --fps -1
 # Bad input: the morphed mesh shown by no node (one line, exit 1, nothing written).
 sed 's/"mesh": 0/"mesh": 1/' asset.gltf > hidden.gltf
 "$morph" run hidden.gltf --target bend --gltf bad.glb -q >out.txt 2>err.txt
@@ -101,5 +91,4 @@ if [ -f "$robot" ]; then
 else
   echo "SKIP the robot: $robot is absent"
 fi
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish

@@ -68,19 +68,24 @@ check "the arap method (its own frames baked)" '"$morph" run rod.obj rod_twisted
 python3 "$here/gltf_asset_make.py" asset.gltf
 check "glTF in, glTF out (keyed)" '"$morph" run asset.gltf --target bend --gltf asset_out.glb -q'
 check "glTF in, glTF out (arap, .gltf)" '"$morph" run asset.gltf --target bend --method arap --gltf asset_arap.gltf -q'
+# A rig: a tube whose top turns ("twist") and bottom widens ("lift").
+bash "$here/rig_tube.sh"
+printf 'twist,lift\n0,0\n1,0\n0.3,0.9\n' > w.csv
+check "rig --gltf (keyed)" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv --gltf rig.glb -q'
+check "rig --gltf (uniform, .gltf)" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv --method uniform --gltf rig.gltf -q'
 check "the engine reads its own export back" '"$morph" run rod.glb --target 0 -o back -n 2 -q'
 check "a bad --gltf path fails naming it, leaving nothing" \
   '! "$morph" run rod.obj rod_twisted.obj -o out8 --gltf nodir/x.glb 2>err && grep -q "nodir/x.glb" err && [ "$(wc -l < err)" -eq 1 ] && [ ! -e out8 ]'
 check "a bad --gltf extension fails before any work" \
   '! "$morph" run rod.obj rod_twisted.obj -o out9 --gltf x.obj 2>err && grep -q "x.obj" err && [ ! -e out9 ]'
 
-files="rod.glb rod.gltf rod_paper.glb rod_axis.glb rod_linear.glb tri.glb grid.glb rod_arap.glb asset.gltf asset_out.glb asset_arap.gltf"
+files="rod.glb rod.gltf rod_paper.glb rod_axis.glb rod_linear.glb tri.glb grid.glb rod_arap.glb asset.gltf asset_out.glb asset_arap.gltf rig.glb rig.gltf"
 echo "--- glTF Validator"
 validate $files > validator.txt 2>&1
 status=$?
 cat validator.txt
 check "the validator reports no errors and no warnings" \
-  '[ $status -eq 0 ] && [ "$(grep -c ": 0 errors, 0 warnings," validator.txt)" -eq 11 ]'
+  '[ $status -eq 0 ] && [ "$(grep -c ": 0 errors, 0 warnings," validator.txt)" -eq 13 ]'
 # The shared robot (skipped when absent) is not clean itself (752 errors:
 # skin weights that do not sum to 1; 4 warnings: skinned meshes below the
 # root): its export must have exactly the input's issues, nothing new.
@@ -97,6 +102,19 @@ if [ -f "$robot" ]; then
   done
 else
   echo "SKIP the robot: $robot is absent"
+fi
+# The shared ICT face as a rig (57 targets, 26,719 vertices; skipped when absent).
+ict=${MORPH_SHARED_DATA:-$here/../../../shared/data}/ict-facekit
+if [ -f "$ict/generic_neutral_mesh.obj" ]; then
+  targets=()
+  for f in "$ict"/*.obj; do [ "$(basename "$f")" = generic_neutral_mesh.obj ] || targets+=("$f"); done
+  { basename -a "${targets[@]}" | sed 's/\.obj$//' | paste -sd,; basename -a "${targets[@]}" | sed 's/.*/0.5/' | paste -sd,; } > ict.csv
+  check "the ICT rig: rig --gltf" '"$morph" rig "$ict/generic_neutral_mesh.obj" "${targets[@]}" --weights ict.csv --method uniform --gltf ict.glb -q'
+  validate ict.glb > ict.txt 2>&1
+  check "the ICT rig: 0 errors, 0 warnings" 'grep -q "ict.glb: 0 errors, 0 warnings," ict.txt'
+  tail -1 ict.txt
+else
+  echo "SKIP the ICT rig: $ict is absent"
 fi
 # The validator really checks: a broken copy (a count past its bufferView) is an error.
 sed '0,/"count": /s/"count": \([0-9]*\)/"count": 1\1/' rod.gltf > broken.gltf

@@ -3,6 +3,9 @@
 #   check NAME CONDITION   count a pass, or print "FAIL NAME" (and stderr
 #                          of the last command, if it left err.txt)
 #   finish                 print the counts; exit status 0 only without a FAIL
+#   usage_error NAME WANT COMMAND…
+#                          checks that COMMAND exits 2 with one line on stderr
+#                          holding WANT, and leaves no bad.glb and no bad/
 #   twisted_tube SIDES RINGS SPACING TURNS ZREF
 #                          writes a.obj, an open tube along z (rings of SIDES
 #                          vertices on the unit circle, SPACING apart, joined
@@ -16,6 +19,13 @@ check() {
   if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1${3:+ ($3)}$( [ -s err.txt ] && echo " (stderr: $(head -c 300 err.txt))")"; fi
 }
 finish() { echo "$pass passed, $fail failed"; [ "$fail" -eq 0 ]; }
+usage_error() {
+  local name=$1 want=$2; shift 2
+  "$@" >out.txt 2>usage.txt
+  local rc=$?
+  check "$name" '[ $rc -eq 2 ] && [ "$(wc -l < usage.txt)" -eq 1 ] && grep -qF -- "$want" usage.txt && [ ! -e bad.glb ] && [ ! -e bad ]'
+  [ "$(wc -l < usage.txt)" -eq 1 ] || cat usage.txt
+}
 twisted_tube() {
   awk -v n="$1" -v r="$2" -v dz="$3" 'BEGIN { pi = atan2(0, -1)
     for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j * dz }

@@ -7,6 +7,7 @@
 # Vulkan device unless MORPH_REQUIRE_GPU is set).
 set -u
 morph=$1
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -17,15 +18,8 @@ verts() { grep "^v " "$1"; }
 # rounding of the input (|d| <= 2^-24 (1 + |x|)); frames print 9 digits.
 same() { paste -d" " <(verts "$1") <(verts "$2") | awk '{ for (c = 2; c <= 4; c++) { d = $c - $(c + 4); if (d < 0) d = -d; m = ($c < 0 ? -$c : $c); if (d > 5.97e-8 * (1 + m)) bad = 1 } } END { exit bad || NR == 0 }'; }
 
-# A tube of 8 × 6 quads; "twist" turns the rings above z = 2 about z, "lift"
-# moves the bottom two rings up (written with awk, no data files).
-awk 'BEGIN { pi = atan2(0, -1); n = 8; r = 6
-  for (j = 0; j < r; j++) for (i = 0; i < n; i++) { a = 2 * pi * i / n; printf "v %.6f %.6f %.6f\n", cos(a), sin(a), j }
-  for (j = 0; j < r - 1; j++) for (i = 0; i < n; i++) { a = j * n + i + 1; b = j * n + (i + 1) % n + 1
-    printf "f %d %d %d %d\n", a, b, b + n, a + n } }' > neutral.obj
-mkdir shapes
-awk 'BEGIN { pi = atan2(0, -1) } /^v / && $4 > 2 { t = pi / 2 * ($4 - 2) / 3; printf "v %.6f %.6f %.6f\n", $2 * cos(t) - $3 * sin(t), $2 * sin(t) + $3 * cos(t), $4; next } { print }' neutral.obj > shapes/twist.obj
-awk '/^v / && $4 < 2 { printf "v %.6f %.6f %.6f\n", $2 * 1.5, $3 * 1.5, $4 + 0.25; next } { print }' neutral.obj > shapes/lift.obj
+# A tube of 8 × 6 quads; "twist" turns its top, "lift" moves its bottom (rig_tube.sh).
+bash "$here/rig_tube.sh"
 printf 'twist,lift\n0,0\n1,0\n0,1\n0.5,0.25\n' > w.csv
 
 check "cpu run" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o cpu --method uniform -q'

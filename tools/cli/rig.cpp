@@ -3,6 +3,7 @@
 // per row of the weights CSV (morph/rig_io.h), on the CPU reference or the GPU
 // rig kernel.
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "morph/gltf_rig.h"
 #include "morph/io.h"
 #include "morph/morph.h"
 #include "morph/rig.h"
@@ -39,6 +41,10 @@ struct RigOptions {
   int segments = 2;
   std::string device = "cpu", vk_device;
   bool quiet = false;
+  bool out_given = false;       ///< -o was on the command line (optional with --gltf)
+  std::string gltf;             ///< --gltf OUT.glb|OUT.gltf (morph/gltf_rig.h); empty: none
+  double gltf_tolerance = 1e-3;  ///< --gltf-tolerance
+  double fps = 30.0;            ///< --fps: the glTF keyframes' rate without a time column
 };
 
 bool isGltf(const std::string& path) {
@@ -86,6 +92,19 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
   }
   if (!(o.timecode_fps >= 1.0 && o.timecode_fps <= 1000.0)) {
     std::fprintf(stderr, "morph rig: --timecode-fps must be 1 to 1000 (got %g)\n", o.timecode_fps);
+    return 2;
+  }
+  if (!o.out_given && o.gltf.empty()) {
+    std::fprintf(stderr, "morph rig: give -o DIR (the frames and report.json), --gltf FILE, or both\n");
+    return 2;
+  }
+  if (!o.gltf.empty() && !isGltf(o.gltf)) {
+    std::fprintf(stderr, "morph rig: %s: --gltf needs a .glb or .gltf file name\n", o.gltf.c_str());
+    return 2;
+  }
+  if (!(o.gltf_tolerance > 0.0) || !std::isfinite(o.gltf_tolerance) || !(o.fps > 0.0 && o.fps <= 1e6)) {
+    std::fprintf(stderr, "morph rig: --gltf-tolerance and --fps must be positive numbers (got %g, %g)\n",
+                 o.gltf_tolerance, o.fps);
     return 2;
   }
   if (o.device != "cpu" && o.device != "gpu") {
@@ -206,6 +225,29 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigInputs& in, 
   return Status::success();
 }
 
+/// `--gltf`: the rig and its weights as a glTF (morph/gltf_rig.h), into the
+/// staging path; report.json's "gltf".
+Status writeRigGltf(const RigOptions& o, const Rig& rig, const RigWeights& weights, const std::string& staged,
+                    nlohmann::ordered_json* out) {
+  GltfRigExportOptions options;
+  options.tolerance = o.gltf_tolerance;
+  options.fps = o.fps;
+  GltfRigExportReport r;
+  if (Status s = exportRigGltf(rig, weights, options, staged, &r); !s) return s;
+  *out = {{"path", o.gltf},
+          {"targets", r.targets},
+          {"inbetweens", r.inbetweens},
+          {"capped", r.capped},
+          {"tolerance", o.gltf_tolerance},
+          {"tolerance_abs", r.tolerance_abs},
+          {"chord_error", r.chord_error},
+          {"inexact_positions", r.inexact},
+          {"times", r.times_from_weights ? "the weights' time column" : "frame / --fps"},
+          {"duration_s", r.duration},
+          {"bytes", r.bytes}};
+  return Status::success();
+}
+
 /// report.json's "inputs": the files read.
 nlohmann::ordered_json inputsReport(const RigOptions& o) {
   nlohmann::ordered_json in = {{"neutral", o.neutral},
@@ -260,9 +302,14 @@ int runRig(const RigOptions& o) {
   input_files.push_back(o.weights);
   if (!o.map.empty()) input_files.push_back(o.map);
   OutputCommit outputs(input_files);
-  std::string out;
-  if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &out); !s)
-    return fail(s.message, outputs.failureCode());
+  std::string out, gltf_staged;
+  if (o.out_given) {
+    if (Status s = outputs.addFolder("-o", o.out_dir, isFrameFolderEntry, &out); !s)
+      return fail(s.message, outputs.failureCode());
+  }
+  if (!o.gltf.empty()) {
+    if (Status s = outputs.addFile("--gltf", o.gltf, &gltf_staged); !s) return fail(s.message, outputs.failureCode());
+  }
   RigInputs in;
   if (Status s = readRigInputs(o, &in); !s) return fail(s.message);
 
@@ -280,23 +327,34 @@ int runRig(const RigOptions& o) {
 
   const size_t frames = in.weights.frames.size();
   double eval_total = 0.0;
-  auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
-  if (Status s = writeRigFrames(o, rig, in, gpu.get(), out, *progress, &eval_total); !s)
-    return fail(outputs.shown(s.message));
+  if (!out.empty()) {
+    auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
+    if (Status s = writeRigFrames(o, rig, in, gpu.get(), out, *progress, &eval_total); !s)
+      return fail(outputs.shown(s.message));
+  }
   const std::string device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu");
   nlohmann::ordered_json report =
       rigReport(o, rig, in.target_files, in.weights, device, frames, preprocess_ms, eval_total);
   if (in.layout.faceCount() > 0) report["inputs"]["frame_structure"] = objStructureJson(in.layout);
-  if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
-    return fail(outputs.shown(s.message));
+  if (!gltf_staged.empty()) {
+    if (Status s = writeRigGltf(o, rig, in.weights, gltf_staged, &report["gltf"]); !s)
+      return fail(outputs.shown(s.message));
+  }
+  if (!out.empty()) {
+    if (Status s = writeFileAtomic(out + "/report.json", report.dump(2) + "\n"); !s)
+      return fail(outputs.shown(s.message));
+  }
   if (Status s = checkInterrupted(); !s) return fail(s.message);
   if (Status s = outputs.commit(); !s) return fail(s.message);
   if (!o.quiet)
     std::printf("morph rig: %zu vertices, %zu targets (%zu entries); %s on %s: %zu frames and report.json in %s "
-                "(preprocessing %.0f ms, evaluation %.3f ms/frame, %.0f ms in all)\n",
+                "(preprocessing %.0f ms, evaluation %.3f ms/frame, %.0f ms in all)%s\n",
                 rig.vertexCount(), rig.targets.size(), rig.entryCount(), o.method.c_str(),
-                report["device"].get<std::string>().c_str(), frames, o.out_dir.c_str(), preprocess_ms,
-                eval_total / double(frames), msSince(start));
+                report["device"].get<std::string>().c_str(), frames, out.empty() ? "(no -o)" : o.out_dir.c_str(),
+                preprocess_ms, eval_total / double(frames), msSince(start),
+                gltf_staged.empty() ? ""
+                                    : ("; " + o.gltf + " with " + std::to_string(report["gltf"]["targets"].get<size_t>()) +
+                                       " morph targets").c_str());
   return 0;
 }
 
@@ -323,7 +381,18 @@ void registerRig(CLI::App& app, int* exit_code) {
   cmd->add_option("--timecode-fps", o->timecode_fps,
                   "frames per second of a Timecode column's HH:MM:SS:FF (Live Link Face), 1 to 1000")
       ->capture_default_str();
-  cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json")->required();
+  CLI::Option* out_option =
+      cmd->add_option("-o,--output", o->out_dir, "output directory for frame_NNNN.obj and report.json (optional with --gltf)");
+  cmd->add_option("--gltf", o->gltf,
+                  "also write the rig as a glTF 2.0 asset (.glb or .gltf): each target's arcs baked as in-between "
+                  "morph targets, the weights as an animation; `morph rig FILE.glb` reads it back as this rig "
+                  "(docs/rigs.md)");
+  cmd->add_option("--gltf-tolerance", o->gltf_tolerance,
+                  "with --gltf: largest chord error per target, relative to the rig's bounding diagonal (at most 64 "
+                  "in-betweens per target)")
+      ->capture_default_str();
+  cmd->add_option("--fps", o->fps, "with --gltf: keyframes per second when the weights have no time column")
+      ->capture_default_str();
   cmd->add_option("--method", o->method,
                   "every target's arcs: keyed (default: an ARAP interpolation per target, --segments records per "
                   "entry; on the ICT face 8–14 s of preprocessing against 4 s for uniform), paper, uniform, linear "
@@ -337,7 +406,10 @@ void registerRig(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--vk-device", o->vk_device, "with --device gpu: Vulkan device index or name substring");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
-  cmd->callback([o, exit_code] { *exit_code = runRig(*o); });
+  cmd->callback([o, exit_code, out_option] {
+    o->out_given = out_option->count() > 0;
+    *exit_code = runRig(*o);
+  });
 }
 
 }  // namespace morph::tools

@@ -25,7 +25,10 @@ Status readRigMeshes(const std::string& neutral_path, const std::vector<std::str
 /// (as readGltfPair in morph/io.h reads it: primitives merged, sparse
 /// accessors applied), its base POSITION as the neutral mesh and every morph
 /// target as a target, named from extras.targetNames (its 0-based index where
-/// a name is missing). Fails like readGltfPair.
+/// a name is missing). A file of exportRigGltf (morph/gltf_rig.h, with
+/// mesh.extras.morph.rig) is read as the rig it was written from: one target
+/// per rig target, its last in-between, under its name. Fails like
+/// readGltfPair, or on a malformed extras.morph.rig.
 Status readGltfRig(const std::string& path, Mesh* neutral, std::vector<NamedMesh>* targets);
 
 /// One weight vector per frame, in the rig's target order.
@@ -95,7 +98,9 @@ Status readRigWeights(const std::string& path, const std::vector<std::string>& t
 /// rig's mesh; one frame per keyframe, its weights as stored (the value of a
 /// CUBICSPLINE keyframe, not its tangents), in the mesh's target order; the
 /// keyframes' times (from the first) in `times` where they are finite and
-/// increasing, time_column "animation N input". Fails
+/// increasing, time_column "animation N input". For a file of exportRigGltf,
+/// each rig target's weight is Σ_j (j/M)·u_j over its M in-betweens' weights
+/// u_j (at most 1), the inverse of the export's mapping. Fails
 /// with "PATH: …" when there is none, its accessors are malformed or not
 /// float, the count is not keyframes × targets, or a weight is outside [0, 1].
 Status readGltfRigWeights(const std::string& path, RigWeights* out);
