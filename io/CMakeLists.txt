@@ -2,6 +2,9 @@
 # writers, rig files. Built on the engine's public headers only.
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# meshoptimizer's quantisation (io/src/gltf_quantize.cpp): its header's inline
+# meshopt_quantizeSnorm only, so nothing is linked and installs need nothing.
+find_path(MESHOPTIMIZER_INCLUDE_DIR meshoptimizer.h REQUIRED)
 
 file(GLOB MORPH_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(morph_io STATIC ${MORPH_IO_SOURCES})
@@ -9,6 +12,7 @@ add_library(morph::io ALIAS morph_io)
 target_include_directories(morph_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(morph_io PUBLIC morph_engine PRIVATE TinyGLTF::TinyGLTF)
+target_include_directories(morph_io PRIVATE ${MESHOPTIMIZER_INCLUDE_DIR})
 target_compile_options(morph_io PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(morph_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

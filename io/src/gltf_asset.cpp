@@ -273,9 +273,9 @@ Status exportInto(const Morph& morph, const MeshPair& pair, const std::string& a
   const std::string extension = io_detail::lowerExtension(path);
   if (extension != ".gltf" && extension != ".glb")
     return Status::failure(path + ": unknown glTF extension '" + extension + "' (expected .gltf or .glb)");
-  if (options.plan_attributes)
-    return Status::failure(path + ": the plan attributes are written into a minimal asset only (not into " + asset +
-                           ")");
+  if (options.plan_attributes || options.quantize)
+    return Status::failure(path + ": the plan attributes and quantisation are written into a minimal asset only (not "
+                           "into " + asset + ")");
   GltfBuilder b;
   if (Status s = io_detail::loadGltfModel(asset, &b.model, /*keep_images=*/true); !s) return s;
   const int mesh_index = io_detail::firstMorphMesh(b.model);

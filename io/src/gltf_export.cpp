@@ -18,6 +18,7 @@
 #include "detail.h"
 #include "gltf_bake.h"
 #include "gltf_builder.h"
+#include "gltf_quantize.h"
 #include "gltf_targets.h"
 
 namespace morph {
@@ -164,11 +165,24 @@ Status io_detail::writeMinimalGltf(const std::vector<glm::vec3>& base, const std
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   io_detail::writeGltfIndices(triangles, n, &b, &primitive);
-  primitive.attributes["POSITION"] = b.vectors(base);
   if (plan != nullptr) writePlanAttributes(*plan, &b, &primitive);
   tinygltf::Value::Array names;
-  if (Status s = writeTargets(count, deltas, path, &b, &primitive, &names); !s) return s;
+  std::vector<double> translation, scale;
+  if (options.quantize) {
+    if (Status s = io_detail::writeQuantizedTargets(base, count, deltas, path, &b, &primitive, &names, &translation,
+                                                    &scale, &r->quantization_error);
+        !s)
+      return s;
+    m.extensionsUsed.push_back("KHR_mesh_quantization");
+    m.extensionsRequired.push_back("KHR_mesh_quantization");
+    info["quantization_error"] = tinygltf::Value(r->quantization_error);
+  } else {
+    primitive.attributes["POSITION"] = b.vectors(base);
+    if (Status s = writeTargets(count, deltas, path, &b, &primitive, &names); !s) return s;
+  }
   addMeshAndScene(std::move(primitive), count, std::move(names), std::move(info), &m);
+  m.nodes[0].translation = translation;
+  m.nodes[0].scale = scale;
   addAnimation(count, options.seconds, &b);
   b.finishBuffer();
 

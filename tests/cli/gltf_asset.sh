@@ -60,6 +60,8 @@ check "an OBJ pair still gives a minimal asset" \
 
 usage_error "--gltf-plan into an asset" "--gltf-plan writes a minimal asset" \
   "$morph" run asset.gltf --target bend --gltf bad.glb --gltf-plan
+usage_error "--gltf-quantize into an asset" "--gltf-quantize writes a minimal asset" \
+  "$morph" run asset.gltf --target bend --gltf bad.glb --gltf-quantize
 usage_error "--gltf-plan with arap" "--gltf-plan stores a plan's records" \
   "$morph" run frames/frame_0000.obj frames/frame_0002.obj --method arap --gltf bad.glb --gltf-plan
 usage_error "--duration and --fps" "give --duration or --fps, not both" \

@@ -62,6 +62,12 @@ check "the linear method: one target" \
 check "one triangle" '"$morph" run tri.obj tri_turned.obj -o out6 -n 3 --gltf tri.glb -q'
 check "67600 vertices (32-bit indices)" \
   '"$morph" run grid.obj grid_turned.obj -o out7 -n 2 --planes 3 --gltf grid.glb --gltf-tolerance 1e-2 -q'
+check "--gltf-quantize (KHR_mesh_quantization)" '"$morph" run rod.obj rod_twisted.obj --gltf rod_q.glb --gltf-quantize -q'
+check "--gltf-quantize, 67600 vertices" \
+  '"$morph" run grid.obj grid_turned.obj -n 2 --planes 3 --gltf grid_q.glb --gltf-tolerance 1e-2 --gltf-quantize -q'
+check "quantised files are smaller (rod, grid)" \
+  '[ "$(stat -c %s rod_q.glb)" -lt "$(stat -c %s rod.glb)" ] && [ "$(stat -c %s grid_q.glb)" -lt "$(stat -c %s grid.glb)" ]'
+echo "sizes: rod.glb $(stat -c %s rod.glb), rod_q.glb $(stat -c %s rod_q.glb), grid.glb $(stat -c %s grid.glb), grid_q.glb $(stat -c %s grid_q.glb) bytes"
 check "the arap method (its own frames baked)" '"$morph" run rod.obj rod_twisted.obj --method arap --gltf rod_arap.glb -q'
 # glTF in -> glTF out: gltf_asset_make.py's textured asset with nodes, as a
 # GLB (keyed) and as a .gltf (arap); the input itself is valid too.
@@ -79,13 +85,13 @@ check "a bad --gltf path fails naming it, leaving nothing" \
 check "a bad --gltf extension fails before any work" \
   '! "$morph" run rod.obj rod_twisted.obj -o out9 --gltf x.obj 2>err && grep -q "x.obj" err && [ ! -e out9 ]'
 
-files="rod.glb rod.gltf rod_paper.glb rod_axis.glb rod_linear.glb tri.glb grid.glb rod_arap.glb asset.gltf asset_out.glb asset_arap.gltf rig.glb rig.gltf"
+files="rod.glb rod.gltf rod_paper.glb rod_axis.glb rod_linear.glb tri.glb grid.glb rod_arap.glb asset.gltf asset_out.glb asset_arap.gltf rig.glb rig.gltf rod_q.glb grid_q.glb"
 echo "--- glTF Validator"
 validate $files > validator.txt 2>&1
 status=$?
 cat validator.txt
 check "the validator reports no errors and no warnings" \
-  '[ $status -eq 0 ] && [ "$(grep -c ": 0 errors, 0 warnings," validator.txt)" -eq 13 ]'
+  '[ $status -eq 0 ] && [ "$(grep -c ": 0 errors, 0 warnings," validator.txt)" -eq 15 ]'
 # The shared robot (skipped when absent) is not clean itself (752 errors:
 # skin weights that do not sum to 1; 4 warnings: skinned meshes below the
 # root): its export must have exactly the input's issues, nothing new.

@@ -4,16 +4,18 @@
 // 127.0.0.1, plays the export's animation and compares what three.js shows
 // at mid-animation with the engine's own t = 0.5 frame: the positions, and the
 // silhouette in a picture. Prints a line per check; exits 1 when any fails.
-//   node gltf_viewer.mjs NODE_MODULES PAGE WORK GLB FRAMES_DIR VIEW_X,Y,Z CONTROL_GLB
+//   node gltf_viewer.mjs NODE_MODULES PAGE WORK GLB FRAMES_DIR VIEW_X,Y,Z CONTROL_GLB [QUANTIZED_GLB]
 // FRAMES_DIR holds frame_0000.obj, frame_0001.obj, frame_0002.obj: `morph run
 // … -n 3`, t = 0, 0.5, 1. CONTROL_GLB is the export of another morph of the
-// same pair (linear), which must fail the t = 0.5 checks. The pictures are
+// same pair (linear), which must fail the t = 0.5 checks. QUANTIZED_GLB, the
+// same morph with --gltf-quantize (KHR_mesh_quantization), must give the same
+// world positions within the bound plus its quantisation. The pictures are
 // written into WORK.
 import fs from 'node:fs';
 import path from 'node:path';
 import { check, finish, maxDistance, objPositions, openViewer, positionBound } from './gltf_viewer_lib.mjs';
 
-const [modules, page, work, glb, frames, view, controlGlb] = process.argv.slice(2);
+const [modules, page, work, glb, frames, view, controlGlb, quantizedGlb] = process.argv.slice(2);
 const objFile = (k) => path.join(frames, `frame_000${k}.obj`);
 const engine = [0, 1, 2].map((k) => objPositions(objFile(k)));
 
@@ -105,6 +107,22 @@ try {
   check('control: its picture at t = 0.5 (control_t0.5.png) fails the silhouette check', iou(cOther) < 0.98,
         describe(cOther));
 
+  if (quantizedGlb) {
+    // The quantised export: three.js decodes KHR_mesh_quantization; its node
+    // maps the 16-bit grid back, a step of scale/32767, so each shape is within
+    // √3·scale/(2·32767) of its float positions.
+    const q = await tab.evaluate(([u, d]) => window.viewer.load(u, d), [workUrl(quantizedGlb), view.split(',').map(Number)]);
+    const world = (t) => tab.evaluate((s) => window.viewer.worldAt(s), t * q.duration);
+    const w0 = await world(0), w5 = await world(0.5), w1 = await world(1);
+    const qBound = Math.sqrt(3) * w0.scale / (2 * 32767);
+    check(`quantised (${path.basename(quantizedGlb)}): normalized 16-bit positions, ${q.targets} targets`,
+          w0.normalized === true && q.targets === info.targets);
+    const dq = [maxDistance(w0.positions, engine[0]), maxDistance(w5.positions, engine[1]), maxDistance(w1.positions, engine[2])];
+    check('quantised: t = 0, 0.5, 1 = the engine frames within the bound + quantisation',
+          dq[0] <= floatBound + qBound && dq[1] <= bound + qBound && dq[2] <= floatBound + qBound,
+          `${dq.map((d) => d.toExponential(3)).join(', ')}; quantisation ${qBound.toExponential(3)}`);
+    check('quantised: control: t = 0 is far from the t = 0.5 frame', maxDistance(w0.positions, engine[1]) > 10 * bound);
+  }
   check('no errors in the page', errors.length === 0, errors.join(' | '));
 } finally {
   await close();

@@ -42,11 +42,14 @@ cat run.txt
 # The negative control: the straight-line morph of the same pair.
 "$morph" run "$from" "$to" --method linear --gltf linear.glb -o frames_linear -n 3 -q ||
   { echo "FAIL morph run --method linear --gltf"; exit 1; }
+# The same morph quantised (KHR_mesh_quantization), which three.js decodes.
+"$morph" run "$from" "$to" --method uniform --gltf quantized.glb --gltf-quantize -q ||
+  { echo "FAIL morph run --gltf-quantize"; exit 1; }
 rm -rf demo frames_linear
 
 # Viewed along y, across the bend (it is in XOZ), a little from the side.
 timeout 240 node "$here/gltf_viewer.mjs" "$npm_dir/node_modules" "$here/gltf_viewer.html" "$work" morph.glb frames \
-  0.2,-1,0.3 linear.glb
+  0.2,-1,0.3 linear.glb quantized.glb
 status=$?
 
 # glTF in -> glTF out: gltf_asset_make.py's textured asset with nodes, its

@@ -106,6 +106,9 @@ int morphMain(int argc, char** argv) {
                       "with --gltf: the animation's length in seconds (default 2)");
   run_cmd->add_option("--fps", run.gltf_fps,
                       "with --gltf: the animation plays the -n frames at this rate: (N - 1)/FPS seconds");
+  run_cmd->add_flag("--gltf-quantize", run.gltf_quantize,
+                    "with --gltf from an OBJ or PLY pair: 16-bit positions and targets (KHR_mesh_quantization), "
+                    "about a third smaller, each vertex within 2.6e-5 of the box's side");
   run_cmd->add_flag("--gltf-plan", run.gltf_plan,
                     "with --gltf: also store the plan as _MORPH_* vertex attributes (lossless round trip)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");

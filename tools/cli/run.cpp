@@ -135,6 +135,11 @@ int checkGltfOptions(const RunOptions& o) {
                  "(drop --gltf-plan, or use --method midpoint)\n", o.gltf.c_str());
     return 2;
   }
+  if (o.gltf_quantize && endsWithGltf(o.from)) {
+    std::fprintf(stderr, "morph run: %s: --gltf-quantize writes a minimal asset, not into the input asset %s (its "
+                 "nodes' transforms would change)\n", o.gltf.c_str(), o.from.c_str());
+    return 2;
+  }
   if (o.gltf_plan && endsWithGltf(o.from)) {
     std::fprintf(stderr, "morph run: %s: --gltf-plan writes a minimal asset, not into the input asset %s (drop "
                  "--gltf-plan, or give an OBJ or PLY pair)\n", o.gltf.c_str(), o.from.c_str());
@@ -180,6 +185,7 @@ struct GltfStage {
     options.tolerance = o.gltf_tolerance;
     options.method = o.method.evaluation();
     options.plan_attributes = o.gltf_plan;
+    options.quantize = o.gltf_quantize;
     options.seconds = float(o.gltf_duration > 0.0 ? o.gltf_duration
                             : o.gltf_fps > 0.0    ? double(o.frames - 1) / o.gltf_fps
                                                   : 2.0);
@@ -208,6 +214,8 @@ struct GltfStage {
                         {"chord_error_bound", report.bound_error},
                         {"measured_error", report.measured_error},
                         {"plan_attributes", options.plan_attributes},
+                        {"quantized", options.quantize},
+                        {"quantization_error", report.quantization_error},
                         {"bytes", report.bytes}};
       return Status::success();
     };

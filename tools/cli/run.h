@@ -45,6 +45,8 @@ struct RunOptions {
   /// `--fps F`: the glTF animation plays the N frames at F per second, its
   /// length (N − 1)/F (0: not given; neither: 2 s).
   double gltf_fps = 0.0;
+  /// `--gltf-quantize`: KHR_mesh_quantization (GltfExportOptions::quantize).
+  bool gltf_quantize = false;
   /// `--gltf-plan`: also store the plan as `_MORPH_*` vertex attributes.
   bool gltf_plan = false;
   /// `--per-part-planes`: every connected part its own plane

@@ -62,7 +62,7 @@ Status exportMorphGltf(const Morph& morph, const MeshPair& pair, const GltfExpor
 /// `asset` (the glTF the pair was read from) with the morph added, as
 /// described above, written to `path` (.gltf or .glb, either way round)
 /// atomically. Fails, with a message starting with the file's path, on an
-/// unknown extension, options out of range (plan_attributes is refused), an
+/// unknown extension, options out of range (plan_attributes and quantize are refused), an
 /// asset that changed or whose morphed mesh is shown by no node, an
 /// existing weights animation that is malformed or shared with another
 /// mesh, or a write error; nothing is written then.

@@ -61,6 +61,13 @@ struct GltfExportOptions {
   float seconds = 2.0f;
   /// Also store the plan as `_MORPH_*` vertex attributes (see above).
   bool plan_attributes = false;
+  /// KHR_mesh_quantization (minimal assets only: exportGltf, exportMorphGltf
+  /// of morph/gltf_asset.h): POSITION and the targets as 16-bit snorm in the
+  /// box of every shape (meshoptimizer's meshopt_quantizeSnorm), the node's
+  /// translation and scale mapping them back; each vertex then within
+  /// quantization_error (√3·E/(2·32767), E the box's largest side) of its
+  /// float position, and the file about a third smaller.
+  bool quantize = false;
 };
 
 /// The most targets exportGltf accepts as max_targets.
@@ -79,6 +86,7 @@ struct GltfExportReport {
   /// evaluate(plan, t, method)|: what a viewer shows against the engine.
   double measured_error = 0.0;
   size_t bytes = 0;              ///< size of the file written
+  double quantization_error = 0.0;  ///< with quantize: the bound above (absolute), else 0
 };
 
 /// Chooses K as described above and fills report->targets, targets_needed,
