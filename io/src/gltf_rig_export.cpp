@@ -192,6 +192,7 @@ Status checkRigExport(const Rig& rig, const RigWeights& weights, const GltfRigEx
       !(o.fps > 0.0) || !std::isfinite(o.fps))
     return Status::failure(path + ": glTF rig options out of range");
   if (rig.neutral.empty() || rig.triangles.empty()) return Status::failure(path + ": cannot export a rig without triangles");
+  if (rig.targets.empty()) return Status::failure(path + ": a rig without targets has no weights to animate");
   if (weights.frames.empty()) return Status::failure(path + ": no frames of weights to animate");
   for (size_t f = 0; f < weights.frames.size(); ++f)
     if (weights.frames[f].size() != rig.targets.size())

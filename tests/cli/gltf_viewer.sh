@@ -6,7 +6,8 @@
 # own t = 0.5 frame: the positions three.js computes (within the export's
 # chord tolerance plus float error) and the silhouette in a screenshot (IoU),
 # with negative controls (gltf_viewer.mjs); then an asset with a texture and
-# nodes, glTF in -> glTF out (gltf_asset_viewer.mjs). The pictures stay in WORK for a
+# nodes, glTF in -> glTF out (gltf_asset_viewer.mjs), and a rig's glTF
+# (gltf_rig_viewer.mjs). The pictures stay in WORK for a
 # person to look at. Without node, chromium or the npm tools this test skips
 # (exit 77) — but under CI=true (or MORPH_REQUIRE_NPM=1) it fails instead.
 #   gltf_viewer.sh MORPH NPM_DIR WORK
@@ -61,4 +62,14 @@ python3 "$here/gltf_asset_make.py" asset.gltf || { echo "FAIL gltf_asset_make.py
   { echo "FAIL morph run asset.gltf --gltf"; exit 1; }
 timeout 240 node "$here/gltf_asset_viewer.mjs" "$npm_dir/node_modules" "$here/gltf_viewer.html" "$work" asset_out.glb \
   asset_frames || status=1
+
+# Rigs to glTF: the small rig of rig_tube.sh (keyed), its clip played by
+# three.js against the rig's frames at every keyframe (gltf_rig_viewer.mjs,
+# the bounds of gltf_rig_check.py).
+mkdir -p rig && (cd rig && bash "$here/rig_tube.sh" &&
+  printf 'time,twist,lift\n0,0,0\n0.5,1,0\n1.25,0,1\n2,0.5,0.25\n2.5,0.3,0.9\n' > w.csv &&
+  "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o frames --gltf rig.glb -q &&
+  python3 "$here/gltf_rig_check.py" rig.glb frames > check.txt) || { echo "FAIL morph rig --gltf"; exit 1; }
+timeout 240 node "$here/gltf_rig_viewer.mjs" "$npm_dir/node_modules" "$here/gltf_viewer.html" "$work" rig/rig.glb \
+  rig/frames rig/check.txt || status=1
 exit $status

@@ -70,8 +70,8 @@ struct GltfRigExportReport {
 /// Writes the rig and its frames' weights (weights.frames[f][k], rig target
 /// order) as described above to `path` (.gltf or .glb), atomically. Fails,
 /// with a message starting with `path`, on an unknown extension, options out
-/// of range, no frames, a frame with the wrong number of weights, no
-/// triangles, or a write error; nothing is written then. `report` may be null.
+/// of range, no targets, no frames, a frame with the wrong number of weights,
+/// no triangles, or a write error; nothing is written then. `report` may be null.
 Status exportRigGltf(const Rig& rig, const RigWeights& weights, const GltfRigExportOptions& options,
                      const std::string& path, GltfRigExportReport* report);
 
