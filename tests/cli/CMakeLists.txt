@@ -9,6 +9,10 @@ add_test(NAME cli.huge_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_corpus.
 set_tests_properties(cli.huge_mesh PROPERTIES LABELS "cpu;cli;large" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 add_test(NAME cli.progress_and_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_and_help.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.progress_and_help PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
+# --help lists exactly what the parser accepts: every listed value of every
+# option that lists values is run, and values not listed are refused.
+add_test(NAME cli.help_parser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_parser.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.help_parser PROPERTIES LABELS "cpu;cli" TIMEOUT 300)
 # `morph run`'s summary: edges, volume and area of the method and linear, and a
 # line when the method stretches edges more than linear (a bent tube).
 add_test(NAME cli.shape_summary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shape_summary.sh $<TARGET_FILE:morph>)

@@ -54,7 +54,7 @@ expect nan       "nan"                   nan.obj      -- good.obj nan.obj
 expect inf       "inf"                   inf.obj      -- inf.obj good.obj
 expect range     "out of range"          range.obj    -- range.obj range.obj
 expect notarget  "needs --target"        good.gltf    -- good.gltf
-expect frames    "at least 2"            "-n"         -- good.obj good2.obj -n 1
+expect frames    "at least 2"            "--frames"       -- good.obj good2.obj -n 1
 expect arapgpu   "CPU only"              "--method arap" -- good.obj good2.obj --method arap --device gpu
 expect arapgltf  "not --method arap"     x.glb        -- good.obj good2.obj --method arap --gltf x.glb
 

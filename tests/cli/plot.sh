@@ -35,13 +35,13 @@ check "--method all seven: midpoint and arap keep the volume" 'grep -q "linear 5
 check "--method arap,midpoint: two curves in that order" '"$morph" plot a.obj b.obj -o two.png --svg two.svg -n 5 --method arap,midpoint >two.out && [ "$(grep -c "<polyline" two.svg)" -eq 3 ] && grep -q "deviation arap 0.00 %, midpoint 0.00 %$" two.out && ! grep -q ">linear<" two.svg'
 check "--method arap alone: no plane" '"$morph" plot a.obj b.obj -o one.png --svg one.svg -n 3 --method arap >one.out && [ "$(grep -c "<polyline" one.svg)" -eq 2 ] && grep -q "plane none" one.out'
 rm -f all.* two.* one.*
-check "help lists --method with its default" '"$morph" plot --help | grep -q -- "--method TEXT=linear,paper,keyed,arap"'
+check "help lists --method with its default" '"$morph" plot --help | grep -qF -- "--method LIST:{linear,paper,uniform,axis,midpoint,keyed,arap}=linear,paper,keyed,arap"'
 
 check "--title" '"$morph" plot a.obj b.obj -o t.png --svg t.svg -n 5 --title "My volume chart" >/dev/null && grep -q ">My volume chart<" t.svg && ! grep -q ">Volume over time" t.svg' && rm -f t.png t.svg
 long=$(printf 'a long title %.0s' $(seq 40))
 check "a long --title is cut at its end with …" '"$morph" plot a.obj b.obj -o t.png --svg t.svg -n 5 --title "$long" >/dev/null && grep -q ">a long title a long title .*…</text>" t.svg && ! grep -qF ">$long<" t.svg' && rm -f t.png t.svg
 check "--size" '"$morph" plot a.obj b.obj -o small.png --size 640x400 -n 5 >/dev/null && is_png small.png && [ "$(u32 small.png 16)" -eq 640 ] && [ "$(u32 small.png 20)" -eq 400 ] && [ ! -e small.svg ]'
-check "help lists options with defaults" '"$morph" plot --help | grep -q -- "--size TEXT=960x600" && "$morph" plot --help | grep -q -- "-n,--frames INT=61"'
+check "help lists options with defaults" '"$morph" plot --help | grep -q -- "--size TEXT=960x600" && "$morph" plot --help | grep -qF -- "-n,--frames INT:[2..100000]=61"'
 
 check "demo writes a picture pair per case" '"$morph" demo -q -o demo >/dev/null && (for c in rod cube tilted tongue; do is_png demo/$c/volume.png && [ "$(u32 demo/$c/volume.png 16)" -eq 960 ] && [ "$(grep -c "<polyline" demo/$c/volume.svg)" -eq 5 ] || exit 1; done)'
 rm -rf demo
@@ -53,7 +53,7 @@ bad "different vertex counts" "tri.obj" a.obj tri.obj -o out.png --svg out.svg
 bad "SVG directory missing" "nodir/out.svg" a.obj b.obj -o out.png --svg nodir/out.svg
 bad "PNG directory missing" "nodir/out.png" a.obj b.obj -o nodir/out.png
 bad "bad size" "--size" a.obj b.obj -o out.png --size 12x3
-bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
+bad "too few frames" "--frames" a.obj b.obj -o out.png -n 1
 bad "unknown method" "'foo' is not linear, paper, uniform, axis, midpoint, keyed or arap" a.obj b.obj -o out.png --svg out.svg --method linear,foo
 bad "repeated method" "'arap' is listed twice" a.obj b.obj -o out.png --method arap,arap
 # ARAP cannot factorise the sliver of the bad-input corpus: one line naming it, no picture.

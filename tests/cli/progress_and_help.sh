@@ -45,7 +45,7 @@ for cmd in $("$morph" --help | sed -n '/Subcommands:/,$p' | awk 'NR > 1 && /^  [
   check "$cmd: an unknown option is a usage error (exit 2)" '[ $? -eq 2 ] && [ -s err.txt ]'
   check "$cmd --help: every option described (missing: $undocumented)" '[ -z "$undocumented" ]'
 done
-check "run --help shows defaults" 'grep -q -- "-n,--frames INT=30" <("$morph" run --help) && grep -q -- "--device TEXT=cpu" <("$morph" run --help)'
+check "run --help shows defaults" 'grep -qF -- "-n,--frames INT:[2..]=30" <("$morph" run --help) && grep -qF -- "--device TEXT:{cpu,gpu,auto}=cpu" <("$morph" run --help)'
 
 # CLI conventions (issue 14, item 5): one exit code per kind of mistake,
 # --version, output names checked, -o optional when --gltf is the output.

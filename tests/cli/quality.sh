@@ -38,7 +38,7 @@ rc=$?
 check "unknown method" '[ $rc -ne 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "bogus" err.txt'
 "$morph" quality a.obj b.obj -n 1 >out.txt 2>err.txt
 rc=$?
-check "-n 1" '[ $rc -ne 0 ] && grep -q "at least 2\|between 2" err.txt'
+check "-n 1" '[ $rc -ne 0 ] && grep -q "at least 2\|between 2\|from 2" err.txt'
 # The bad-input corpus's sliver, whose ARAP system is singular in floating
 # point: one line naming it and what is wrong, with the hint; nothing written.
 rm -f q3.json

@@ -21,7 +21,7 @@ check "PNG, 1280x860 by default, RGB 8 bits" 'is_png r.png && [ "$(u32 r.png 16)
 check "--size, -n, --view, --method" '"$morph" render a.obj b.obj -o s.png --size 700x300 -n 3 --view front --method linear,uniform --validation -q 2>stderr && [ ! -s stderr ] && is_png s.png && [ "$(u32 s.png 16)" -eq 700 ] && [ "$(u32 s.png 20)" -eq 300 ]'
 check "every view" '(for v in front side top iso; do "$morph" render a.obj b.obj -o v.png --view $v -q --size 640x400 || exit 1; done)'
 check "nothing else written" '[ "$(ls -A | sort | tr "\n" " ")" = "a.obj b.obj r.png s.png stderr stdout v.png " ]'
-check "help lists options with defaults" '"$morph" render --help > help && grep -q -- "--size TEXT=1280x860" help && grep -q -- "-n,--frames INT=5" help && grep -q -- "--view TEXT=iso" help && grep -q -- "--method TEXT=linear,paper,keyed,arap" help'
+check "help lists options with defaults" '"$morph" render --help > help && grep -q -- "--size TEXT=1280x860" help && grep -qF -- "-n,--frames INT:[2..16]=5" help && grep -qF -- "--view TEXT:{front,side,top,iso}=iso" help && grep -qF -- "--method LIST:{linear,paper,uniform,axis,midpoint,keyed,arap}=linear,paper,keyed,arap" help'
 check "demo draws render.png per case" '"$morph" demo -q -o demo >/dev/null && (for c in rod cube tilted tongue; do is_png demo/$c/render.png && [ "$(u32 demo/$c/render.png 16)" -eq 960 ] || exit 1; done)'
 rm -rf demo
 
@@ -49,13 +49,13 @@ bad "bad view" "--view" a.obj b.obj -o out.png --view back
 bad "bad size" "--size" a.obj b.obj -o out.png --size 12x3
 bad "size too small for the cells" "too small" a.obj b.obj -o out.png --size 170x8000 -n 16
 bad "ARAP failure names FROM" "obj_arap_sliver.obj: ARAP preprocessing" "$sliver" "$sliver" -o out.png --method linear,arap
-bad "too few frames" "-n" a.obj b.obj -o out.png -n 1
-bad "too many frames" "-n" a.obj b.obj -o out.png -n 17
+bad "too few frames" "--frames" a.obj b.obj -o out.png -n 1
+bad "too many frames" "--frames" a.obj b.obj -o out.png -n 17
 bad "bad planes" "--planes" a.obj b.obj -o out.png --planes 4
 bad "bad normals" "--normals" a.obj b.obj -o out.png --normals nope
 bad "no such Vulkan device" "no-such-device-xyz" a.obj b.obj -o out.png --vk-device no-such-device-xyz
 bad "no second mesh" "a.obj: needs a second mesh" a.obj -o out.png
-bad "unknown --diff method" "--diff must be one of" a.obj b.obj -o out.png --diff curvy
+bad "unknown --diff method" "--diff: must be" a.obj b.obj -o out.png --diff curvy
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

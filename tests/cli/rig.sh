@@ -60,11 +60,11 @@ one_line_no_output "target with other vertices" "shapes/broken.obj: " \
   "$morph" rig neutral.obj shapes/broken.obj --weights broken.csv
 one_line_no_output "same stem twice" "target name 'twist' is also shapes/twist.obj's" \
   "$morph" rig neutral.obj shapes/twist.obj shapes/../shapes/twist.obj --weights w.csv
-one_line_no_output "bad method" "--method must be keyed, paper, uniform, linear or axis" \
+one_line_no_output "bad method" "--method: must be keyed, paper, uniform, linear or axis" \
   "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --method curvy
-one_line_no_output "midpoint is not a rig method" "--method must be keyed" \
+one_line_no_output "midpoint is not a rig method" "--method: must be keyed" \
   "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --method midpoint
-one_line_no_output "bad segments" "--segments must be 1 to 8 (got 9)" \
+one_line_no_output "bad segments" "--segments: must be a whole number from 1 to 8 (got '9')" \
   "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --segments 9
 
 # keyed, the default: its endpoints are the targets; ARAP moves more of the

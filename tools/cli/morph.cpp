@@ -1,4 +1,5 @@
 // The morph command line: wires files → mesh pair → plan → frames.
+#include <climits>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "options.h"
 #include "morph/io.h"
 #include "run.h"
 
@@ -61,7 +63,9 @@ int morphMain(int argc, char** argv) {
   run_cmd->add_option("TO", run.to, "target mesh with FROM's vertices and triangles (.obj, .ply)");
   CLI::Option* run_out = run_cmd->add_option(
       "-o,--output", run.out_dir, "output directory for frame_NNNN.obj and report.json (optional with --gltf)");
-  run_cmd->add_option("-n,--frames", run.frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  run_cmd->add_option("-n,--frames", run.frames, "number of frames, t = k/(N-1)")
+      ->check(intRange(2, INT_MAX))
+      ->capture_default_str();
   run_cmd->add_option("--method", method,
                       "keyed (default: arcs along the as-rigid-as-possible path, --segments per vertex, CPU or "
                       "GPU; never tears a character), paper (the paper as written: central projection), uniform "
@@ -69,12 +73,16 @@ int morphMain(int argc, char** argv) {
                       "rotation axis and a screw motion), midpoint (arcs through the as-rigid-as-possible "
                       "t = 0.5 shape), arap (as-rigid-as-possible interpolation, a sparse solve per frame, CPU "
                       "only: the quality reference)")
+      ->check(oneOf(methodChoices()))
       ->capture_default_str();
   run_cmd->add_option("--segments", run.segments,
-                      "with --method keyed: arc segments per vertex, 1 to 8 (more follow ARAP closer; each adds "
-                      "32 bytes per vertex to the plan, not to a frame's reads)")
+                      "with --method keyed: arc segments per vertex (more follow ARAP closer; each adds 32 bytes "
+                      "per vertex to the plan, not to a frame's reads)")
+      ->check(intRange(1, 8))
       ->capture_default_str();
-  run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
+  run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes")
+      ->check(oneOf({"3", "9", "12"}))
+      ->capture_default_str();
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
   run_cmd->add_flag("--per-part-planes", run.per_part_planes,
                     "beyond the paper: every connected part of the mesh chooses its own plane among the "
@@ -83,17 +91,20 @@ int morphMain(int argc, char** argv) {
                     "beyond the paper: every region (connected parts, split where the vertices' best-fit "
                     "rotation axes differ) chooses its own plane by the same criterion applied to that region; "
                     "report.json lists the regions (paper, uniform)");
-  run_cmd->add_option("--normals", normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
+  run_cmd->add_option("--normals", normals, "vertex normal weighting")
+      ->check(oneOf({"paper", "gouraud", "angle", "area"}))
+      ->capture_default_str();
   run_cmd->add_option("--target", run.target, "glTF morph target: name (extras.targetNames) or 0-based index");
   run_cmd->add_option("--device", run.device,
                       "where frames are evaluated: cpu (default: the reference, always available, and writing "
                       "the frames costs far more than evaluating them), gpu (the Vulkan compute kernel; "
                       "frames equal the CPU's within the tolerance of morph/vk/tolerance.h; any device error "
                       "fails the run) or auto (gpu when a device works, else the CPU with a one-line notice)")
+      ->check(oneOf({"cpu", "gpu", "auto"}))
       ->capture_default_str();
   run_cmd->add_option("--vk-device", run.vk_device,
                       "with --device gpu|auto: Vulkan device index or name substring (default: MORPH_DEVICE, else "
-                      "lavapipe if present, else device 0)");
+                      "a discrete GPU, else an integrated one, else lavapipe if present, else device 0)");
   run_cmd->add_option("--gltf", run.gltf,
                       "also write a glTF 2.0 asset (.glb or .gltf) that plays the morph in any viewer: the base "
                       "mesh, K in-between shapes as morph targets and a weights animation");
@@ -125,6 +136,13 @@ int morphMain(int argc, char** argv) {
   for (CLI::App* cmd : app.get_subcommands({})) cmd->footer(kExitStatusHelp);
   app.set_version_flag("--version", std::string("morph ") + MORPH_VERSION, "print the version and exit");
 
+  // A usage error is one line naming the command: "morph run: --method: must
+  // be linear, … (got 'x'); see morph run --help".
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    std::string name = "morph";
+    for (const CLI::App* sub : a->get_subcommands()) name += " " + sub->get_name();
+    return name + ": " + e.what() + "; see " + name + " --help\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

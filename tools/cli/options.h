@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,21 @@ struct PairCli {
 /// (".png", case-insensitive), for files of `format` ("PNG"): "x.jpg: this
 /// writes PNG; give a name ending in .png", a usage error (exit 2).
 CLI::Validator outputExtension(const std::string& extension, const std::string& format);
+
+/// A CLI11 validator for a value that must be one of `choices`. One list for
+/// the help and the parser: --help shows them after the type ("TEXT:{cpu,gpu}"),
+/// and anything else is refused before the command runs, a usage error (exit
+/// 2): "must be cpu or gpu (got 'x')". tests/cli/help_parser.sh tries every
+/// value a --help lists, and one it does not.
+CLI::Validator oneOf(const std::vector<std::string>& choices);
+/// The same for a comma-separated list of distinct methods (parseMethodList)
+/// drawn from `methods`: --help shows "LIST:{linear,paper,…}".
+CLI::Validator methodListOf(const std::vector<std::string>& methods);
+/// An integer from `lo` to `hi`: --help shows "INT:[lo..hi]" ("[lo..]" when
+/// `hi` is INT_MAX); anything else is a usage error naming the bounds.
+CLI::Validator intRange(int lo, int hi);
+/// The names of every method (allMethods()), for oneOf and methodListOf.
+std::vector<std::string> methodChoices();
 
 /// Adds FROM, TO, --target, --planes, --plane, --segments and --normals to `cmd`, bound
 /// to *o (which must outlive the parse).

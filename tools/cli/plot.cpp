@@ -183,11 +183,14 @@ void registerPlot(CLI::App& app, int* exit_code) {
   addPairOptions(cmd, &o->pair);
   cmd->add_option("-o,--output", o->png, "the PNG to write")->required()->check(outputExtension(".png", "PNG"));
   cmd->add_option("--svg", o->svg, "also write the chart as SVG to this file")->check(outputExtension(".svg", "SVG"));
-  cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")
+      ->check(intRange(2, 100000))
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   cmd->add_option("--method", o->methods,
-                  "comma-separated curves, one each, of " + methodNames() +
-                      " (arap: one sparse solve per frame)")
+                  "comma-separated methods, one curve each (arap: one sparse solve per frame)")
+      ->type_name("LIST")
+      ->check(methodListOf(methodChoices()))
       ->capture_default_str();
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
   cmd->add_option("--title", o->title,

@@ -288,8 +288,13 @@ void registerQuality(CLI::App& app, int* exit_code) {
   cmd->add_option("--reference", o->reference,
                   "a mesh with the pair's vertices (e.g. a sculpted t = 0.5 pose): report the RMS and largest "
                   "distance of each method's t = 0.5 frame to it, in % of the bounding diagonal");
-  cmd->add_option("--method", o->methods, "comma-separated methods to measure")->capture_default_str();
-  cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")->capture_default_str();
+  cmd->add_option("--method", o->methods, "comma-separated methods to measure")
+      ->type_name("LIST")
+      ->check(methodListOf(methodChoices()))
+      ->capture_default_str();
+  cmd->add_option("-n,--frames", o->frames, "number of frames, t = k/(N-1)")
+      ->check(intRange(2, 100000))
+      ->capture_default_str();
   cmd->add_option("--json", o->json, "also write the table and every curve to this JSON file")->check(outputExtension(".json", "JSON"));
   cmd->add_option("--plot", o->png, "also chart the volume and area curves as this PNG")->check(outputExtension(".png", "PNG"));
   cmd->add_option("--svg", o->svg, "with --plot: the chart also as SVG")->check(outputExtension(".svg", "SVG"));

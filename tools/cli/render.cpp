@@ -104,17 +104,23 @@ void registerRender(CLI::App& app, int* exit_code) {
       "across, and all frames superimposed in a last column; positions from the CPU reference evaluator");
   addPairOptions(cmd, &o->pair);
   cmd->add_option("-o,--output", o->png, "the PNG to write")->required()->check(outputExtension(".png", "PNG"));
-  cmd->add_option("--method", o->methods, "rows: comma-separated list of " + methodNames())
+  cmd->add_option("--method", o->methods, "rows: comma-separated methods, one row each")
+      ->type_name("LIST")
+      ->check(methodListOf(methodChoices()))
       ->capture_default_str();
-  cmd->add_option("-n,--frames", o->frames, "frames per row (2 to 16), t = k/(N-1)")->capture_default_str();
+  cmd->add_option("-n,--frames", o->frames, "frames per row, t = k/(N-1)")
+      ->check(intRange(2, 16))
+      ->capture_default_str();
   cmd->add_option("--view", o->view, "camera direction: front (along -z), side (along -x), top (along -y), iso")
+      ->check(oneOf({"front", "side", "top", "iso"}))
       ->capture_default_str();
   cmd->add_option("--size", o->size, "picture size WxH in pixels")->capture_default_str();
   cmd->add_option("--title", o->title,
                   "the picture's title (default: \"FROM → TO\", file names only); smaller, then cut with … to fit");
   cmd->add_option("--diff", o->diff,
-                  "colour each vertex by its distance to this method's vertex at the same t (e.g. arap; one of " +
-                      methodNames() + "), a scale from 0 to the largest distance, with its legend");
+                  "colour each vertex by its distance to this method's vertex at the same t (e.g. arap), a scale "
+                  "from 0 to the largest distance, with its legend")
+      ->check(oneOf(methodChoices()));
   cmd->add_option("--vk-device", o->vk_device,
                   "Vulkan device index or name substring (default: MORPH_DEVICE, else a discrete GPU, else an "
                   "integrated one, else lavapipe if present, else device 0)");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "options.h"
 #include "morph/io.h"
 #include "morph/morph.h"
 #include "morph/rig.h"
@@ -328,14 +329,20 @@ void registerRig(CLI::App& app, int* exit_code) {
                   "every target's arcs: keyed (default: an ARAP interpolation per target, --segments records per "
                   "entry; on the ICT face 8–14 s of preprocessing against 4 s for uniform), paper, uniform, linear "
                   "or axis (as in morph run)")
+      ->check(oneOf({"keyed", "paper", "uniform", "linear", "axis"}))
       ->capture_default_str();
-  cmd->add_option("--segments", o->segments, "with --method keyed: arc segments per target and vertex, 1 to 8")
+  cmd->add_option("--segments", o->segments, "with --method keyed: arc segments per target and vertex")
+      ->check(intRange(1, 8))
       ->capture_default_str();
-  cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target: 3, 9 or 12")
+  cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target")
+      ->check(oneOf({"3", "9", "12"}))
       ->capture_default_str();
-  cmd->add_option("--device", o->device, "cpu (the reference, default) or gpu (the rig kernel, morph/vk/rig.h)")
+  cmd->add_option("--device", o->device, "where frames are evaluated: cpu (the reference, default) or gpu (the rig "
+                                         "kernel, morph/vk/rig.h)")
+      ->check(oneOf({"cpu", "gpu"}))
       ->capture_default_str();
-  cmd->add_option("--vk-device", o->vk_device, "with --device gpu: Vulkan device index or name substring");
+  cmd->add_option("--vk-device", o->vk_device, "with --device gpu: Vulkan device index or name substring (default: MORPH_DEVICE, else a "
+                  "discrete GPU, else an integrated one, else lavapipe if present, else device 0)");
   cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   cmd->callback([o, exit_code] { *exit_code = runRig(*o); });
 }
