@@ -18,6 +18,7 @@
 
 #include "morph/io.h"
 #include "morph/obj_frame.h"
+#include "morph/ply_frame.h"
 #include "detail.h"
 #include "ply_body.h"
 
@@ -125,8 +126,9 @@ Status parseHeader(const std::string& path, const std::string& text, Header* hea
 template <class Body>
 class BodyReader {
  public:
-  BodyReader(const std::string& path, const Header& header, Body* body, size_t bytesLeft, ObjLayout* layout)
-      : path_(path), header_(header), body_(body), bytesLeft_(bytesLeft), layout_(layout) {}
+  BodyReader(const std::string& path, const Header& header, Body* body, size_t bytesLeft, ObjLayout* layout,
+             PlyLayout* ply, const char* base)
+      : path_(path), header_(header), body_(body), bytesLeft_(bytesLeft), layout_(layout), ply_(ply), base_(base) {}
 
   Status read(Mesh* mesh) {
     const Element* vertex = nullptr;
@@ -246,6 +248,12 @@ class BodyReader {
                                element.properties[static_cast<size_t>(slots[k])].name + "' is a list");
     }
     if (u >= 0 && layout_ != nullptr) layout_->texcoord_count = element.count;
+    const std::array<int, 3> normal = normalProperties(element);
+    if (ply_ != nullptr && !plyUsable(element, slots, normal)) ply_ = nullptr;  // integers: OBJ frames
+    if (ply_ != nullptr) {
+      ply_->has_normals = normal[0] >= 0;
+      ply_->spans.reserve(std::min<uint64_t>(element.count * (ply_->has_normals ? 6 : 3), bytesLeft_ / 2 + 1));
+    }
     mesh->positions.reserve(std::min<uint64_t>(element.count, bytesLeft_ / 3 + 1));
     for (uint64_t v = 0; v < element.count; ++v) {
       float kept[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -254,10 +262,13 @@ class BodyReader {
         const int slot = static_cast<int>(std::find(slots, slots + 8, static_cast<int>(i)) - slots);
         if (slot == 8) {
           if (!skipProperty(element, prop, v)) return failed(element, v);
+          const int n = static_cast<int>(std::find(normal.begin(), normal.end(), static_cast<int>(i)) - normal.begin());
+          if (n < 3 && ply_ != nullptr) keepSpan(prop, v, 3 + n);
           continue;
         }
         Value value;
         if (!body_->read(prop.type, &value, &why_)) return failed(element, v);
+        if (slot < 3 && ply_ != nullptr) keepSpan(prop, v, slot);
         const double d = value.integer ? static_cast<double>(value.i) : value.d;
         constexpr double kFloatLimit = static_cast<double>(FLT_MAX) + 0x1p103;
         if (!std::isfinite(d) || std::fabs(d) >= kFloatLimit)
@@ -271,6 +282,36 @@ class BodyReader {
       if (layout_ != nullptr) keepVertex(kept, u >= 0, rgb[0] >= 0);
     }
     return Status::success();
+  }
+
+  // The vertex element's scalar nx, ny and nz, or -1s (also when only some
+  // of them are there: such a file's normals are not replaced).
+  std::array<int, 3> normalProperties(const Element& element) const {
+    const std::array<int, 3> n = {property(element, "nx"), property(element, "ny"), property(element, "nz")};
+    for (int c : n)
+      if (c < 0 || element.properties[size_t(c)].list) return {-1, -1, -1};
+    return n;
+  }
+
+  // Whether a frame can be written into the file: x, y, z and any nx, ny,
+  // nz are floating point (an integer cannot hold a morphed coordinate).
+  static bool plyUsable(const Element& element, const int slots[8], const std::array<int, 3>& normal) {
+    for (int k = 0; k < 3; ++k) {
+      if (isInteger(element.properties[size_t(slots[k])].type)) return false;
+      if (normal[0] >= 0 && isInteger(element.properties[size_t(normal[size_t(k)])].type)) return false;
+    }
+    return true;
+  }
+
+  // Records where the value just read or skipped sits in the file.
+  void keepSpan(const Property& prop, uint64_t v, int component) {
+    PlyLayout::Span span;
+    span.offset = static_cast<uint64_t>(body_->valueBegin() - base_);
+    span.length = static_cast<uint32_t>(body_->valueEnd() - body_->valueBegin());
+    span.vertex = static_cast<uint32_t>(v);
+    span.component = static_cast<uint8_t>(component);
+    span.is_double = prop.type == Type::Float64;
+    ply_->spans.push_back(span);
   }
 
   // A vertex's "vt u v" (numbers as writeObj writes them) and colour.
@@ -347,11 +388,26 @@ class BodyReader {
   Body* body_;
   size_t bytesLeft_;
   ObjLayout* layout_;  // null: positions and triangles only
+  PlyLayout* ply_;     // null, or where x, y, z (nx, ny, nz) sit in the file
+  const char* base_;   // the file's first byte, for PlyLayout offsets
   uint64_t vertexCount_ = 0;
   std::string why_;
 };
 
-Status readPlyInto(const std::string& path, Mesh* out, ObjLayout* layout) {
+// The first byte after the header's `format` line.
+uint64_t afterFormatLine(const std::string& text, const Header& header) {
+  size_t pos = 0;
+  while (pos < header.bodyOffset) {
+    const size_t eol = std::min(text.find('\n', pos), header.bodyOffset - 1);
+    size_t word = pos;
+    while (word < eol && isHeaderBlank(text[word])) ++word;
+    if (text.compare(word, 7, "format ") == 0 || text.compare(word, 7, "format\t") == 0) return eol + 1;
+    pos = eol + 1;
+  }
+  return header.bodyOffset;
+}
+
+Status readPlyInto(const std::string& path, Mesh* out, ObjLayout* layout, PlyLayout* ply) {
   return io_detail::guarded(path, "the PLY file", [&]() -> Status {
     const auto magic = [](const char* data, size_t size, uint64_t offset) -> std::string {
       return offset > 0 || magicOffset(data, size) != std::string::npos ? std::string() : kNotPly;
@@ -364,16 +420,30 @@ Status readPlyInto(const std::string& path, Mesh* out, ObjLayout* layout) {
     Mesh mesh;
     ObjLayout kept;
     ObjLayout* keep = layout != nullptr ? &kept : nullptr;
+    PlyLayout spans;
+    PlyLayout* where = ply != nullptr ? &spans : nullptr;
     Status s;
     if (header.format == Format::Ascii) {
       AsciiBody body(path, text.data() + header.bodyOffset, text.data() + text.size(), header.bodyLine);
-      s = BodyReader<AsciiBody>(path, header, &body, bytesLeft, keep).read(&mesh);
+      s = BodyReader<AsciiBody>(path, header, &body, bytesLeft, keep, where, text.data()).read(&mesh);
     } else {
       const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
       BinaryBody body(bytes + header.bodyOffset, bytes + text.size(), header.format == Format::BinaryBigEndian);
-      s = BodyReader<BinaryBody>(path, header, &body, bytesLeft, keep).read(&mesh);
+      s = BodyReader<BinaryBody>(path, header, &body, bytesLeft, keep, where, text.data()).read(&mesh);
     }
     if (!s) return s;
+    if (ply != nullptr) {
+      *ply = PlyLayout{};
+      if (spans.spans.size() == mesh.positions.size() * (spans.has_normals ? 6 : 3)) {  // else not usable
+        spans.encoding = header.format == Format::Ascii                ? PlyLayout::Encoding::Ascii
+                         : header.format == Format::BinaryLittleEndian ? PlyLayout::Encoding::BinaryLittleEndian
+                                                                       : PlyLayout::Encoding::BinaryBigEndian;
+        spans.comment_offset = afterFormatLine(text, header);
+        spans.vertex_count = mesh.positions.size();
+        spans.bytes = std::move(text);
+        *ply = std::move(spans);
+      }
+    }
     *out = std::move(mesh);
     if (layout != nullptr) *layout = std::move(kept);
     return Status::success();
@@ -382,8 +452,14 @@ Status readPlyInto(const std::string& path, Mesh* out, ObjLayout* layout) {
 
 }  // namespace
 
-Status readPly(const std::string& path, Mesh* out) { return readPlyInto(path, out, nullptr); }
+Status readPly(const std::string& path, Mesh* out) { return readPlyInto(path, out, nullptr, nullptr); }
 
-Status readPly(const std::string& path, Mesh* out, ObjLayout* layout) { return readPlyInto(path, out, layout); }
+Status readPly(const std::string& path, Mesh* out, ObjLayout* layout) {
+  return readPlyInto(path, out, layout, nullptr);
+}
+
+Status readPly(const std::string& path, Mesh* out, ObjLayout* layout, PlyLayout* ply) {
+  return readPlyInto(path, out, layout, ply);
+}
 
 }  // namespace morph

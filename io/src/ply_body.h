@@ -110,6 +110,9 @@ class AsciiBody {
   }
 
   bool skip(Type, std::string*) { return token(); }
+  // The text of the value read or skipped last.
+  const char* valueBegin() const { return token_; }
+  const char* valueEnd() const { return tokenEnd_; }
 
   // An ascii element is one line: false, with *why set, when more values
   // follow on the line of the element just read (the header's count and the
@@ -159,6 +162,7 @@ class BinaryBody {
     if (static_cast<size_t>(end_ - p_) < size) return false;
     unsigned char bytes[8];
     for (size_t i = 0; i < size; ++i) bytes[i] = p_[bigEndian_ ? size - 1 - i : i];
+    last_ = p_;
     p_ += size;
     uint64_t bits = 0;
     for (size_t i = size; i-- > 0;) bits = (bits << 8) | bytes[i];
@@ -185,15 +189,21 @@ class BinaryBody {
   bool skip(Type type, std::string*) {
     const size_t size = typeSize(type);
     if (static_cast<size_t>(end_ - p_) < size) return false;
+    last_ = p_;
     p_ += size;
     return true;
   }
+
+  // The bytes of the value read or skipped last.
+  const char* valueBegin() const { return reinterpret_cast<const char*>(last_); }
+  const char* valueEnd() const { return reinterpret_cast<const char*>(p_); }
 
   size_t remaining() const { return static_cast<size_t>(end_ - p_); }
 
  private:
   const unsigned char* p_;
   const unsigned char* end_;
+  const unsigned char* last_ = nullptr;
   bool bigEndian_;
 };
 

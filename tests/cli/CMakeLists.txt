@@ -9,6 +9,9 @@ add_test(NAME cli.huge_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_corpus.
 set_tests_properties(cli.huge_mesh PROPERTIES LABELS "cpu;cli;large" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 add_test(NAME cli.progress_and_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_and_help.sh $<TARGET_FILE:morph>)
 set_tests_properties(cli.progress_and_help PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
+# A PLY input's frames are that PLY with new coordinates and normals.
+add_test(NAME cli.ply_frames COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ply_frames.sh $<TARGET_FILE:morph>)
+set_tests_properties(cli.ply_frames PROPERTIES LABELS "cpu;cli" TIMEOUT 120)
 # --help lists exactly what the parser accepts: every listed value of every
 # option that lists values is run, and values not listed are refused.
 add_test(NAME cli.help_parser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_parser.sh $<TARGET_FILE:morph>)

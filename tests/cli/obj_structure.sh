@@ -61,8 +61,8 @@ check "plain FROM: quads without vt or vn" \
   '[ "$(grep -c "^f [0-9]* [0-9]* [0-9]* [0-9]*$" plain/frame_0001.obj)" -eq 12 ] && ! grep -q "^v[tn] " plain/frame_0001.obj'
 rm -f err.txt
 
-# A PLY FROM (the flag with u v and an extra property): its quads, and one vt
-# per vertex (its u v) named by each corner.
+# A PLY FROM (the flag with u v and an extra property) with --frame-format
+# obj: its quads, and one vt per vertex (its u v) named by each corner.
 to_ply() {
   awk '/^v / { v[++nv] = $2 " " $3 " " $4 } /^vt / { t[++nt] = $2 " " $3 }
     /^f / { line = "4"; for (i = 2; i <= 5; i++) { split($i, c, "/"); line = line " " (c[1] - 1) }; f[++nf] = line }
@@ -74,7 +74,7 @@ to_ply() {
 }
 to_ply in/a.obj a.ply
 to_ply in/b.obj b.ply
-"$morph" run a.ply b.ply -o plyout -n 2 -q 2>err.txt
+"$morph" run a.ply b.ply -o plyout -n 2 -q --frame-format obj 2>err.txt
 check "PLY FROM: 12 quads, corners k/k" \
   '[ "$(grep -cE "^f ([0-9]+)/\1 ([0-9]+)/\2 ([0-9]+)/\3 ([0-9]+)/\4$" plyout/frame_0001.obj)" -eq 12 ]'
 check "PLY FROM: the vt of each vertex its u v" \

@@ -114,6 +114,12 @@ int morphMain(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_flag("--gltf-plan", run.gltf_plan,
                     "with --gltf: also store the plan as _MORPH_* vertex attributes (lossless round trip)");
+  run_cmd->add_option("--frame-format", run.frame_format,
+                      "from: frames in FROM's format (a PLY FROM's frames are copies of it with the morphed "
+                      "coordinates and normals, every other property kept; else OBJ frames with FROM's "
+                      "polygons, vt, groups and materials); obj: OBJ frames whatever FROM is")
+      ->check(oneOf({"from", "obj"}))
+      ->capture_default_str();
   run_cmd->add_flag("-q,--quiet", run.quiet, "print nothing on success");
 
   std::string demo_dir = "morph-demo";

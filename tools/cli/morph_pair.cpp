@@ -47,7 +47,8 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
   std::vector<glm::vec3> arcs(arcs_beside ? pair.vertexCount() : 0);
   double eval_total = 0.0, linear_total = 0.0, arc_total = 0.0;
   // Fresh normals for frames whose layout has them (morph/obj_frame.h).
-  const bool normals_needed = sink.layout != nullptr && sink.layout->hasNormals() && !sink.staged.empty();
+  const bool normals_needed = !sink.staged.empty() && (sink.ply != nullptr ? sink.ply->has_normals
+                                                                            : sink.layout != nullptr && sink.layout->hasNormals());
   const VertexFaces faces = normals_needed ? buildVertexFaces(pair.vertexCount(), pair.triangles) : VertexFaces{};
   std::vector<glm::vec3> normals(normals_needed ? pair.vertexCount() : 0);
   Progress progress(sink.staged.empty() ? "evaluating frames" : "writing frames to " + sink.shown, size_t(frames));
@@ -79,14 +80,15 @@ Status evaluateFrames(const MeshPair& pair, const Morph& morph, GpuFrames* gpu, 
     linear_meter.add(t, line);
     if (Status s = checkFrameFinite(shape, inputs, size_t(k), t, morph.method().name()); !s) return s;
     if (!sink.staged.empty()) {
-      const std::string path = sink.staged + "/" + frameName(size_t(k));
+      const std::string path = sink.staged + "/" + frameName(size_t(k), sink.ply != nullptr ? ".ply" : ".obj");
       char comment[96];
       std::snprintf(comment, sizeof comment, "morph %s frame %d of %d, t = %.9g", toString(morph.evaluation()), k,
                     frames, double(t));
       if (normals_needed) smoothNormals(shape.data(), pair.triangles, faces, normals.data());
       // The message names the staged path; the caller shows the output's own.
-      if (Status s = sink.layout != nullptr ? writeObjFrame(path, shape, normals, *sink.layout, comment)
-                                            : writeObj(path, shape, pair.triangles, comment);
+      if (Status s = sink.ply != nullptr      ? writePlyFrame(path, shape, normals, *sink.ply, comment)
+                     : sink.layout != nullptr ? writeObjFrame(path, shape, normals, *sink.layout, comment)
+                                              : writeObj(path, shape, pair.triangles, comment);
           !s)
         return s;
     }

@@ -6,9 +6,9 @@
 
 namespace morph::tools {
 
-std::string frameName(size_t index) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "frame_%04zu.obj", index);
+std::string frameName(size_t index, const char* extension) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "frame_%04zu%s", index, extension);
   return buf;
 }
 

@@ -11,8 +11,9 @@
 
 namespace morph::tools {
 
-/// frame_NNNN.obj style names.
-std::string frameName(size_t index);
+/// "frame_0007.obj" for index 7 (at least 4 digits), or with another
+/// `extension` (".ply": frames written into their PLY input).
+std::string frameName(size_t index, const char* extension = ".obj");
 
 /// Success when every position of a frame is finite; otherwise a failure
 /// naming the frame — "`inputs`, frame `index` (t = `t`)", or "frame

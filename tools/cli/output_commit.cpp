@@ -85,7 +85,7 @@ int renameFor(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 bool isFrameFolderEntry(const std::string& relative, bool is_directory) {
-  static const std::regex frame(R"(frame_[0-9]+\.obj)");
+  static const std::regex frame(R"(frame_[0-9]+\.(obj|ply))");
   return !is_directory && (relative == "report.json" || std::regex_match(relative, frame));
 }
 

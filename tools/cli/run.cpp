@@ -33,13 +33,14 @@ bool endsWithGltf(const std::string& path) { return endsWith(path, ".gltf") || e
 
 }  // namespace
 
-Status readMeshWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout) {
+Status readMeshWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout, PlyLayout* ply) {
   if (layout != nullptr && endsWith(path, ".obj")) return readObj(path, mesh, layout);
-  if (layout != nullptr && endsWith(path, ".ply")) return readPly(path, mesh, layout);
+  if (layout != nullptr && endsWith(path, ".ply"))
+    return ply != nullptr ? readPly(path, mesh, layout, ply) : readPly(path, mesh, layout);
   return readMesh(path, mesh);
 }
 
-Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout) {
+Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout, PlyLayout* ply) {
   Mesh from, to;
   std::string from_name = o.from, to_name = o.to;
   if (endsWithGltf(o.from)) {
@@ -53,7 +54,7 @@ Status loadPair(const RunOptions& o, MeshPair* pair, ObjLayout* layout) {
     if (o.to.empty()) return Status::failure(o.from + ": needs a second mesh file (TO)");
     if (!o.target.empty())
       return Status::failure("--target applies to a glTF input only (" + o.from + " is not one)");
-    if (Status s = readMeshWithLayout(o.from, &from, layout); !s) return s;
+    if (Status s = readMeshWithLayout(o.from, &from, layout, ply); !s) return s;
     if (Status s = readMesh(o.to, &to); !s) return s;
   }
   if (Status s = validatePair(from, to, pair); !s) {
@@ -254,6 +255,16 @@ void printRunSummary(const RunOptions& o, const MeshPair& pair, const MorphResul
 
 }  // namespace
 
+nlohmann::ordered_json plyStructureJson(const PlyLayout& ply) {
+  const char* encoding = ply.encoding == PlyLayout::Encoding::Ascii                ? "ascii"
+                         : ply.encoding == PlyLayout::Encoding::BinaryLittleEndian ? "binary_little_endian"
+                                                                                   : "binary_big_endian";
+  return {{"format", "ply"},
+          {"encoding", encoding},
+          {"kept", "every element, property and comment of FROM"},
+          {"replaced", ply.has_normals ? "x, y, z and nx, ny, nz (fresh normals)" : "x, y, z"}};
+}
+
 nlohmann::ordered_json objStructureJson(const ObjLayout& layout) {
   size_t groups = 0, materials = 0, smoothing = 0;
   for (size_t i = 0; i < layout.statement_offsets.size(); ++i) {
@@ -295,11 +306,15 @@ int runCommand(const RunOptions& o) {
   }
   MeshPair pair;
   ObjLayout layout;
-  if (Status s = loadPair(o, &pair, &layout); !s) return fail(s, 1);
+  PlyLayout ply;
+  if (Status s = loadPair(o, &pair, &layout, &ply); !s) return fail(s, 1);
   nlohmann::ordered_json inputs = {{"from", o.from}};
   if (!o.to.empty()) inputs["to"] = o.to;
   if (!o.target.empty()) inputs["target"] = o.target;
-  if (layout.faceCount() > 0) {  // the frames keep FROM's OBJ or PLY structure
+  if (ply.usable() && o.frame_format == "from") {  // the frames are FROM's PLY with new numbers in it
+    frames.ply = &ply;
+    inputs["frame_structure"] = plyStructureJson(ply);
+  } else if (layout.faceCount() > 0) {  // the frames keep FROM's OBJ or PLY structure
     relocateMaterialLibraries(o.from, o.out_dir, &layout);
     frames.layout = &layout;
     inputs["frame_structure"] = objStructureJson(layout);

@@ -10,6 +10,7 @@
 
 #include "morph/morph.h"
 #include "morph/obj_frame.h"
+#include "morph/ply_frame.h"
 #include "morph/straight_paths.h"
 #include "morph/quality.h"
 #include "morph/status.h"
@@ -28,6 +29,9 @@ struct RunOptions {
   std::string plane;        ///< "X,Y,Z": one given plane instead of candidates
   NormalWeighting normals = NormalWeighting::AreaTurn;
   bool quiet = false;
+  /// `--frame-format`: "from" (a PLY FROM's frames are PLY files, copies of
+  /// it; any other FROM's are OBJ) or "obj" (OBJ frames whatever FROM is).
+  std::string frame_format = "from";
   /// Where frames are evaluated: "cpu" (the reference; the default), "gpu"
   /// (any device error fails the run) or "auto" (the GPU when it works, else
   /// the CPU after a one-line notice on stderr).
@@ -88,10 +92,14 @@ nlohmann::ordered_json runReport(const MeshPair& pair, const MorphResult& result
 /// commits as `shown`, the name that messages and progress use. Both empty:
 /// nowhere. With a `layout` (FROM's OBJ or PLY structure) the frames are written in
 /// it (writeObjFrame, with fresh smooth normals when it has normals), else
-/// as triangles (writeObj).
+/// as triangles (writeObj). With a usable `ply` (FROM is a PLY whose
+/// coordinates are floating point) the frames are frame_NNNN.ply, copies of
+/// FROM with new coordinates and normals (writePlyFrame), and `layout` is
+/// not used.
 struct FrameFolder {
   std::string staged, shown;
   const ObjLayout* layout = nullptr;
+  const PlyLayout* ply = nullptr;
 };
 
 /// Builds the Morph and evaluates `frames` frames with its method and linear,
@@ -113,17 +121,19 @@ Status morphPair(const MeshPair& pair, const PlanOptions& plan_options, const Me
 
 /// readMesh, or with `layout` not null readObj or readPly that keep the
 /// file's structure there (morph/obj_frame.h), by extension.
-Status readMeshWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout);
+Status readMeshWithLayout(const std::string& path, Mesh* mesh, ObjLayout* layout, PlyLayout* ply = nullptr);
 
 /// What frames written in `layout` keep (report.json's frame_structure):
 /// polygons, corners, texcoords, normals, group/usemtl/smoothing statements.
 nlohmann::ordered_json objStructureJson(const ObjLayout& layout);
+/// The same for frames written into FROM's PLY (morph/ply_frame.h).
+nlohmann::ordered_json plyStructureJson(const PlyLayout& ply);
 
 /// Loads the inputs named in `options` into a validated pair. Error messages
 /// name the file (or both files for a mismatch between them). With `layout`,
 /// an OBJ or PLY FROM's structure goes there (morph/obj_frame.h); it is left
 /// empty (no faces) for a glTF input.
-Status loadPair(const RunOptions& options, MeshPair* pair, ObjLayout* layout = nullptr);
+Status loadPair(const RunOptions& options, MeshPair* pair, ObjLayout* layout = nullptr, PlyLayout* ply = nullptr);
 
 /// A failure of ARAP's preprocessing (arap/arap.h, messages "arap: …"),
 /// which --method arap and --method midpoint (arcs through ARAP's t = 0.5
