@@ -4,9 +4,10 @@ include(GoogleTest)
 # The tests mirror the source: engine/, io/ and shapes/ (the CPU libraries,
 # one NAME_test.cpp per source file, all in morph_tests, label cpu), vk/ (the
 # Vulkan backend and its util library), pictures/ (tools/pictures), cli/ (the
-# morph executable), consumer/ (label install, below); support/ holds what
-# they share. Data: bad_input/ (the bad-input corpus), cases/ (the
-# conformance edge cases), sanitizers/ (the sanitizer build's options).
+# morph executable), examples/ (the programs of examples/), consumer/ (label
+# install, below); support/ holds what they share. Data: bad_input/ (the
+# bad-input corpus), cases/ (the conformance edge cases), sanitizers/ (the
+# sanitizer build's options).
 add_subdirectory(support)
 
 file(GLOB MORPH_TEST_SOURCES CONFIGURE_DEPENDS
@@ -22,6 +23,7 @@ if(TARGET morph)
   add_subdirectory(pictures)
 endif()
 add_subdirectory(vk)
+add_subdirectory(examples)
 
 # Label "install": a consumer project (tests/consumer) built against this tree
 # both ways — the installed package (`cmake --install` of this build into

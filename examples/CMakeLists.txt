@@ -1,0 +1,3 @@
+# The examples (docs/embedding.md "The example program"): morph_draw, a
+# renderer that embeds morph, run by the tests (tests/examples, label gpu).
+add_subdirectory(morph_draw)
