@@ -10,7 +10,10 @@
 # mode=install: `cmake --install` of the morph build tree BUILD into WORK/prefix,
 #   checks what was installed (morphConfig.cmake; no SPIR-V, no volk, no
 #   morph_vk_util; no global vk* symbol in libmorph_vk.a), then configures
-#   the consumer with CMAKE_PREFIX_PATH=WORK/prefix (find_package(morph)).
+#   the consumer with CMAKE_PREFIX_PATH=WORK/prefix (find_package(morph)),
+#   and the example examples/morph_draw as its own project the same way
+#   (WORK/morph_draw), built and, once the consumer has passed, run with
+#   --validate (its four frames into WORK/morph_draw/frames).
 # mode=subdir: configures the consumer with -DMORPH_SOURCE_DIR=SOURCE
 #   (add_subdirectory; the engine is compiled again, inside the consumer).
 # Both build with 2 jobs, also morph_readme_example (the README's embedding
@@ -106,6 +109,13 @@ assert (morph.Morph(v, 2 * v, t, method='linear').frame(0.5) == 1.5 * v).all()"
     # It must have used the installed package, not some other morph.
     grep -q "^morph_DIR:PATH=$prefix/" "$work/build/CMakeCache.txt" ||
       die "find_package(morph) did not find $prefix: $(grep '^morph_DIR' "$work/build/CMakeCache.txt")"
+    # The example, configured as a user who copied it would (its CMakeLists.txt).
+    draw_args=(-S "$source/examples/morph_draw" -B "$work/morph_draw")
+    for arg in "${args[@]:4}"; do [[ $arg == -DMORPH_README=* ]] || draw_args+=("$arg"); done
+    step example_configure "$cmake" "${draw_args[@]}" -DCMAKE_PREFIX_PATH="$path"
+    grep -q "^morph_DIR:PATH=$prefix/" "$work/morph_draw/CMakeCache.txt" ||
+      die "the example's find_package(morph) did not find $prefix"
+    step example_build "$cmake" --build "$work/morph_draw" --config "$config" --parallel 2
     ;;
   subdir)
     [ -n "$prefix_path" ] && args+=(-DCMAKE_PREFIX_PATH="$prefix_path")
@@ -119,4 +129,11 @@ exe=$(find "$work/build" -maxdepth 2 -type f -name morph_consumer | head -n 1)
 [ -n "$exe" ] || die "no morph_consumer executable under $work/build"
 set +e
 "$exe"
-exit $?
+rc=$?
+if [ "$mode" = install ] && [ $rc -eq 0 ]; then
+  draw=$(find "$work/morph_draw" -maxdepth 2 -type f -name morph_draw | head -n 1)
+  [ -n "$draw" ] || die "no morph_draw executable under $work/morph_draw"
+  "$draw" --validate -o "$work/morph_draw/frames" || die "the example built from the install failed"
+  [ "$(ls "$work/morph_draw/frames" | grep -c '^frame_[0-3].png$')" = 4 ] || die "the example wrote no four frames"
+fi
+exit $rc
