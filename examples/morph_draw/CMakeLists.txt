@@ -37,6 +37,9 @@ add_executable(morph_draw main.cpp ${MORPH_DRAW_VOLK_DIR}/volk.c ${shaders})
 target_include_directories(morph_draw PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${MORPH_DRAW_VOLK_DIR} ${MORPH_DRAW_STB_DIR})
 # volk.c loads libvulkan with dlopen: no Vulkan loader on the link line.
 target_link_libraries(morph_draw PRIVATE morph::vk morph::io morph::engine Vulkan::Headers ${CMAKE_DL_LIBS})
+# "{VK_STRUCTURE_TYPE_…}" zero-initialises the rest on purpose.
+target_compile_options(morph_draw PRIVATE
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wno-missing-field-initializers>)
 # The default meshes: the two arms beside this file (make_arms.py wrote them).
 target_compile_definitions(morph_draw PRIVATE MORPH_DRAW_FROM="${CMAKE_CURRENT_SOURCE_DIR}/arm_straight.obj"
                                               MORPH_DRAW_TO="${CMAKE_CURRENT_SOURCE_DIR}/arm_bent.obj")

@@ -42,15 +42,18 @@ struct Scene {
   uint32_t index_count;
 };
 
-// The host's part of the frame, after morph's: draw the morphed mesh, copy the picture to `readback`.
+// The host's part of the frame, after morph's: draw the morphed mesh, copy the
+// picture to `readback`.
 void recordDraw(VkCommandBuffer cmd, const Scene& s) {
   // Last frame's copy and depth writes are done before this frame overwrites the attachments
   // (UNDEFINED: their old contents are dropped). Needed as soon as frames overlap.
   imageBarrier(cmd, s.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
                VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
                VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  const VkPipelineStageFlags tests = VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-  const VkAccessFlags depth_access = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  const VkPipelineStageFlags tests =
+      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+  const VkAccessFlags depth_access =
+      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
   imageBarrier(cmd, s.depth, VK_IMAGE_ASPECT_DEPTH_BIT, tests, depth_access, tests, depth_access,
                VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO, nullptr, s.colour_view,
@@ -62,7 +65,8 @@ void recordDraw(VkCommandBuffer cmd, const Scene& s) {
                                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL};
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO, nullptr, 0, {{0, 0}, {kWidth, kHeight}}, 1, 0, 1, &colour, &depth};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO, nullptr, 0, {{0, 0}, {kWidth, kHeight}}, 1, 0, 1,
+                            &colour, &depth};
   vkCmdBeginRendering(cmd, &rendering);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipeline);
   vkCmdPushConstants(cmd, s.layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof s.view_proj, &s.view_proj);
@@ -81,7 +85,8 @@ void recordDraw(VkCommandBuffer cmd, const Scene& s) {
   VkBufferMemoryBarrier to_host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER, nullptr, VK_ACCESS_TRANSFER_WRITE_BIT,
                                 VK_ACCESS_HOST_READ_BIT, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED,
                                 s.readback.buffer, 0, VK_WHOLE_SIZE};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &to_host, 0, nullptr);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &to_host, 0,
+                       nullptr);
 }
 
 // A camera that sees both meshes whole: every frame of the morph fits.
@@ -94,6 +99,33 @@ glm::mat4 camera(const morph::MeshPair& pair) {
   glm::mat4 proj = glm::perspectiveRH_ZO(glm::radians(40.0f), float(kWidth) / kHeight, 0.1f * radius, 10.0f * radius);
   proj[1][1] = -proj[1][1];  // Vulkan's y points down
   return proj * glm::lookAtRH(centre + 2.6f * radius * glm::normalize(glm::vec3(0.2f, 0.4f, 1.0f)), centre, {0, 1, 0});
+}
+
+// The host's buffers: morph writes positions and normals (storage) that the
+// draw reads (vertex). The indices are written once through a mapping (a
+// renderer would stage them into device-local memory like everything else).
+Scene createScene(const morph::MeshPair& pair) {
+  Scene scene;
+  const VkDeviceSize bytes = 16 * pair.vertexCount();  // vec4 per vertex
+  const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+  scene.positions = createBuffer(bytes, usage, kDeviceLocal);
+  scene.normals = createBuffer(bytes, usage, kDeviceLocal);
+  scene.index_count = uint32_t(3 * pair.triangles.size());
+  scene.indices = createBuffer(4 * scene.index_count, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kHostVisible);
+  std::memcpy(scene.indices.mapped, pair.triangles.data(), 4 * scene.index_count);
+  scene.readback = createBuffer(4 * kWidth * kHeight, VK_BUFFER_USAGE_TRANSFER_DST_BIT, kHostVisible);
+  scene.colour_view = createImage(kColourFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                  VK_IMAGE_ASPECT_COLOR_BIT, &scene.colour);
+  scene.depth_view = createImage(kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                                 &scene.depth);
+  const VkPushConstantRange camera_range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
+  VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 0, nullptr, 1,
+                                &camera_range};
+  VK(vkCreatePipelineLayout(device, &li, nullptr, &scene.layout));
+  destroy.push_back([layout = scene.layout] { vkDestroyPipelineLayout(device, layout, nullptr); });
+  scene.pipeline = createPipeline(scene.layout);
+  scene.view_proj = camera(pair);
+  return scene;
 }
 
 }  // namespace
@@ -132,8 +164,9 @@ int main(int argc, char** argv) {
   vkGetDeviceQueue(device, family, 0, &queue);
 
   // Lend the device. The library loads its own function pointers from these
-  // handles; it never submits or waits. Its objects are destroyed before the
-  // device (the lambda runs before vkDestroyDevice), the plans before the evaluator.
+  // handles; it never submits or waits. Lifetimes: the plans go before the
+  // evaluator, the evaluator before the device (`destroy` runs this lambda
+  // before vkDestroyDevice, pushed earlier), and nothing goes while in use.
   morph::vk::EmbedCreateInfo info{};
   info.instance = instance;
   info.physical_device = gpu;
@@ -149,35 +182,15 @@ int main(int argc, char** argv) {
   if (s) s = evaluator->uploadTopology(pair.vertexCount(), pair.triangles, &topology);
   if (!s) die(s.message);
 
-  // The host's buffers: morph writes positions and normals (storage) that the
-  // draw reads (vertex). The indices are written once through a mapping (a
-  // renderer would stage them into device-local memory like everything else).
-  Scene scene;
-  const VkDeviceSize bytes = 16 * pair.vertexCount();  // vec4 per vertex
-  const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-  scene.positions = createBuffer(bytes, usage, kDeviceLocal);
-  scene.normals = createBuffer(bytes, usage, kDeviceLocal);
-  scene.index_count = uint32_t(3 * pair.triangles.size());
-  scene.indices = createBuffer(4 * scene.index_count, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kHostVisible);
-  std::memcpy(scene.indices.mapped, pair.triangles.data(), 4 * scene.index_count);
-  scene.readback = createBuffer(4 * kWidth * kHeight, VK_BUFFER_USAGE_TRANSFER_DST_BIT, kHostVisible);
-  scene.colour_view = createImage(kColourFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                  VK_IMAGE_ASPECT_COLOR_BIT, &scene.colour);
-  scene.depth_view = createImage(kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
-                                 &scene.depth);
-  const VkPushConstantRange camera_range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(glm::mat4)};
-  VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 0, nullptr, 1, &camera_range};
-  VK(vkCreatePipelineLayout(device, &li, nullptr, &scene.layout));
-  destroy.push_back([layout = scene.layout] { vkDestroyPipelineLayout(device, layout, nullptr); });
-  scene.pipeline = createPipeline(scene.layout);
-  scene.view_proj = camera(pair);
+  const Scene scene = createScene(pair);
 
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr,
                              VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT, family};
   VkCommandPool pool;
   VK(vkCreateCommandPool(device, &pi, nullptr, &pool));
   destroy.push_back([pool] { vkDestroyCommandPool(device, pool, nullptr); });
-  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool, VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool,
+                                 VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
   VkCommandBuffer cmd;
   VK(vkAllocateCommandBuffers(device, &ai, &cmd));
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
@@ -202,7 +215,9 @@ int main(int argc, char** argv) {
     const float t = float(f) / float(kFrames - 1);
     evaluator->cmdEvaluate(cmd, *plan, t, m.evaluation(), scene.positions.buffer, 0);
     evaluator->cmdNormals(cmd, *topology, scene.positions.buffer, 0, scene.normals.buffer, 0);
-    recordDraw(cmd, scene);  // outside any render pass: the dispatches must come before it
+    // The library records outside render passes (dynamic rendering's too): its
+    // calls come before the draw's vkCmdBeginRendering.
+    recordDraw(cmd, scene);
     VK(vkEndCommandBuffer(cmd));
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO, nullptr, 0, nullptr, nullptr, 1, &cmd};
     VK(vkQueueSubmit(queue, 1, &submit, fence));
@@ -211,7 +226,8 @@ int main(int argc, char** argv) {
     plan->releaseStaging();  // the command buffer with the copies has completed
     topology->releaseStaging();
     const std::string png = out + "/frame_" + std::to_string(f) + ".png";
-    if (!stbi_write_png(png.c_str(), kWidth, kHeight, 4, scene.readback.mapped, 4 * kWidth)) die("cannot write " + png);
+    if (!stbi_write_png(png.c_str(), kWidth, kHeight, 4, scene.readback.mapped, 4 * kWidth))
+      die("cannot write " + png);
   }
   std::printf("morph_draw: %u frames of %zu vertices (%s) on '%s' into %s\n", kFrames, pair.vertexCount(),
               m.method().name(), evaluator->deviceName().c_str(), out.c_str());

@@ -7,7 +7,9 @@
 
 #include <volk.h>  // the host's loader; included before morph/vk/embed.h, which links none
 
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -19,7 +21,8 @@
 constexpr uint32_t kWidth = 320, kHeight = 240;  // the offscreen picture
 constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_UNORM, kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkMemoryPropertyFlags kDeviceLocal = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-constexpr VkMemoryPropertyFlags kHostVisible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+constexpr VkMemoryPropertyFlags kHostVisible =
+    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
 
 inline VkInstance instance;
 inline VkPhysicalDevice gpu;
@@ -31,13 +34,13 @@ inline int messages = 0;                            // from the validation layer
   std::fprintf(stderr, "morph_draw: %s\n", why.c_str());
   std::exit(1);
 }
-#define VK(call) \
-  do {                                                                                      \
+#define VK(call)                                                                              \
+  do {                                                                                        \
     if (VkResult r_ = (call); r_ != VK_SUCCESS) die(#call " returned " + std::to_string(r_)); \
   } while (0)
 
 inline VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
-                                         const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
+                                                const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
   std::fprintf(stderr, "validation: %s\n", data->pMessage);
   ++messages;
   return VK_FALSE;
@@ -52,7 +55,8 @@ inline void createInstance(bool validate) {
   VkValidationFeatureEnableEXT sync = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
   VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT, nullptr, 1, &sync};
   VkDebugUtilsMessengerCreateInfoEXT messenger{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT, &features};
-  messenger.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messenger.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
   messenger.pfnUserCallback = onMessage;
   VkInstanceCreateInfo ci{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO, validate ? &messenger : nullptr, 0, &app};
@@ -76,7 +80,7 @@ inline void createInstance(bool validate) {
 // compute: morph's dispatches and the draw share one command buffer. Returns the
 // family. `push_descriptors`: enable VK_KHR_push_descriptor where the device has it.
 inline uint32_t createDevice(bool push_descriptors) {
-  uint32_t n = 0, family = 0;
+  uint32_t n = 0, family = 0;  // n: devices, then queue families, then extensions
   vkEnumeratePhysicalDevices(instance, &n, nullptr);
   std::vector<VkPhysicalDevice> all(n);
   vkEnumeratePhysicalDevices(instance, &n, all.data());
@@ -98,12 +102,14 @@ inline uint32_t createDevice(bool push_descriptors) {
   vkEnumerateDeviceExtensionProperties(gpu, nullptr, &n, available.data());
   const char* push = VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
   bool has_push = false;
-  for (const VkExtensionProperties& e : available) has_push |= push_descriptors && std::strcmp(e.extensionName, push) == 0;
+  for (const VkExtensionProperties& e : available)
+    has_push |= push_descriptors && std::strcmp(e.extensionName, push) == 0;
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, family, 1, &priority};
   VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   v13.dynamicRendering = VK_TRUE;
-  VkDeviceCreateInfo ci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &v13, 0, 1, &queue, 0, nullptr, has_push ? 1u : 0u, &push};
+  VkDeviceCreateInfo ci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &v13, 0, 1, &queue, 0, nullptr, has_push ? 1u : 0u,
+                        &push};
   VK(vkCreateDevice(gpu, &ci, nullptr, &device));
   volkLoadDevice(device);
   destroy.push_back([] { vkDestroyDevice(device, nullptr); });
@@ -161,24 +167,27 @@ inline VkImageView createImage(VkFormat format, VkImageUsageFlags usage, VkImage
 
 // Positions and normals as vertex attributes 0 and 1: morph's vec4 outputs, one binding each, stride 16.
 inline VkPipeline createPipeline(VkPipelineLayout layout) {
-  VkShaderModuleCreateInfo code[2] = {{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, sizeof kDrawVert, kDrawVert},
-                                      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, sizeof kDrawFrag, kDrawFrag}};
+  VkShaderModuleCreateInfo code[2] = {
+      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, sizeof kDrawVert, kDrawVert},
+      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, sizeof kDrawFrag, kDrawFrag}};
   VkPipelineShaderStageCreateInfo stages[2] = {};
   for (int i = 0; i < 2; ++i) {
     stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
                  i ? VK_SHADER_STAGE_FRAGMENT_BIT : VK_SHADER_STAGE_VERTEX_BIT, VK_NULL_HANDLE, "main"};
     VK(vkCreateShaderModule(device, &code[i], nullptr, &stages[i].module));
   }
-  const VkVertexInputBindingDescription bindings[2] = {{0, 16, VK_VERTEX_INPUT_RATE_VERTEX}, {1, 16, VK_VERTEX_INPUT_RATE_VERTEX}};
+  const VkVertexInputBindingDescription bindings[2] = {{0, 16, VK_VERTEX_INPUT_RATE_VERTEX},
+                                                       {1, 16, VK_VERTEX_INPUT_RATE_VERTEX}};
   const VkVertexInputAttributeDescription attributes[2] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
                                                            {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
   VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0,
                                              2, bindings, 2, attributes};
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO, nullptr, 0,
-                                                  VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   const VkViewport viewport{0, 0, float(kWidth), float(kHeight), 0, 1};
   const VkRect2D scissor{{0, 0}, {kWidth, kHeight}};
-  VkPipelineViewportStateCreateInfo viewports{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1, &viewport, 1, &scissor};
+  VkPipelineViewportStateCreateInfo viewports{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0,
+                                              1, &viewport, 1, &scissor};
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO, nullptr, 0,
@@ -189,9 +198,11 @@ inline VkPipeline createPipeline(VkPipelineLayout layout) {
   blend.colorWriteMask = 0xf;
   VkPipelineColorBlendStateCreateInfo blending{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO, nullptr, 0,
                                                VK_FALSE, VK_LOGIC_OP_CLEAR, 1, &blend};
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO, nullptr, 0, 1, &kColourFormat, kDepthFormat};
-  VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering, 0, 2, stages, &input, &assembly,
-                                  nullptr, &viewports, &raster, &multisample, &depth, &blending, nullptr, layout};
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO, nullptr, 0, 1,
+                                          &kColourFormat, kDepthFormat};
+  VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering, 0, 2, stages, &input,
+                                  &assembly, nullptr, &viewports, &raster, &multisample, &depth, &blending};
+  ci.layout = layout;
   VkPipeline pipeline;
   VK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline));
   for (const VkPipelineShaderStageCreateInfo& stage : stages) vkDestroyShaderModule(device, stage.module, nullptr);
@@ -199,8 +210,10 @@ inline VkPipeline createPipeline(VkPipelineLayout layout) {
   return pipeline;
 }
 
+// A layout transition of `image` with its execution and memory dependency.
 inline void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkPipelineStageFlags src_stage,
-                  VkAccessFlags src, VkPipelineStageFlags dst_stage, VkAccessFlags dst, VkImageLayout from, VkImageLayout to) {
+                         VkAccessFlags src, VkPipelineStageFlags dst_stage, VkAccessFlags dst, VkImageLayout from,
+                         VkImageLayout to) {
   VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER, nullptr, src, dst, from, to,
                          VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, image, {aspect, 0, 1, 0, 1}};
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
