@@ -6,12 +6,14 @@
 // included), then a lit draw of the result into an offscreen colour + depth
 // image, copied to host memory and written as DIR/frame_N.png.
 //
-//   morph_draw [--validate] [--no-push-descriptors] [-o DIR] [FROM TO]
+//   morph_draw [--validate] [--no-push-descriptors] [--staged-upload] [-o DIR] [FROM TO]
 //   (default: the two arms beside this file; DIR: the current folder)
 //
 // --validate: the Khronos validation layer with synchronisation validation; any
 // message it prints makes the exit status 1. --no-push-descriptors: the
 // library's descriptor-set path, as on a device without VK_KHR_push_descriptor.
+// --staged-upload: plans copied by cmdUpload from a staging buffer, as on a
+// discrete GPU, also where device-local memory is mapped (lavapipe, integrated).
 // Bad input: one line, exit 1; usage errors exit 2.
 #include "renderer.h"
 
@@ -131,19 +133,21 @@ Scene createScene(const morph::MeshPair& pair) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool validate = false, push = true;
+  bool validate = false, push = true, staged = false;
   std::string out = ".", paths[2] = {MORPH_DRAW_FROM, MORPH_DRAW_TO};
   int given = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--validate") validate = true;
     else if (arg == "--no-push-descriptors") push = false;
+    else if (arg == "--staged-upload") staged = true;
     else if (arg == "-o" && i + 1 < argc) out = argv[++i];
     else if (arg[0] != '-' && given < 2) paths[given++] = arg;
     else given = 3;
   }
   if (given % 2) {
-    std::fprintf(stderr, "usage: morph_draw [--validate] [--no-push-descriptors] [-o DIR] [FROM TO]\n");
+    std::fprintf(stderr,
+                 "usage: morph_draw [--validate] [--no-push-descriptors] [--staged-upload] [-o DIR] [FROM TO]\n");
     return 2;
   }
 
@@ -173,6 +177,7 @@ int main(int argc, char** argv) {
   info.device = device;
   info.queue_family = family;
   info.get_instance_proc_addr = vkGetInstanceProcAddr;
+  info.staged_upload = staged;
   std::unique_ptr<morph::vk::Evaluator> evaluator;
   std::unique_ptr<morph::vk::GpuPlan> plan;
   std::unique_ptr<morph::vk::GpuTopology> topology;  // the triangles, for the normals pass

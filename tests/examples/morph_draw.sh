@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
 # examples/morph_draw run as a user runs it, with --validate (the validation
-# layer and synchronisation validation: any message is exit 1), once with push
-# descriptors and once without (--no-push-descriptors: the library's
-# descriptor sets, which the layer of Debian 12 tracks and push descriptors it
-# does not). Its four frames (t = 0, 1/3, 2/3, 1), measured by png_stats: 320
+# layer and synchronisation validation: any message is exit 1), three ways: with
+# push descriptors, without (--no-push-descriptors: the library's descriptor
+# sets, which the layer of Debian 12 tracks and push descriptors it does not),
+# and with --staged-upload (the copies cmdUpload records on a discrete GPU). Its four frames (t = 0, 1/3, 2/3, 1), measured by png_stats: 320
 # × 240, 3 to 40 % of the pixels covered, at least 32 shades of red among them
 # and jumps of more than 32 between neighbours at under 4 % of them (the
 # normals' smooth lighting: 1.3 to 2.4 % measured; 5 to 13 % without the
 # normals pass), consecutive frames differing in at least 2 % of the pixels, the
 # bent end risen by at least 30 rows at t = 1 (the arm bends up, not down), and
-# both descriptor paths giving the same files. Bad input: a missing mesh, a pair
+# all three ways giving the same files. Bad input: a missing mesh, a pair
 # that does not match: one line naming the fault, exit 1, no picture; usage: exit 2.
 #
 #   morph_draw.sh MORPH_DRAW PNG_STATS OUT_DIR
 #
-# The pictures stay in OUT_DIR/push and OUT_DIR/sets. Exit 77 (skip) without a
+# The pictures stay in OUT_DIR/push, OUT_DIR/sets and OUT_DIR/staged. Exit 77 (skip) without a
 # Vulkan device, unless MORPH_REQUIRE_GPU is set.
 set -u
 draw=$1 stats=$2 out=$3
@@ -33,9 +33,11 @@ fi
 cat log.txt
 check "no validation message (push descriptors)" '[ ! -s err.txt ]'
 check "descriptor sets: runs clean" '"$draw" --validate --no-push-descriptors -o sets >/dev/null 2>err.txt && [ ! -s err.txt ]'
+check "staged upload: runs clean" '"$draw" --validate --staged-upload -o staged >/dev/null 2>err.txt && [ ! -s err.txt ]'
 : >err.txt
 check "four frames" '[ "$(ls push)" = "$(printf "frame_%s.png\n" 0 1 2 3)" ]'
-check "both paths give the same frames" '(for f in 0 1 2 3; do cmp -s push/frame_$f.png sets/frame_$f.png || exit 1; done)'
+check "all three give the same frames" '(for f in 0 1 2 3; do cmp -s push/frame_$f.png sets/frame_$f.png &&
+  cmp -s push/frame_$f.png staged/frame_$f.png || exit 1; done)'
 if "$stats" push/frame_{0,1,2,3}.png >stats.txt 2>err.txt; then
   cat stats.txt
   # FILE WIDTH HEIGHT COVERED SHADES TOP BOTTOM CHANGED JUMPS
