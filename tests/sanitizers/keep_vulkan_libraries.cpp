@@ -1,5 +1,6 @@
 // Linked into the executables that create Vulkan instances (morph_gpu_tests,
-// morph), in sanitizer builds only (MORPH_SANITIZE, top-level CMakeLists.txt).
+// morph_render_tests, morph, morph_draw), in sanitizer builds only
+// (MORPH_SANITIZE, top-level CMakeLists.txt).
 //
 // The Vulkan loader dlcloses the validation layer and the driver at
 // vkDestroyInstance. LeakSanitizer reports at exit, when they are gone: their
