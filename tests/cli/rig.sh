@@ -86,6 +86,21 @@ if "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o 
   check "keyed gpu run" '"$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o kgpu --device gpu -q'
   check "keyed gpu endpoints bit-exact" 'for f in 0 1 2; do cmp -s <(verts kgpu/frame_000$f.obj) <(verts keyed/frame_000$f.obj) || exit 1; done'
   check "keyed gpu mixed frame within tolerance" 'paste -d" " <(verts keyed/frame_0003.obj) <(verts kgpu/frame_0003.obj) | awk "{ for (c = 2; c <= 4; c++) { d = \$c - \$(c + 4); if (d < 0) d = -d; m = (\$c < 0 ? -\$c : \$c); if (d > 1e-5 * (1 + m)) bad = 1 } } END { exit bad }"'
+  # --device auto: the GPU when it works; a device lost after two frames, or
+  # no driver at all, gives one line and the CPU's frames, bit for bit.
+  "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o auto --device auto -q 2>err.txt
+  check "auto: on the gpu when it works" '[ ! -s err.txt ] && grep -q "\"device\": \"gpu: " auto/report.json'
+  MORPH_VK_FAULT=device-lost:2 "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o lost \
+    --device auto -q 2>err.txt
+  check "auto: device lost, one line, the CPU's frames" \
+    '[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "device auto: .*DEVICE_LOST.*evaluating on the CPU" err.txt && grep -q "\"device\": \"cpu\"" lost/report.json && for f in 0 1 2 3; do cmp -s keyed/frame_000$f.obj lost/frame_000$f.obj || exit 1; done'
+  VK_DRIVER_FILES=/nonexistent.json "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv \
+    -o nodriver --device auto -q 2>err.txt
+  check "auto: no driver, one line, the CPU" \
+    '[ $? -eq 0 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "evaluating on the CPU" err.txt && [ -e nodriver/frame_0003.obj ]'
+  MORPH_VK_FAULT=device-lost:2 "$morph" rig neutral.obj shapes/twist.obj shapes/lift.obj --weights w.csv -o lostgpu \
+    --device gpu -q 2>err.txt
+  check "gpu: device lost fails the run, nothing written" '[ $? -eq 1 ] && [ ! -e lostgpu ] && grep -q DEVICE_LOST err.txt'
 elif grep -q "no Vulkan device" err.txt && [ -z "${MORPH_REQUIRE_GPU:-}" ]; then
   echo "gpu part skipped: $(cat err.txt)"
 else

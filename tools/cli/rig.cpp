@@ -89,8 +89,8 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
     std::fprintf(stderr, "morph rig: --timecode-fps must be 1 to 1000 (got %g)\n", o.timecode_fps);
     return 2;
   }
-  if (o.device != "cpu" && o.device != "gpu") {
-    std::fprintf(stderr, "morph rig: --device must be cpu or gpu (got '%s')\n", o.device.c_str());
+  if (o.device != "cpu" && o.device != "gpu" && o.device != "auto") {
+    std::fprintf(stderr, "morph rig: --device must be cpu, gpu or auto (got '%s')\n", o.device.c_str());
     return 2;
   }
   return 0;
@@ -173,9 +173,11 @@ Status buildRigFromFiles(const RigOptions& o, const RigInputs& in, const PlanOpt
 
 /// Evaluates every frame_NNNN.obj into the staging folder `out`, in the
 /// neutral's structure where it has one (with fresh normals when it has
-/// normals); adds the evaluation time to `eval_total`.
+/// normals); adds the evaluation time to `eval_total`. Sets *gpu_failed when
+/// it stopped on a device error (which --device auto answers with the CPU).
 Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigInputs& in, GpuRigFrames* gpu,
-                      const std::string& out, Progress& progress, double* eval_total) {
+                      const std::string& out, Progress& progress, double* eval_total, bool* gpu_failed) {
+  *gpu_failed = false;
   const RigWeights& weights = in.weights;
   const bool structured = in.layout.faceCount() > 0, normals_needed = structured && in.layout.hasNormals();
   const VertexFaces faces = normals_needed ? buildVertexFaces(rig.vertexCount(), rig.triangles) : VertexFaces{};
@@ -185,7 +187,10 @@ Status writeRigFrames(const RigOptions& o, const Rig& rig, const RigInputs& in, 
     if (Status s = checkInterrupted(); !s) return s;
     const auto t1 = std::chrono::steady_clock::now();
     if (gpu) {
-      if (Status s = gpu->evaluate(weights.frames[f], shape.data()); !s) return s;
+      if (Status s = gpu->evaluate(weights.frames[f], shape.data()); !s) {
+        *gpu_failed = true;
+        return s;
+      }
     } else {
       evaluateRig(rig, weights.frames[f].data(), shape.data());
     }
@@ -273,17 +278,32 @@ int runRig(const RigOptions& o) {
   const double preprocess_ms = msSince(t0);
   in.targets.clear();
   std::unique_ptr<GpuRigFrames> gpu;
-  if (o.device == "gpu") {
+  // --device auto: the CPU, with one line, when the device fails to start or
+  // fails during the frames (which are then all evaluated again).
+  const auto fallBack = [&](const std::string& why) {
+    std::fprintf(stderr, "morph rig: --device auto: %s; evaluating on the CPU\n", why.c_str());
+    gpu.reset();
+  };
+  if (o.device != "cpu") {
     vk::ContextOptions options;
     options.device = o.vk_device;
-    if (Status s = GpuRigFrames::create(rig, options, &gpu); !s) return fail("--device gpu: " + s.message);
+    if (Status s = GpuRigFrames::create(rig, options, &gpu); !s) {
+      if (o.device == "gpu") return fail("--device gpu: " + s.message);
+      fallBack(s.message);
+    }
   }
 
   const size_t frames = in.weights.frames.size();
   double eval_total = 0.0;
   auto progress = std::make_unique<Progress>("writing frames to " + o.out_dir, frames);
-  if (Status s = writeRigFrames(o, rig, in, gpu.get(), out, *progress, &eval_total); !s)
-    return fail(outputs.shown(s.message));
+  bool gpu_failed = false;
+  Status written = writeRigFrames(o, rig, in, gpu.get(), out, *progress, &eval_total, &gpu_failed);
+  if (!written && gpu_failed && o.device == "auto") {
+    fallBack(written.message);
+    eval_total = 0.0;
+    written = writeRigFrames(o, rig, in, nullptr, out, *progress, &eval_total, &gpu_failed);
+  }
+  if (!written) return fail(outputs.shown(written.message));
   const std::string device = gpu ? "gpu: " + gpu->deviceName() + " (" + gpu->driverInfo() + ")" : std::string("cpu");
   nlohmann::ordered_json report =
       rigReport(o, rig, in.target_files, in.weights, device, frames, preprocess_ms, eval_total);
@@ -337,9 +357,10 @@ void registerRig(CLI::App& app, int* exit_code) {
   cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target")
       ->check(oneOf({"3", "9", "12"}))
       ->capture_default_str();
-  cmd->add_option("--device", o->device, "where frames are evaluated: cpu (the reference, default) or gpu (the rig "
-                                         "kernel, morph/vk/rig.h)")
-      ->check(oneOf({"cpu", "gpu"}))
+  cmd->add_option("--device", o->device, "where frames are evaluated: cpu (the reference, default), gpu (the rig "
+                                         "kernel, morph/vk/rig.h; any device error fails the run) or auto (gpu "
+                                         "when a device works, else the CPU with a one-line notice)")
+      ->check(oneOf({"cpu", "gpu", "auto"}))
       ->capture_default_str();
   cmd->add_option("--vk-device", o->vk_device, "with --device gpu: Vulkan device index or name substring (default: MORPH_DEVICE, else a "
                   "discrete GPU, else an integrated one, else lavapipe if present, else device 0)");
