@@ -11,6 +11,9 @@ endif()
 option(MORPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORPH_BUILD_TOOLS "Build the morph command line" ON)
 option(MORPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# examples/: morph_draw, a renderer embedding morph (needs volk, libstb-dev and
+# glslangValidator besides what vk/ needs). Off when morph is a subproject.
+option(MORPH_BUILD_EXAMPLES "Build the example programs in examples/" ${PROJECT_IS_TOP_LEVEL})
 option(MORPH_BUILD_PYTHON "Build the morph Python module (python/; skipped with a message without pybind11, python3-dev)" ${PROJECT_IS_TOP_LEVEL})
 # Off by default when morph is added to another project with add_subdirectory.
 option(MORPH_INSTALL "Generate install rules and the morph package config" ${PROJECT_IS_TOP_LEVEL})
@@ -44,6 +47,9 @@ endif()
 if(MORPH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(MORPH_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 if(MORPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -60,7 +66,7 @@ if(MORPH_SANITIZE)
   # layer and the driver loaded so that leak reports can name them.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
                ${PROJECT_SOURCE_DIR}/tests/sanitizers/environment.cmake)
-  foreach(exe morph_gpu_tests morph_render_tests morph)
+  foreach(exe morph_gpu_tests morph_render_tests morph morph_draw)
     if(TARGET ${exe})
       target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_vulkan_libraries.cpp)
     endif()
