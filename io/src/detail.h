@@ -96,4 +96,11 @@ Status loadGltfModel(const std::string& path, tinygltf::Model* model, bool keep_
 /// the mesh readGltfPair and readGltfRig read (defined in gltf.cpp).
 int firstMorphMesh(const tinygltf::Model& model);
 
+/// The folder holding `file`, absolute, links resolved (relocate.cpp).
+std::string folderOf(const std::string& file);
+/// `name`, a path relative to `from_folder` (an input's folder), as seen from
+/// `to_folder` (an output's): "../data/face.mtl". Absolute names, and names
+/// whose folders cannot be resolved, are returned as they are.
+std::string relocated(const std::string& name, const std::string& from_folder, const std::string& to_folder);
+
 }  // namespace morph::io_detail

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "morph/gltf_asset.h"
+#include "gltf_resources.h"
 #include "morph/io.h"
 #include "morph/smooth_normals.h"
 #include "detail.h"
@@ -105,6 +106,18 @@ void mergeBuffers(GltfBuilder* b) {
     if (image.mimeType.empty()) image.mimeType = image.image[0] == 0x89 ? "image/png" : "image/jpeg";
     image.image.clear();
     image.as_is = false;
+  }
+}
+
+// External images' URIs, relative to the asset's folder, made relative to the
+// output's folder, so that the output shows its textures wherever it is
+// written (the images are neither read nor copied).
+void relocateImages(const std::string& asset, const std::string& path, tinygltf::Model* m) {
+  const std::string from = io_detail::folderOf(asset), to = io_detail::folderOf(path);
+  if (from == to) return;
+  for (tinygltf::Image& image : m->images) {
+    if (image.uri.empty() || image.uri.compare(0, 5, "data:") == 0) continue;
+    image.uri = io_detail::urlEncode(io_detail::relocated(io_detail::urlDecode(image.uri), from, to));
   }
 }
 
@@ -287,6 +300,7 @@ Status exportInto(const Morph& morph, const MeshPair& pair, const std::string& a
   if (Status s = io_detail::bakeMorph(morph, pair, options, &bake); !s) return Status::failure(path + ": " + s.message);
   const int added = bake.report.targets;
   mergeBuffers(&b);
+  relocateImages(asset, path, &b.model);
   if (Status s = addTargets(path, pair, bake, slices, &b.model.meshes[size_t(mesh_index)], &b); !s) return s;
   if (Status s = extendAnimations(asset, mesh_index, old, added, &b); !s) return s;
   if (Status s = addMorphAnimation(asset, mesh_index, old, added, options.seconds, &b); !s) return s;

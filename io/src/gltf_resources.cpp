@@ -29,28 +29,6 @@ std::string joinPath(const std::string& folder, const std::string& name) {
   return folder.back() == '/' ? folder + name : folder + "/" + name;
 }
 
-// tinygltf's URI decoding (dlib::urldecode): '+' is a space, "%XY" the byte
-// 0xXY with an invalid hex digit counting 0.
-std::string urlDecode(const std::string& uri) {
-  const auto hex = [](char c) -> unsigned {
-    if (c >= '0' && c <= '9') return unsigned(c - '0');
-    if (c >= 'a' && c <= 'f') return unsigned(c - 'a' + 10);
-    if (c >= 'A' && c <= 'F') return unsigned(c - 'A' + 10);
-    return 0;
-  };
-  std::string out;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '+') {
-      out += ' ';
-    } else if (uri[i] == '%' && uri.size() > i + 2) {
-      out += static_cast<char>((hex(uri[i + 1]) << 4) | hex(uri[i + 2]));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
-}
 
 // Why a decoded URI cannot name a file inside the asset's folder, or "".
 std::string uriFault(const std::string& uri) {
@@ -168,6 +146,44 @@ std::string realPathOf(int fd, const std::string& path, const struct stat& opene
 }
 
 }  // namespace
+
+// tinygltf's URI decoding (dlib::urldecode): '+' is a space, "%XY" the byte
+// 0xXY with an invalid hex digit counting 0.
+std::string urlDecode(const std::string& uri) {
+  const auto hex = [](char c) -> unsigned {
+    if (c >= '0' && c <= '9') return unsigned(c - '0');
+    if (c >= 'a' && c <= 'f') return unsigned(c - 'a' + 10);
+    if (c >= 'A' && c <= 'F') return unsigned(c - 'A' + 10);
+    return 0;
+  };
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '+') {
+      out += ' ';
+    } else if (uri[i] == '%' && uri.size() > i + 2) {
+      out += static_cast<char>((hex(uri[i + 1]) << 4) | hex(uri[i + 2]));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+std::string urlEncode(const std::string& path) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : path) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/') {
+      out += char(c);
+    } else {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
 
 std::string checkJsonDepth(std::string_view json, int max) {
   int depth = 0;

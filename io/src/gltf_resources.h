@@ -30,6 +30,12 @@ constexpr int kMaxJsonDepth = 64;
 /// outside strings, so that no parser recurses over it.
 std::string checkJsonDepth(std::string_view json, int max);
 
+/// A URI's path as tinygltf decodes it: '+' is a space, "%XY" the byte 0xXY.
+std::string urlDecode(const std::string& uri);
+/// The inverse for a relative path: every byte but unreserved characters
+/// (RFC 3986: letters, digits, - . _ ~) and '/' as "%XY".
+std::string urlEncode(const std::string& path);
+
 /// The external files of one glTF asset, checked and read in advance.
 class GltfResources {
  public:

@@ -90,26 +90,12 @@ void appendFaces(std::string* text, const ObjLayout& l) {
   }
 }
 
-// One mtllib name as seen from `to` (a folder, links resolved), when it names
-// a file beside `obj_path`.
-std::string relocated(const std::string& name, const fs::path& from_folder, const fs::path& to_folder) {
-  const fs::path path(name);
-  if (path.is_absolute()) return name;
-  std::error_code ec;
-  const fs::path target = fs::weakly_canonical(from_folder / path, ec);
-  if (ec) return name;
-  const fs::path relative = target.lexically_relative(to_folder);
-  return relative.empty() ? target.string() : relative.string();
-}
-
 }  // namespace
 
 void relocateMaterialLibraries(const std::string& obj_path, const std::string& frame_folder, ObjLayout* layout) {
   std::error_code ec;
-  fs::path from_folder = fs::path(obj_path).parent_path();
-  if (from_folder.empty()) from_folder = ".";
-  from_folder = fs::weakly_canonical(fs::absolute(from_folder, ec), ec);
-  const fs::path to_folder = fs::weakly_canonical(fs::absolute(frame_folder, ec), ec);
+  const std::string from_folder = io_detail::folderOf(obj_path);
+  const std::string to_folder = fs::weakly_canonical(fs::absolute(frame_folder, ec), ec).string();
   if (ec) return;
   ObjLayout& l = *layout;
   std::string statements;
@@ -127,7 +113,7 @@ void relocateMaterialLibraries(const std::string& obj_path, const std::string& f
       while (p < s.size() && isBlank(s[p])) ++p;
       size_t e = p;
       while (e < s.size() && !isBlank(s[e])) ++e;
-      if (e > p) statements += " " + relocated(std::string(s.substr(p, e - p)), from_folder, to_folder);
+      if (e > p) statements += " " + io_detail::relocated(std::string(s.substr(p, e - p)), from_folder, to_folder);
       p = e;
     }
   }

@@ -55,6 +55,25 @@ for m in paper linear uniform; do
 done
 check "--duration 5: a 5 s clip" '"$morph" run asset.gltf --target bend --gltf d5.glb --duration 5 -q && asset_check asset.gltf d5.glb | grep -qx "duration 5"'
 check "--fps 30 -n 61: a 2 s clip" '"$morph" run asset.gltf --target bend --gltf f30.glb --fps 30 -n 61 -q && asset_check asset.gltf f30.glb | grep -qx "duration 2"'
+# An external image (its name with a blank: "%20" in the URI) stays the same
+# file when the output is written into another folder: its URI is made
+# relative to the output's folder.
+mkdir -p ext/tex out/sub
+python3 - asset.gltf ext/asset.gltf ext/tex <<'PY'
+import base64, json, sys
+asset = json.load(open(sys.argv[1]))
+uri = asset["images"][0]["uri"]
+open(sys.argv[3] + "/checker image.png", "wb").write(base64.b64decode(uri.split(",", 1)[1]))
+asset["images"][0]["uri"] = "tex/checker%20image.png"
+json.dump(asset, open(sys.argv[2], "w"))
+PY
+"$morph" run ext/asset.gltf --target bend --gltf out/sub/moved.gltf -q 2>err.txt
+moved_uri=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["images"][0]["uri"])' out/sub/moved.gltf 2>/dev/null)
+check "an external image's URI relative to the output's folder ($moved_uri)" \
+  '[ "$moved_uri" = "../../ext/tex/checker%20image.png" ] && [ -f "out/sub/../../ext/tex/checker image.png" ]'
+"$morph" run ext/asset.gltf --target bend --gltf ext/beside.gltf -q 2>err.txt
+check "written beside the input: the URI as it was" \
+  '[ "$(python3 -c "import json; print(json.load(open(\"ext/beside.gltf\"))[\"images\"][0][\"uri\"])")" = "tex/checker%20image.png" ]'
 check "an OBJ pair still gives a minimal asset" \
   '"$morph" run frames/frame_0000.obj frames/frame_0002.obj --method arap --gltf minimal.glb -q && [ "$(grep -c "\"nodes\"" <(strings minimal.glb))" -ge 1 ]'
 

@@ -19,9 +19,10 @@
 //   inverse bind matrices), camera, extension and attribute is kept, and so
 //   is every existing morph target and animation. The buffers are merged
 //   into one (buffer 0: the GLB's BIN chunk, or a data URI in a .gltf);
-//   data-URI images move into bufferViews of it; external image files keep
-//   their URIs (relative to the output's folder: write the output beside the
-//   input, or copy the images); external buffers are embedded.
+//   data-URI images move into bufferViews of it; external image files are
+//   neither read nor copied, their URIs rewritten relative to the output's
+//   folder (so they name the same files from there); external buffers are
+//   embedded.
 // - The morphed mesh is the one readGltfPair reads: the first mesh with morph
 //   targets, its triangle primitives merged in order into the pair (the
 //   engine does not weld or reorder: pair vertex offset_p + i is vertex i of
