@@ -5,9 +5,11 @@
 #include "device_block.h"
 
 #include "shaders/arc_comp.h"
+#include "shaders/arc_strided_comp.h"
 #include "shaders/copy_comp.h"
 #include "shaders/lerp_comp.h"
 #include "shaders/normals_comp.h"
+#include "shaders/normals_strided_comp.h"
 #include "morph/smooth_normals.h"
 
 namespace morph::vk {
@@ -66,6 +68,12 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
   if (Status s = m.pipeline(kLerpComp, sizeof(kLerpComp), "lerp", m.layout, &m.lerp); !s) return s;
   if (Status s = m.pipeline(kCopyComp, sizeof(kCopyComp), "copy", m.layout, &m.copy); !s) return s;
   if (Status s = m.pipeline(kNormalsComp, sizeof(kNormalsComp), "normals", m.normals_layout, &m.normals); !s)
+    return s;
+  if (Status s = m.pipeline(kArcStridedComp, sizeof(kArcStridedComp), "arc (interleaved)", m.layout, &m.arc_strided); !s)
+    return s;
+  if (Status s = m.pipeline(kNormalsStridedComp, sizeof(kNormalsStridedComp), "normals (interleaved)",
+                            m.normals_layout, &m.normals_strided);
+      !s)
     return s;
   *out = std::move(e);
   return Status::success();
@@ -134,32 +142,53 @@ void Evaluator::cmdUpload(VkCommandBuffer cmd, const GpuTopology& topology) cons
 
 void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method, VkBuffer output,
                             VkDeviceSize offset, Kernel kernel) const {
+  if (kernel != Kernel::Arc && !plan.baselines_) return;
+  recordEvaluation(cmd, plan, t, method, kernel, OutputWords{output, offset, 16, 0, 4, false});
+}
+
+Status Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method,
+                              const VertexBufferLayout& out) const {
+  if (Status s = checkLayout(out, plan.count_); !s) return s;
+  recordEvaluation(cmd, plan, t, method, Kernel::Arc,
+                   OutputWords{out.buffer, out.offset, out.stride, out.position_offset, out.position_components, true});
+  return Status::success();
+}
+
+void Evaluator::recordEvaluation(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method, Kernel kernel,
+                                 const OutputWords& out) const {
   const Impl& m = *impl_;
   const uint32_t n = plan.count_;
   if (n == 0) return;
-  if (kernel != Kernel::Arc && !plan.baselines_) return;
   const DeviceBlock& b = *plan.block_;
-  const VkDeviceSize out_size = VkDeviceSize(n) * 16;
+  const VkDeviceSize out_size = out.extent(n);
 
-  m.barrierBeforeWrite(cmd, output, offset, out_size);
+  m.barrierBeforeWrite(cmd, out.buffer, out.offset, out_size);
 
-  const VkPipeline pipe = kernel == Kernel::Arc ? m.arc : kernel == Kernel::Lerp ? m.lerp : m.copy;
+  const VkPipeline pipe = kernel == Kernel::Arc ? (out.strided ? m.arc_strided : m.arc)
+                          : kernel == Kernel::Lerp ? m.lerp
+                                                   : m.copy;
   m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
 
   // Each binding may span at most maxStorageBufferRange bytes: bind the plan
   // in chunks of whole 64-entry blocks (so every descriptor offset is a
   // multiple of 256 bytes, the largest minStorageBufferOffsetAlignment Vulkan
   // allows, even for the 4-byte axis words), the largest binding being the
-  // 32-byte records. A keyed plan's segment starts at record k·n, which need
-  // not be so aligned: its bindings start at the block below and the kernel
-  // skips `skew` entries (one block less per chunk leaves room for them).
+  // 32-byte records (or an interleaved output's stride, if larger). A keyed
+  // plan's segment starts at record k·n, which need not be so aligned: its
+  // bindings start at the block below and the kernel skips `skew` entries
+  // (one block less per chunk leaves room for them, and for an interleaved
+  // output's own skew below its first vertex).
   constexpr uint64_t kBlock = 64;
   const uint64_t range = m.binding_range;
-  const uint64_t blocks = std::max<uint64_t>(2, (range / sizeof(gpu::MorphArcRecord)) / kBlock);
+  const uint64_t per_vertex = std::max<uint64_t>(sizeof(gpu::MorphArcRecord), out.stride);
+  const uint64_t blocks = std::max<uint64_t>(2, (range / per_vertex) / kBlock);
   const uint64_t chunk = (blocks - 1) * kBlock;
   const VkDeviceSize first_binding = b.offset[kernel == Kernel::Arc ? kRecords : kInitial];
   const VkDeviceSize first_stride = kernel == Kernel::Arc ? sizeof(gpu::MorphArcRecord) : 16;
+  const VkDeviceSize align = std::max<VkDeviceSize>(m.properties.limits.minStorageBufferOffsetAlignment, 4);
   PushConstants pc{t, uint32_t(method), 0, 0};
+  pc.out_stride = out.stride / 4;
+  pc.out_components = out.components;
   uint64_t segment_start = 0;  // the segment's first record
   if (method == Evaluation::Keyed && kernel == Kernel::Arc && t > 0.0f && t < 1.0f) {
     const uint32_t k = gpu::morphKeyedSegment(t, plan.segments_);
@@ -170,11 +199,16 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
     const uint64_t count = std::min<uint64_t>(chunk, n - base);
     const uint64_t entry = segment_start + base, aligned = entry / kBlock * kBlock;
     pc.skew = uint32_t(entry - aligned);
+    // The output: vec4 from its (aligned) vertex; strided from the aligned
+    // byte below, the kernel told the word of the chunk's first position.
+    const VkDeviceSize start = out.offset + base * out.stride;
+    const VkDeviceSize out_at = out.strided ? start / align * align : start;
+    pc.out_word = uint32_t((start - out_at + out.attribute) / 4);
     VkDescriptorBufferInfo infos[4] = {
         {b.buffer, first_binding + aligned * first_stride, (count + pc.skew) * first_stride},
         {b.buffer, b.offset[kAxes] + aligned * 4, (count + pc.skew) * 4},
         {b.buffer, b.offset[kTargets] + base * 16, count * 16},
-        {output, offset + base * 16, count * 16},
+        {out.buffer, out_at, start - out_at + out.extent(count)},
     };
     if (!m.pushBuffers(cmd, m.set_layout, m.layout, infos, 4)) continue;  // no set: the fallback's pool refused
     // Past maxComputeWorkGroupCount[0] workgroups, several dispatches, each
@@ -182,7 +216,7 @@ void Evaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, E
     m.dispatchSplit(cmd, m.layout, pc, count);
   }
 
-  m.barrierAfterWrite(cmd, output, offset, out_size);
+  m.barrierAfterWrite(cmd, out.buffer, out.offset, out_size);
 }
 
 GpuTopology::~GpuTopology() {

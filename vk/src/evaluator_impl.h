@@ -49,6 +49,20 @@ namespace morph::vk {
   X(vkUpdateDescriptorSets)         \
   X(vkCmdBindDescriptorSets)
 
+/// Where an evaluation writes: vec4 positions (stride 16, the old path: the
+/// offset aligned by the caller) or an interleaved vertex buffer's words
+/// (strided: bound from the aligned byte below, morph/vk/vertex_layout.h).
+struct Evaluator::OutputWords {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceSize offset = 0;   ///< byte of vertex 0
+  uint32_t stride = 16;      ///< bytes per vertex
+  uint32_t attribute = 0;    ///< byte of the attribute written within a vertex
+  uint32_t components = 4;   ///< floats written per vertex
+  bool strided = false;      ///< the strided kernels (float words[])
+  /// Bytes from `offset` to the end of vertex n − 1's attribute (n ≥ 1).
+  VkDeviceSize extent(uint64_t n) const { return (n - 1) * stride + attribute + 4 * components; }
+};
+
 struct Evaluator::Impl {
 #define MORPH_DECLARE(name) PFN_##name name = nullptr;
   MORPH_VK_INSTANCE_FUNCTIONS(MORPH_DECLARE)
@@ -93,6 +107,8 @@ struct Evaluator::Impl {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
   VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
+  /// The interleaved-output kernels (arc_strided.comp, normals_strided.comp).
+  VkPipeline arc_strided = VK_NULL_HANDLE, normals_strided = VK_NULL_HANDLE;
 
   // Names `handle` "morph: WHAT" for capture tools and validation messages,
   // where the host enabled VK_EXT_debug_utils (EmbedCreateInfo::debug_utils).
@@ -110,7 +126,7 @@ struct Evaluator::Impl {
     destroyPools();
     VkDevice d = info.device;
     const VkAllocationCallbacks* a = info.allocator;
-    for (VkPipeline p : {arc, lerp, copy, normals})
+    for (VkPipeline p : {arc, lerp, copy, normals, arc_strided, normals_strided})
       if (p && vkDestroyPipeline) vkDestroyPipeline(d, p, a);
     for (VkPipelineLayout l : {layout, normals_layout})
       if (l) vkDestroyPipelineLayout(d, l, a);
@@ -119,8 +135,10 @@ struct Evaluator::Impl {
   }
 
   // A push-descriptor set layout of `count` storage buffers and a pipeline
-  // layout with the PushConstants range, named after `what`'s kernels.
-  Status layouts(const char* what, uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
+  // layout with a push-constant range of `push_bytes` (PushConstants'),
+  // named after `what`'s kernels.
+  Status layouts(const char* what, uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout,
+                 uint32_t push_bytes = sizeof(PushConstants)) const {
     std::vector<VkDescriptorSetLayoutBinding> bindings(count);
     for (uint32_t i = 0; i < count; ++i) {
       bindings[i] = {};
@@ -135,7 +153,7 @@ struct Evaluator::Impl {
     dl.pBindings = bindings.data();
     if (vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, set) != VK_SUCCESS)
       return Status::failure(name + ": cannot create a descriptor set layout");
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes};
     VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pl.setLayoutCount = 1;
     pl.pSetLayouts = set;

@@ -36,6 +36,14 @@
 // positions (vec4: xyz, w = 1; stride 16) and is ready to be read as a vertex
 // buffer, by a shader, by a transfer, or by the host once the caller's fence
 // has signalled.
+// The same holds for the overloads that write into the host's interleaved
+// vertex buffer (morph/vk/vertex_layout.h): both barriers cover the vertices'
+// range [offset, offset + (N − 1)·stride + the last attribute's end), bytes
+// between the attributes included (they are not written). The barrier after
+// is the one a draw from that buffer needs (COMPUTE_SHADER / SHADER_WRITE →
+// VERTEX_INPUT / VERTEX_ATTRIBUTE_READ): on a graphics queue the host records
+// none of its own before drawing. The buffer needs
+// VK_BUFFER_USAGE_STORAGE_BUFFER_BIT beside VERTEX_BUFFER_BIT.
 // On a queue family without graphics (a dedicated compute queue) the vertex
 // stages and VERTEX_ATTRIBUTE_READ are left out of both barriers — such a
 // queue cannot name them — and making the output visible to vertex fetch on
@@ -72,6 +80,7 @@
 #include <vector>
 
 #include "morph/vk/allocation.h"
+#include "morph/vk/vertex_layout.h"
 #include "morph/morph.h"
 #include "morph/mesh.h"
 #include "morph/plan.h"
@@ -250,6 +259,27 @@ class Evaluator {
   void cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method,
                    VkBuffer output, VkDeviceSize offset, Kernel kernel = Kernel::Arc) const;
 
+  /// The same evaluation (the Arc kernel) into the host's interleaved vertex
+  /// buffer (morph/vk/vertex_layout.h): each vertex's position as 3 or 4
+  /// floats at `out.offset + v·out.stride + out.position_offset`, the other
+  /// bytes untouched. The two barriers of the synchronisation contract are
+  /// recorded on the vertices' range [out.offset, out.offset + (N − 1)·stride
+  /// + the position's end); after the call the buffer is ready for vertex
+  /// fetch (no further barrier on a graphics queue). Fails, recording
+  /// nothing, when checkLayout(out, plan.vertexCount()) fails. Every method
+  /// the plan's evaluation may be (paper, uniform, linear, keyed: the same
+  /// results bit for bit as the vec4 overload's xyz).
+  Status cmdEvaluate(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method,
+                     const VertexBufferLayout& out) const;
+
+  /// Whether `layout` is a valid destination for `vertex_count` vertices
+  /// (the rules of morph/vk/vertex_layout.h, the normal attribute's too with
+  /// `normals`): else a failure whose message names the device, the field at
+  /// fault and the numbers ("stride 20 is too small for the position at byte
+  /// 12 (16 bytes)", "the buffer's 1024 bytes from offset 0 are too small for
+  /// 100 vertices of stride 32 (3180 bytes)", …).
+  Status checkLayout(const VertexBufferLayout& layout, uint32_t vertex_count, bool normals = false) const;
+
   /// Copies a mesh's triangles and its vertex → face lists to the device, for
   /// cmdNormals, as upload does a plan (mapped, or staged for cmdUpload).
   /// Fails like upload, or when a buffer would exceed the
@@ -268,6 +298,20 @@ class Evaluator {
   /// host reads.
   void cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, VkBuffer positions,
                   VkDeviceSize positions_offset, VkBuffer normals, VkDeviceSize normals_offset) const;
+
+  /// The smooth-normals pass on an interleaved vertex buffer: reads each
+  /// vertex's position (the xyz at `vertices.position_offset`, e.g. as the
+  /// layout overload of cmdEvaluate left it) and writes its normal as 3 or 4
+  /// floats (w = 0) at `vertices.normal_offset` of the same buffer, the
+  /// other bytes untouched; the same results as the vec4 overload.
+  /// Synchronisation: the positions must be visible to COMPUTE_SHADER reads
+  /// (cmdEvaluate leaves them so); the call records cmdEvaluate's two
+  /// barriers on the vertices' range and leaves the normals ready for vertex
+  /// fetch. Fails, recording nothing, when checkLayout(vertices,
+  /// topology.vertexCount(), true) fails (normal_components 0 included) or
+  /// the vertices' range exceeds one storage-buffer binding
+  /// (maxStorageBufferRange).
+  Status cmdNormals(VkCommandBuffer cmd, const GpuTopology& topology, const VertexBufferLayout& vertices) const;
 
   /// Without push descriptors (see the requirements above): moves to the
   /// next frame's descriptor pools and resets them. Call it before recording
@@ -290,6 +334,9 @@ class Evaluator {
  private:
   friend class GpuPlan;
   friend class GpuTopology;
+  struct OutputWords;  // evaluator_impl.h
+  void recordEvaluation(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method, Kernel kernel,
+                        const OutputWords& out) const;
   friend class RigEvaluator;  // morph/vk/rig.h: a sibling on the same borrowed device
   friend class GpuRig;
   Evaluator() = default;

@@ -9,6 +9,11 @@
  *   binding 3  writeonly vec4 positions[]          (the output: xyz, w = 1)
  * The lerp baseline kernel reads vec4 initial positions at binding 0 and vec4
  * targets at binding 2; the copy kernel copies binding 0 (as vec4) to binding 3.
+ * The strided kernels (arc_strided.comp) declare binding 3
+ * as float words[] instead and write each vertex's position at word
+ * out_word + vertex·out_stride (out_components = 3: xyz; 4: xyz, w = 1) of it
+ * (morph/vk/vertex_layout.h: an interleaved vertex buffer).
+
  */
 #ifndef MORPH_VK_GPU_INTERFACE_H
 #define MORPH_VK_GPU_INTERFACE_H
@@ -26,7 +31,11 @@
  *   binding 2  readonly  uint face_offsets[] (CSR: vertex v's faces are
  *                                            faces[face_offsets[v] … face_offsets[v+1]))
  *   binding 3  readonly  uint faces[]
- *   binding 4  writeonly vec4 normals[]     (xyz, w = 0) */
+ *   binding 4  writeonly vec4 normals[]     (xyz, w = 0)
+ * The strided normals kernel (normals_strided.comp) reads and writes one
+ * interleaved vertex buffer at binding 0 (float words[]): positions at word
+ * in_word + v·out_stride (3 floats), normals at out_word + v·out_stride
+ * (out_components 3 or 4, w = 0); binding 4 is not used. */
 #define MORPH_NORMALS_BINDING_POSITIONS 0
 #define MORPH_NORMALS_BINDING_TRIANGLES 1
 #define MORPH_NORMALS_BINDING_OFFSETS 2
@@ -36,7 +45,7 @@
 #ifdef __cplusplus
 #include <cstdint>
 namespace morph::vk {
-/// Push constants of every evaluation kernel (32 bytes).
+/// Push constants of every evaluation, normals and rig kernel (48 bytes).
 struct PushConstants {
   float t;          ///< 0 ≤ t ≤ 1
   uint32_t method;  ///< MORPH_METHOD_* of morph/plan_layout.h
@@ -49,8 +58,15 @@ struct PushConstants {
   /// begins at an offset aligned to 64 entries); 0 for every other method.
   uint32_t skew = 0;
   uint32_t pad0 = 0, pad1 = 0;
+  /// The strided kernels: the word of vertex 0's position (normals: normal)
+  /// in the output binding, the words between vertices, and the components
+  /// written (3 or 4).
+  uint32_t out_word = 0, out_stride = 4, out_components = 4;
+  /// The strided normals kernel: the word of vertex 0's position.
+  uint32_t in_word = 0;
 };
-static_assert(sizeof(PushConstants) == 32, "push constants must match the GLSL block");
+static_assert(sizeof(PushConstants) == 48, "push constants must match the GLSL block");
+
 }  // namespace morph::vk
 #else
 layout(push_constant) uniform MorphPush {
@@ -62,6 +78,10 @@ layout(push_constant) uniform MorphPush {
   uint skew;
   uint pad0;
   uint pad1;
+  uint out_word;
+  uint out_stride;
+  uint out_components;
+  uint in_word;
 } pc;
 #endif
 
