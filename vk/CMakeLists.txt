@@ -17,7 +17,7 @@ set(MORPH_GRAPHICS_SHADER_HEADERS "")
 # NAME.comp → NAME_comp.h (const uint32_t kNameComp[]; rig_linear → kRigLinearComp)
 # and NAME.spv; the graphics stages NAME.vert|.frag → NAME_vert.h (kNameVert)
 # and NAME_vert.spv.
-foreach(file arc.comp arc_strided.comp lerp.comp copy.comp normals.comp normals_strided.comp rig.comp rig_linear.comp raster.vert raster.frag)
+foreach(file arc.comp arc_strided.comp arc_instances.comp lerp.comp copy.comp normals.comp normals_strided.comp rig.comp rig_linear.comp raster.vert raster.frag)
   get_filename_component(name ${file} NAME_WE)
   get_filename_component(stage ${file} LAST_EXT)
   string(SUBSTRING ${stage} 1 -1 stage)
@@ -62,7 +62,7 @@ target_include_directories(morph_graphics_shaders INTERFACE ${MORPH_GENERATED} $
 add_dependencies(morph_graphics_shaders morph_graphics_shader_headers)
 set(MORPH_SPIRV_FILES ${MORPH_SPIRV_FILES} PARENT_SCOPE)
 
-add_library(morph_vk STATIC src/embed.cpp src/vertex_layout.cpp src/rig.cpp src/resources.cpp src/device_block.cpp src/descriptor_frames.cpp ${MORPH_SHADER_HEADERS})
+add_library(morph_vk STATIC src/embed.cpp src/vertex_layout.cpp src/instances.cpp src/rig.cpp src/resources.cpp src/device_block.cpp src/descriptor_frames.cpp ${MORPH_SHADER_HEADERS})
 add_library(morph::vk ALIAS morph_vk)
 target_include_directories(morph_vk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

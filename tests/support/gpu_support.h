@@ -107,6 +107,20 @@ inline std::vector<uint32_t> recordedWords(vk::Context* context, size_t count,
   return words;
 }
 
+/// The words of a fresh host buffer of `bytes` (filled with kSentinel first)
+/// after `record`, recorded into one command buffer, submitted and waited for.
+inline std::vector<uint32_t> sentinelWords(vk::Context* context, size_t bytes,
+                                           const std::function<void(VkCommandBuffer, VkBuffer)>& record) {
+  vk::HostBuffer out;
+  EXPECT_TRUE(context->createHostBuffer(bytes, &out).ok());
+  uint32_t* w = static_cast<uint32_t*>(out.mapped);
+  std::fill(w, w + bytes / 4, kSentinel);
+  EXPECT_TRUE(context->submitAndWait([&](VkCommandBuffer cmd) { record(cmd, out.buffer); }).ok());
+  std::vector<uint32_t> result(w, w + bytes / 4);
+  context->destroyHostBuffer(&out);
+  return result;
+}
+
 /// A host buffer for `count` vec4 outputs with `pad` sentinel vec4s before
 /// and after them; write the output at buffer() + offset().
 class SentinelOutput {

@@ -3,7 +3,7 @@
 # by default, validation layers on.
 add_executable(morph_gpu_tests gpu_test.cpp conformance_test.cpp device_fault_test.cpp rig_gpu_test.cpp
   resources_test.cpp upload_test.cpp host_allocator_test.cpp embed_options_test.cpp
-  descriptor_fallback_test.cpp interleaved_test.cpp)
+  descriptor_fallback_test.cpp interleaved_test.cpp instances_test.cpp)
 target_link_libraries(morph_gpu_tests PRIVATE morph_test_support morph_vk_util morph_engine_internal morph_shapes
                       morph_io GTest::gtest_main)
 target_compile_definitions(morph_gpu_tests PRIVATE MORPH_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/cases")

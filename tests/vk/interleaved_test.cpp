@@ -48,17 +48,8 @@ std::vector<vk::VertexBufferLayout> layouts(size_t n) {
 
 class Interleaved : public test::ValidatedGpuTest {
  protected:
-  // The words of a host buffer of `bytes` (filled with kSentinel first) after
-  // `record` into one command buffer.
   std::vector<uint32_t> words(size_t bytes, const std::function<void(VkCommandBuffer, VkBuffer)>& record) {
-    vk::HostBuffer out;
-    EXPECT_TRUE(context_->createHostBuffer(bytes, &out).ok());
-    uint32_t* w = static_cast<uint32_t*>(out.mapped);
-    std::fill(w, w + bytes / 4, kSentinel);
-    EXPECT_TRUE(context_->submitAndWait([&](VkCommandBuffer cmd) { record(cmd, out.buffer); }).ok());
-    std::vector<uint32_t> result(w, w + bytes / 4);
-    context_->destroyHostBuffer(&out);
-    return result;
+    return test::sentinelWords(context_.get(), bytes, record);
   }
 
   // The vec4 overload's xyz of `plan` at t.

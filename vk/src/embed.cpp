@@ -5,6 +5,7 @@
 #include "device_block.h"
 
 #include "shaders/arc_comp.h"
+#include "shaders/arc_instances_comp.h"
 #include "shaders/arc_strided_comp.h"
 #include "shaders/copy_comp.h"
 #include "shaders/lerp_comp.h"
@@ -73,6 +74,14 @@ Status Evaluator::create(const EmbedCreateInfo& info, std::unique_ptr<Evaluator>
     return s;
   if (Status s = m.pipeline(kNormalsStridedComp, sizeof(kNormalsStridedComp), "normals (interleaved)",
                             m.normals_layout, &m.normals_strided);
+      !s)
+    return s;
+  if (Status s = m.layouts("instances", 6, &m.instances_set_layout, &m.instances_layout,
+                           sizeof(InstancePushConstants));
+      !s)
+    return s;
+  if (Status s = m.pipeline(kArcInstancesComp, sizeof(kArcInstancesComp), "instances", m.instances_layout,
+                            &m.instances);
       !s)
     return s;
   *out = std::move(e);

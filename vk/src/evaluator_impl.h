@@ -38,6 +38,7 @@ namespace morph::vk {
   X(vkCmdBindPipeline)               \
   X(vkCmdPushConstants)              \
   X(vkCmdDispatch)                   \
+  X(vkCmdDispatchIndirect)           \
   X(vkCmdPipelineBarrier)            \
   X(vkCmdUpdateBuffer)               \
   X(vkCmdCopyBuffer)                 \
@@ -104,11 +105,13 @@ struct Evaluator::Impl {
   VkPipelineStageFlags vertexStages() const {
     return graphics_queue ? VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT : 0;
   }
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE;
-  VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE,
+                        instances_set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE, instances_layout = VK_NULL_HANDLE;
   VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
-  /// The interleaved-output kernels (arc_strided.comp, normals_strided.comp).
-  VkPipeline arc_strided = VK_NULL_HANDLE, normals_strided = VK_NULL_HANDLE;
+  /// The interleaved-output kernels (arc_strided.comp, normals_strided.comp)
+  /// and the instance kernel (arc_instances.comp).
+  VkPipeline arc_strided = VK_NULL_HANDLE, normals_strided = VK_NULL_HANDLE, instances = VK_NULL_HANDLE;
 
   // Names `handle` "morph: WHAT" for capture tools and validation messages,
   // where the host enabled VK_EXT_debug_utils (EmbedCreateInfo::debug_utils).
@@ -126,11 +129,11 @@ struct Evaluator::Impl {
     destroyPools();
     VkDevice d = info.device;
     const VkAllocationCallbacks* a = info.allocator;
-    for (VkPipeline p : {arc, lerp, copy, normals, arc_strided, normals_strided})
+    for (VkPipeline p : {arc, lerp, copy, normals, arc_strided, normals_strided, instances})
       if (p && vkDestroyPipeline) vkDestroyPipeline(d, p, a);
-    for (VkPipelineLayout l : {layout, normals_layout})
+    for (VkPipelineLayout l : {layout, normals_layout, instances_layout})
       if (l) vkDestroyPipelineLayout(d, l, a);
-    for (VkDescriptorSetLayout l : {set_layout, normals_set_layout})
+    for (VkDescriptorSetLayout l : {set_layout, normals_set_layout, instances_set_layout})
       if (l) vkDestroyDescriptorSetLayout(d, l, a);
   }
 
@@ -166,35 +169,35 @@ struct Evaluator::Impl {
     return Status::success();
   }
 
-  // Before writing [offset, offset + size) of `buffer`: earlier readers
-  // (vertex fetch, shaders) and writers (earlier dispatches) finish first.
-  void barrierBeforeWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+  // One buffer memory barrier on [offset, offset + size) of `buffer`.
+  void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size,
+                     VkPipelineStageFlags src_stage, VkAccessFlags src, VkPipelineStageFlags dst_stage,
+                     VkAccessFlags dst) const {
     VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    b.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.srcAccessMask = src;
+    b.dstAccessMask = dst;
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.buffer = buffer;
     b.offset = offset;
     b.size = size;
-    vkCmdPipelineBarrier(cmd, vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &b, 0, nullptr);
+    vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 1, &b, 0, nullptr);
+  }
+
+  // Before writing [offset, offset + size) of `buffer`: earlier readers
+  // (vertex fetch, shaders) and writers (earlier dispatches) finish first.
+  void barrierBeforeWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+    bufferBarrier(cmd, buffer, offset, size, vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
   }
 
   // After the dispatches: the written range becomes visible to whoever reads
   // it next — vertex fetch, shaders, transfers, or the host after a fence.
   void barrierAfterWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
-    VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    b.dstAccessMask = (graphics_queue ? VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT : 0) | VK_ACCESS_SHADER_READ_BIT |
-                      VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.buffer = buffer;
-    b.offset = offset;
-    b.size = size;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
-                             VK_PIPELINE_STAGE_HOST_BIT,
-                         0, 0, nullptr, 1, &b, 0, nullptr);
+    bufferBarrier(cmd, buffer, offset, size, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                  vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                      VK_PIPELINE_STAGE_HOST_BIT,
+                  (graphics_queue ? VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT : 0) | VK_ACCESS_SHADER_READ_BIT |
+                      VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT);
   }
 
   // Binds storage buffers 0 … count−1 of set 0 of `set_layout`: by push

@@ -249,6 +249,59 @@ MORPH_FN vec3 morphArcKeyed(MorphArcRecord rec, uint axis_word, float s) {
   return p + (2.0f * sh) * (ch * f.e2 - sh * e1);
 }
 
+/* ## Instances (morph/vk/embed.h Evaluator::cmdEvaluateInstances)
+ * Several plans uploaded together (a GpuPlanSet) lie one after another in
+ * one buffer: all their records and axis words, plan after plan (each plan's
+ * K segments segment-major as above), then all their targets; a directory of
+ * MorphPlanEntry, one per plan, says where each begins. An instance table of
+ * MorphInstance, in a buffer the host writes (by vkCmdUpdateBuffer, a
+ * mapping, or a compute pass of its own), says for each instance which plan,
+ * at which time, and where its vertices go. Both are std430 arrays of
+ * 32-byte structs of scalars. */
+struct MorphPlanEntry {
+  uint first_record; /* the plan's segment 0, vertex 0 in the set's records and axis words */
+  uint first_target; /* its vertex 0 in the set's targets */
+  uint vertex_count; /* N */
+  uint segments;     /* K >= 1 (1 but for keyed plans) */
+  uint method;       /* MORPH_METHOD_* it is evaluated with */
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+
+struct MorphInstance {
+  uint plan;          /* index of the plan in the set (an instance past the set is skipped) */
+  uint output_vertex; /* the output vertex its vertex 0 goes to (the layout's vertex index) */
+  float t;            /* the instance's time, 0 <= t <= 1 */
+  uint segment;       /* 0 < t < 1: morphKeyedSegment(t, K) (read by keyed plans only) */
+  float local;        /* 0 < t < 1: morphKeyedLocal(t, K, segment) (read by keyed plans only) */
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+
+/* The instance of plan `plan` (K = `segments` of it) at t, its vertex 0 at
+ * output vertex `output_vertex`: the segment and local time of a keyed plan
+ * computed here (for any plan at 0 < t < 1; only keyed plans read them),
+ * once per instance, by the host or by a compute pass that writes the table,
+ * with the same arithmetic as cmdEvaluate's. `segments` >= 1. */
+MORPH_FN MorphInstance morphInstanceAt(uint plan, uint output_vertex, float t, uint segments) {
+  MorphInstance i;
+  i.plan = plan;
+  i.output_vertex = output_vertex;
+  i.t = t;
+  i.segment = 0u;
+  i.local = 0.0f;
+  if (t > 0.0f && t < 1.0f) {
+    i.segment = morphKeyedSegment(t, segments);
+    i.local = morphKeyedLocal(t, segments, i.segment);
+  }
+  i.pad0 = 0u;
+  i.pad1 = 0u;
+  i.pad2 = 0u;
+  return i;
+}
+
 /* Smooth normals (morph/smooth_normals.h and shaders/normals.comp): a face's
  * contribution is its cross product (twice its area times its unit normal);
  * the vertex normal is the normalised sum, or 0 where the sum is 0. */
@@ -260,6 +313,7 @@ MORPH_FN vec3 morphFinishNormal(vec3 sum) {
 
 #ifdef __cplusplus
 static_assert(sizeof(MorphArcRecord) == 32, "the record must match std430: two vec4");
+static_assert(sizeof(MorphPlanEntry) == 32 && sizeof(MorphInstance) == 32, "std430: eight scalars");
 }  // namespace gpu
 }  // namespace morph
 #endif

@@ -84,6 +84,7 @@
 #include "morph/morph.h"
 #include "morph/mesh.h"
 #include "morph/plan.h"
+#include "morph/plan_layout.h"
 #include "morph/status.h"
 
 namespace morph::vk {
@@ -211,6 +212,49 @@ class GpuPlan {
   std::unique_ptr<DeviceBlock> block_;  // parts: records, axes, targets, initial (with baselines)
 };
 
+/// Several plans in device memory together, for Evaluator::cmdEvaluateInstances
+/// (a crowd: many instances of a few plans, each at its own t, in one
+/// dispatch): their records and axis words plan after plan (a keyed plan's K
+/// segments each), their targets, and a directory of one
+/// morph/plan_layout.h MorphPlanEntry per plan (where its records and targets
+/// begin, its vertex count, segments and method), in one buffer and one
+/// allocation placed as a GpuPlan is (staged() and cmdUpload alike). Created
+/// by Evaluator::upload (the PlanRef overload); owns its buffers and memory;
+/// must not outlive the Evaluator that made it.
+class GpuPlanSet {
+ public:
+  ~GpuPlanSet();
+  GpuPlanSet(const GpuPlanSet&) = delete;
+  GpuPlanSet& operator=(const GpuPlanSet&) = delete;
+  /// Plans in the set (the directory's entries): an instance names one by
+  /// its index in the vector given to upload.
+  uint32_t planCount() const { return uint32_t(entries_.size()); }
+  /// Plan `i`'s directory entry (as the shader reads it).
+  const gpu::MorphPlanEntry& entry(uint32_t i) const { return entries_[i]; }
+  /// The largest vertex count of the set's plans: the width of the
+  /// instance dispatch (see cmdEvaluateInstances).
+  uint32_t maxVertexCount() const { return max_vertices_; }
+  /// As GpuPlan::staged.
+  bool staged() const;
+  /// As GpuPlan::releaseStaging.
+  void releaseStaging();
+
+ private:
+  friend class Evaluator;
+  GpuPlanSet() = default;
+  const Evaluator* owner_ = nullptr;
+  std::vector<gpu::MorphPlanEntry> entries_;
+  uint32_t max_vertices_ = 0;
+  std::unique_ptr<DeviceBlock> block_;  // parts: records, axes, targets, directory
+};
+
+/// One plan of a GpuPlanSet and the evaluation it is evaluated with
+/// (Morph::plan() and Morph::evaluation()).
+struct PlanRef {
+  const Plan* plan = nullptr;
+  Evaluation method = Evaluation::Uniform;
+};
+
 /// The compute pipelines on a borrowed device.
 class Evaluator {
  public:
@@ -280,6 +324,70 @@ class Evaluator {
   /// 100 vertices of stride 32 (3180 bytes)", …).
   Status checkLayout(const VertexBufferLayout& layout, uint32_t vertex_count, bool normals = false) const;
 
+  /// Copies several plans into one new device buffer as a GpuPlanSet, for
+  /// cmdEvaluateInstances (mapped, or staged for cmdUpload, as upload does
+  /// one plan). Fails, naming the device, on an empty list or a null plan, a
+  /// plan of several segments not evaluated as Keyed, records past one storage-buffer binding
+  /// (maxStorageBufferRange: on lavapipe 128 MiB, 4 million records of all
+  /// the plans' segments together) or past 2^32 − 1 vertices, and on an
+  /// allocation the device refuses.
+  Status upload(const std::vector<PlanRef>& plans, std::unique_ptr<GpuPlanSet>* out) const;
+  /// The staged copy of a plan set, as cmdUpload does a plan's.
+  void cmdUpload(VkCommandBuffer cmd, const GpuPlanSet& set) const;
+
+  /// Records the copy of `count` instances (morph/plan_layout.h
+  /// MorphInstance, 32 bytes each; morphInstanceAt makes one) into the host's
+  /// instance table at `table` + `offset` (a multiple of 4; the buffer with
+  /// VK_BUFFER_USAGE_TRANSFER_DST_BIT) by vkCmdUpdateBuffer, in pieces of
+  /// 65536 bytes, into `cmd` (the caller's array may be reused at once), with
+  /// a barrier before, from COMPUTE_SHADER / SHADER_READ to TRANSFER /
+  /// TRANSFER_WRITE (an earlier frame's dispatch has read the table), and
+  /// one after, from TRANSFER / TRANSFER_WRITE to COMPUTE_SHADER / SHADER_READ
+  /// (the following cmdEvaluateInstances reads the new one). A host that
+  /// writes the table itself (a mapping, or a compute pass of its own: the
+  /// table is a plain storage buffer) makes its writes visible to
+  /// COMPUTE_SHADER / SHADER_READ instead.
+  void cmdUpdateInstances(VkCommandBuffer cmd, VkBuffer table, VkDeviceSize offset,
+                          const gpu::MorphInstance* instances, uint32_t count) const;
+
+  /// Records the evaluation of `instance_count` instances in one call: the
+  /// instance table at `table` + `table_offset` (a multiple of
+  /// minStorageBufferOffsetAlignment, the buffer with
+  /// VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) holds one MorphInstance each: which
+  /// plan of `set`, its t (and for keyed plans the segment and local time of
+  /// morphInstanceAt), and the vertex of `out` (morph/vk/vertex_layout.h)
+  /// where its vertex 0 goes; instance i writes its plan's vertexCount
+  /// vertices from there, the positions as cmdEvaluate's layout overload
+  /// writes them (the same values bit for bit). One dispatch of
+  /// ⌈set.maxVertexCount() / 64⌉ × instance_count workgroups (a workgroup row
+  /// per instance; split past maxComputeWorkGroupCount), whatever the plans'
+  /// methods. The kernel checks what the table holds: an instance of a plan
+  /// past the set, and vertices past the end of `out`, are not written, and
+  /// a segment past its plan's last is clamped; instances whose ranges
+  /// overlap write the same bytes in no defined order. Synchronisation: the
+  /// table must be visible to COMPUTE_SHADER reads (cmdUpdateInstances
+  /// leaves it so); on `out` the call records the two barriers of
+  /// cmdEvaluate's layout overload on the range of the vertices that fit in
+  /// out.size.
+  /// Fails, recording nothing, where checkLayout(out, 1) fails, out.size
+  /// exceeds one storage-buffer binding, or table_offset is not aligned.
+  /// 0 instances record nothing.
+  Status cmdEvaluateInstances(VkCommandBuffer cmd, const GpuPlanSet& set, VkBuffer table, VkDeviceSize table_offset,
+                              uint32_t instance_count, const VertexBufferLayout& out) const;
+
+  /// The same, the workgroup counts read by vkCmdDispatchIndirect from a
+  /// VkDispatchIndirectCommand at `indirect` + `indirect_offset` (a multiple
+  /// of 4; the buffer with VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT) that the host
+  /// or its compute pass writes: x = ⌈the largest vertex count used / 64⌉,
+  /// y = the instances to evaluate, z = 1, each within
+  /// maxComputeWorkGroupCount. The table binding holds `max_instances`
+  /// records (rows past it do nothing). The command must be visible to
+  /// DRAW_INDIRECT / INDIRECT_COMMAND_READ before the call (the host's
+  /// barrier, or a submission after its host write).
+  Status cmdEvaluateInstancesIndirect(VkCommandBuffer cmd, const GpuPlanSet& set, VkBuffer table,
+                                      VkDeviceSize table_offset, uint32_t max_instances, VkBuffer indirect,
+                                      VkDeviceSize indirect_offset, const VertexBufferLayout& out) const;
+
   /// Copies a mesh's triangles and its vertex → face lists to the device, for
   /// cmdNormals, as upload does a plan (mapped, or staged for cmdUpload).
   /// Fails like upload, or when a buffer would exceed the
@@ -334,7 +442,11 @@ class Evaluator {
  private:
   friend class GpuPlan;
   friend class GpuTopology;
+  friend class GpuPlanSet;
   struct OutputWords;  // evaluator_impl.h
+  struct InstanceCall;  // instances.cpp
+  Status recordInstances(VkCommandBuffer cmd, const GpuPlanSet& set, const InstanceCall& call,
+                         const VertexBufferLayout& out) const;
   void recordEvaluation(VkCommandBuffer cmd, const GpuPlan& plan, float t, Evaluation method, Kernel kernel,
                         const OutputWords& out) const;
   friend class RigEvaluator;  // morph/vk/rig.h: a sibling on the same borrowed device

@@ -9,11 +9,15 @@
  *   binding 3  writeonly vec4 positions[]          (the output: xyz, w = 1)
  * The lerp baseline kernel reads vec4 initial positions at binding 0 and vec4
  * targets at binding 2; the copy kernel copies binding 0 (as vec4) to binding 3.
- * The strided kernels (arc_strided.comp) declare binding 3
+ * The strided kernels (arc_strided.comp, arc_instances.comp) declare binding 3
  * as float words[] instead and write each vertex's position at word
  * out_word + vertex·out_stride (out_components = 3: xyz; 4: xyz, w = 1) of it
  * (morph/vk/vertex_layout.h: an interleaved vertex buffer).
-
+ *
+ * The instance kernel (arc_instances.comp) binds the evaluation's four and:
+ *   binding 4  readonly  MorphPlanEntry plans[]    (the plan set's directory)
+ *   binding 5  readonly  MorphInstance instances[] (the host's instance table)
+ * with InstancePushConstants; one workgroup row (gl_WorkGroupID.y) per instance.
  */
 #ifndef MORPH_VK_GPU_INTERFACE_H
 #define MORPH_VK_GPU_INTERFACE_H
@@ -24,6 +28,8 @@
 #define MORPH_BINDING_AXES 1
 #define MORPH_BINDING_TARGETS 2
 #define MORPH_BINDING_OUTPUT 3
+#define MORPH_BINDING_PLANS 4
+#define MORPH_BINDING_INSTANCES 5
 
 /* Descriptor set 0 of the normals pipeline:
  *   binding 0  readonly  vec4 positions[]   (the evaluation's output)
@@ -67,7 +73,34 @@ struct PushConstants {
 };
 static_assert(sizeof(PushConstants) == 48, "push constants must match the GLSL block");
 
+/// Push constants of the instance kernel (48 bytes).
+struct InstancePushConstants {
+  uint32_t first_instance = 0;  ///< instance of workgroup row 0 (dispatches are split past the limits)
+  uint32_t instance_count = 0;  ///< instances in the table binding: rows past it do nothing
+  uint32_t first_vertex = 0;    ///< vertex of workgroup column 0
+  uint32_t plan_count = 0;      ///< entries of the plan directory: instances of other plans do nothing
+  uint32_t out_word = 0, out_stride = 4, out_components = 4;
+  uint32_t out_vertices = 0;    ///< vertices the output binding holds: vertices past it are not written
+  uint32_t pad[4] = {0, 0, 0, 0};
+};
+static_assert(sizeof(InstancePushConstants) == 48, "push constants must match the GLSL block");
 }  // namespace morph::vk
+#elif defined(MORPH_INSTANCE_PUSH)
+/* The instance kernel's block (a stage has one push-constant block). */
+layout(push_constant) uniform MorphInstancePush {
+  uint first_instance;
+  uint instance_count;
+  uint first_vertex;
+  uint plan_count;
+  uint out_word;
+  uint out_stride;
+  uint out_components;
+  uint out_vertices;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+  uint pad3;
+} ipc;
 #else
 layout(push_constant) uniform MorphPush {
   float t;

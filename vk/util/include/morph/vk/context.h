@@ -75,7 +75,7 @@ class Context {
   Status finishUpload(const RigEvaluator& evaluator, GpuRig* rig);
 
   /// A host-visible, host-coherent buffer, mapped, usable as a storage,
-  /// vertex or index buffer and as a transfer source or destination
+  /// vertex, index or indirect buffer and as a transfer source or destination
   /// (createBuffer and mapBuffer of morph/vk/resources.h; their messages on
   /// failure, *out then left untouched).
   Status createHostBuffer(VkDeviceSize size, HostBuffer* out);
