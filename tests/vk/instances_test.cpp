@@ -98,7 +98,7 @@ class Instances : public test::ValidatedGpuTest {
         s = ev.cmdEvaluateInstances(cmd, set, t.buffer, 0, uint32_t(table.size()), l);
         return;
       }
-      const VkDispatchIndirectCommand dispatch{(set.maxVertexCount() + 63) / 64, uint32_t(table.size()), 1};
+      const VkDispatchIndirectCommand dispatch{(set.maxVertexCount() + 255) / 256, uint32_t(table.size()), 1};
       vkCmdUpdateBuffer(cmd, cmd_buffer.buffer, 0, sizeof dispatch, &dispatch);
       VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
       b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -169,7 +169,7 @@ TEST_F(Instances, EachInstanceIsItsPlanAtItsOwnTime) {
 TEST_F(Instances, IndirectSplitAndDescriptorSetDispatchesGiveTheSameFrame) {
   if (!context_) return;
   vk::EmbedCreateInfo info = context_->embedInfo();
-  info.max_workgroups_per_dispatch = 4;  // 21 columns and 22 rows: 6 × 6 dispatches
+  info.max_workgroups_per_dispatch = 4;  // 6 columns (256 vertices each) and 22 rows: 2 × 6 dispatches
   std::unique_ptr<vk::Evaluator> split, sets;
   ASSERT_TRUE(vk::Evaluator::create(info, &split).ok());
   info = context_->embedInfo();

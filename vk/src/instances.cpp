@@ -175,11 +175,11 @@ Status Evaluator::recordInstances(VkCommandBuffer cmd, const GpuPlanSet& set, co
     } else {
       // Columns of vertices past maxComputeWorkGroupCount[0] workgroups, rows
       // of instances past [1]: several dispatches, each told its first.
-      const uint64_t columns = (uint64_t(set.max_vertices_) + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE;
+      const uint64_t columns = (uint64_t(set.max_vertices_) + MORPH_INSTANCE_COLUMN - 1) / MORPH_INSTANCE_COLUMN;
       const uint64_t max_rows = std::min<uint64_t>(m.properties.limits.maxComputeWorkGroupCount[1], m.max_groups);
       for (uint64_t col = 0; col < columns; col += m.max_groups)
         for (uint64_t row = 0; row < call.instances; row += max_rows) {
-          pc.first_vertex = uint32_t(col * MORPH_WORKGROUP_SIZE);
+          pc.first_vertex = uint32_t(col * MORPH_INSTANCE_COLUMN);
           pc.first_instance = uint32_t(row);
           push();
           m.vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(m.max_groups, columns - col)),

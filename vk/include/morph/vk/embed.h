@@ -359,9 +359,10 @@ class Evaluator {
   /// where its vertex 0 goes; instance i writes its plan's vertexCount
   /// vertices from there, the positions as cmdEvaluate's layout overload
   /// writes them (the same values bit for bit). One dispatch of
-  /// ⌈set.maxVertexCount() / 64⌉ × instance_count workgroups (a workgroup row
-  /// per instance; split past maxComputeWorkGroupCount), whatever the plans'
-  /// methods. The kernel checks what the table holds: an instance of a plan
+  /// ⌈set.maxVertexCount() / 256⌉ × instance_count workgroups of 64 (a
+  /// workgroup row per instance, each invocation 4 vertices 64 apart; split
+  /// past maxComputeWorkGroupCount), whatever the plans' methods. The table
+  /// and the plan set must not overlap the output range. The kernel checks what the table holds: an instance of a plan
   /// past the set, and vertices past the end of `out`, are not written, and
   /// a segment past its plan's last is clamped; instances whose ranges
   /// overlap write the same bytes in no defined order. Synchronisation: the
@@ -378,7 +379,7 @@ class Evaluator {
   /// The same, the workgroup counts read by vkCmdDispatchIndirect from a
   /// VkDispatchIndirectCommand at `indirect` + `indirect_offset` (a multiple
   /// of 4; the buffer with VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT) that the host
-  /// or its compute pass writes: x = ⌈the largest vertex count used / 64⌉,
+  /// or its compute pass writes: x = ⌈the largest vertex count used / 256⌉,
   /// y = the instances to evaluate, z = 1, each within
   /// maxComputeWorkGroupCount. The table binding holds `max_instances`
   /// records (rows past it do nothing). The command must be visible to

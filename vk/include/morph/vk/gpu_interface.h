@@ -23,6 +23,12 @@
 #define MORPH_VK_GPU_INTERFACE_H
 
 #define MORPH_WORKGROUP_SIZE 64
+/* The instance kernel: a row of workgroups of MORPH_WORKGROUP_SIZE per
+ * instance, each invocation evaluating MORPH_INSTANCE_VERTICES_PER_INVOCATION
+ * vertices MORPH_WORKGROUP_SIZE apart (its instance and plan entry read once
+ * for them): a workgroup covers MORPH_INSTANCE_COLUMN vertices. */
+#define MORPH_INSTANCE_VERTICES_PER_INVOCATION 4
+#define MORPH_INSTANCE_COLUMN (MORPH_WORKGROUP_SIZE * MORPH_INSTANCE_VERTICES_PER_INVOCATION)
 
 #define MORPH_BINDING_RECORDS 0
 #define MORPH_BINDING_AXES 1
