@@ -2,7 +2,7 @@
 # The GPU check: what to run, once, on a machine with a real GPU (the device
 # machine of /work/.library/device, or your own). In a few minutes it records
 # what no CI machine here can: the conformance suite with validation on, the
-# kernels' frame times (arc, keyed, lerp, copy) and one picture, all from the
+# kernels' frame times (arc, keyed, lerp, copy, interleaved, instances) and one picture, all from the
 # device the standalone context prefers (a discrete GPU when there is one;
 # MORPH_DEVICE or --vk-device choose another).
 #
@@ -13,7 +13,8 @@
 #   device.txt        the device and driver the run used (and vulkaninfo --summary)
 #   gpu-tests.txt     ctest -L gpu with MORPH_REQUIRE_GPU=1 (validation layers on)
 #   conformance.json  morph conformance --cases tests/cases --validation
-#   bench.json/.csv   morph bench (MORPH_GPU_CHECK_SIZES, default 1M and 4M vertices)
+#   bench.json/.csv   morph bench (MORPH_GPU_CHECK_SIZES, default 1M and 4M vertices; the
+#                     instance kernel: 1,000 characters of 1k and of 10k vertices)
 #   limb.png          morph render of the demo's folded limb on the GPU
 # Exit status: 0 when every step passed, else 1 (the steps after a failure still run).
 set -uo pipefail
@@ -38,7 +39,8 @@ morph=$build/tools/morph
   command -v vulkaninfo >/dev/null && vulkaninfo --summary 2>/dev/null; } > "$out/device.txt"
 step "gpu tests" bash -c "MORPH_REQUIRE_GPU=1 ctest --test-dir '$build' -L gpu -j4 --output-on-failure > '$out/gpu-tests.txt' 2>&1"
 step conformance "$morph" conformance --cases "$root/tests/cases" --validation --json "$out/conformance.json"
-step bench "$morph" bench --sizes "$sizes" --no-face --json "$out/bench.json" --csv "$out/bench.csv"
+step bench "$morph" bench --sizes "$sizes" --no-face --instances 1000 --instance-vertices 1000,10000 \
+  --json "$out/bench.json" --csv "$out/bench.csv"
 "$morph" demo -o "$out/demo" -q >/dev/null 2>&1
 # The demo's linear frames 0 and 29 are its limb's inputs, bit for bit.
 step render "$morph" render "$out/demo/limb/linear/frame_0000.obj" "$out/demo/limb/linear/frame_0029.obj" -o "$out/limb.png" \

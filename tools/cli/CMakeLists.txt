@@ -1,7 +1,7 @@
 # The morph command: each subcommand parses its options, makes a Morph
 # (morph/morph.h), loops over frames and writes.
 add_executable(morph morph.cpp run.cpp morph_pair.cpp run_report.cpp demo.cpp output.cpp interrupt.cpp
-  progress.cpp bench.cpp bench_timing.cpp bench_inputs.cpp bench_plans.cpp bench_rig.cpp bench_report.cpp
+  progress.cpp bench.cpp bench_timing.cpp bench_inputs.cpp bench_plans.cpp bench_instances.cpp bench_rig.cpp bench_report.cpp
   conformance.cpp plot.cpp render.cpp quality.cpp rig.cpp options.cpp)
 target_sources(morph PRIVATE output_commit.cpp)  # how every output reaches the disk (docs/outputs.md)
 target_link_libraries(morph PRIVATE morph_pictures morph_report morph_shapes morph_io morph_engine morph_vk_util

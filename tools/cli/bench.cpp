@@ -11,6 +11,11 @@
 //     (one core);
 // and, once, the fixed per-frame overhead: the wall clock of a whole
 // record + submit + wait of the arc kernel at 1 and 1,000 vertices.
+// Per size also arc-interleaved: the uniform arcs into a vertex buffer of
+// stride 32 (float3 positions at byte 0, morph/vk/vertex_layout.h), against
+// arc-uniform's vec4. Then the instance kernel: a crowd of --instances
+// characters of --instance-vertices each (bench_instances.cpp) in one call,
+// against one call per character and one dispatch of all their vertices.
 //
 // Bytes moved per vertex per frame (the GB/s figures): arc 36 read (the
 // 32-byte record + the 4-byte axis word, morph/plan_layout.h) + 16 written;
@@ -63,6 +68,15 @@ int checkOptions(const BenchOptions& o) {
     std::fprintf(stderr, "morph bench: --warmup must not be negative (got %d)\n", o.warmup);
     return 2;
   }
+  if (o.instances > 100000) {
+    std::fprintf(stderr, "morph bench: --instances must be between 0 and 100000 (got %zu)\n", o.instances);
+    return 2;
+  }
+  for (size_t n : o.instance_vertices)
+    if (n < 1 || n > 1000000) {
+      std::fprintf(stderr, "morph bench: --instance-vertices must be between 1 and 1000000 (got %zu)\n", n);
+      return 2;
+    }
   for (size_t n : o.sizes)
     if (n < 1 || n > 500000000) {
       std::fprintf(stderr, "morph bench: --sizes must be between 1 and 500000000 vertices (got %zu)\n", n);
@@ -159,6 +173,12 @@ void registerBench(CLI::App& app, int* exit_code) {
                 "time the rig kernels instead (morph/vk/rig.h): arc against linear rig, 55 targets at the face "
                 "rig's size (the ICT face kit if found) and at --rig-vertices");
   cmd->add_option("--rig-vertices", o->rig_vertices, "with --rig: vertices of the generated rig")->capture_default_str();
+  cmd->add_option("--instances", o->instances,
+                  "characters of the instance kernel's crowd, each at its own t, in one call (0: skip it)")
+      ->capture_default_str();
+  cmd->add_option("--instance-vertices", o->instance_vertices, "vertices of each character of the crowd")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->callback([o, exit_code] { *exit_code = run(*o); });
 }
 

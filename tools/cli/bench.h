@@ -6,6 +6,7 @@
 //                     and the statistics of the samples
 //   bench_inputs.cpp  the meshes and rigs timed
 //   bench_plans.cpp   the plan kernels' runs (arc, lerp, copy, CPU; overhead)
+//   bench_instances.cpp  the instance kernel's runs (a crowd in one call)
 //   bench_rig.cpp     the rig kernels' runs (`morph bench --rig`)
 //   bench_report.cpp  the table on stdout, the JSON and the CSV
 //
@@ -39,6 +40,12 @@ constexpr size_t kTargetVertices = 1000000;
 constexpr double kArcOverLerpMax = 1.25;
 constexpr double kArcOverCopyMin = 0.85;
 constexpr double kKeyedOverUniformMax = 1.1;  // issue 12: the keyed kernel's time
+constexpr double kInterleavedOverVec4Max = 1.1;   // issue 15: interleaved output against vec4
+constexpr double kInstancesOverSeparateMax = 0.5; // issue 15: one instance call against N calls (lavapipe)
+constexpr double kInstancesOverSingleMax = 1.3;   // issue 15: against one N·V-vertex dispatch (a GPU)
+/// The vertex layout of the interleaved kernels: float3 position at byte 0
+/// of 32 (a normal and a UV after it, left alone).
+constexpr uint32_t kInterleavedStride = 32;
 
 /// The targets of the generated rig.
 constexpr size_t kRigTargets = 55;
@@ -54,6 +61,8 @@ struct BenchOptions {
   bool quiet = false;
   bool rig = false;              // --rig: the rig kernels instead (runRigBench)
   size_t rig_vertices = 500000;  // --rig-vertices: the generated rig's size
+  size_t instances = 1000;       // --instances: characters of the instance kernel's crowd
+  std::vector<size_t> instance_vertices{1000};  // --instance-vertices: each one's vertices
 };
 
 // ---------------------------------------------------------------- results
@@ -80,6 +89,7 @@ struct MeshResult {
   double arc_over_lerp = 0;      // time of arc-uniform / time of lerp
   double arc_over_copy_gbs = 0;  // GB/s of arc-uniform / GB/s of copy
   double keyed_over_uniform = 0; // time of arc-keyed / time of arc-uniform
+  double interleaved_over_uniform = 0;  // time of arc-interleaved / time of arc-uniform (vec4)
 
   /// The kernel named `k`, or null.
   const KernelResult* find(const std::string& k) const;
@@ -93,8 +103,20 @@ struct OverheadResult {
 
 struct Targets {
   bool any = false;  // some size ≥ 1M was measured
-  bool arc_vs_lerp = true, arc_vs_copy = true, keyed_vs_uniform = true;
-  double worst_arc_vs_lerp = 0, worst_arc_vs_copy = 1e300, worst_keyed_vs_uniform = 0;
+  bool arc_vs_lerp = true, arc_vs_copy = true, keyed_vs_uniform = true, interleaved_vs_vec4 = true;
+  double worst_arc_vs_lerp = 0, worst_arc_vs_copy = 1e300, worst_keyed_vs_uniform = 0, worst_interleaved_vs_vec4 = 0;
+};
+
+/// A crowd of `instances` characters of one plan of `vertices` vertices, each
+/// at its own t, into one interleaved vertex buffer, timed three ways
+/// (bench_instances.cpp).
+struct InstanceResult {
+  size_t instances = 0, requested = 0, vertices = 0;  // vertices per instance
+  KernelResult instanced;  // cmdUpdateInstances + one cmdEvaluateInstances
+  KernelResult separate;   // one cmdEvaluate (layout overload) per instance, its barriers each
+  KernelResult single;     // one cmdEvaluate of a plan of instances · vertices vertices
+  double over_separate = 0, over_single = 0;  // time of instanced / time of separate, of single
+  std::string skipped;     // why this size was not run, or ""
 };
 
 /// The device as the plan report describes it.
@@ -112,6 +134,7 @@ struct PlanBench {
   DeviceReport device;
   std::vector<MeshResult> meshes;
   std::vector<OverheadResult> overheads;
+  std::vector<InstanceResult> instances;
   std::string face_dir;  // empty: no face rig
   Targets targets;
 };
@@ -244,6 +267,14 @@ Status runPlanBench(const BenchOptions& o, vk::Context* c, const vk::Evaluator& 
 
 /// Whether each target is met at the sizes of ≥ kTargetVertices vertices.
 Targets checkTargets(const std::vector<MeshResult>& results);
+
+// ---------------------------------------------------------------- bench_instances.cpp
+
+/// The instance kernel against separate calls and one large dispatch, for
+/// o.instances characters of each size of o.instance_vertices (see
+/// InstanceResult), into *out. Progress on stderr unless o.quiet.
+Status runInstanceBench(const BenchOptions& o, vk::Context* c, const vk::Evaluator& e, TimestampTimer* timer,
+                        std::vector<InstanceResult>* out);
 
 // ---------------------------------------------------------------- bench_rig.cpp
 

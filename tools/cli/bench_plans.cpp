@@ -37,16 +37,23 @@ constexpr KernelSpec kSpecs[] = {
 };
 constexpr size_t kGpuKernels = sizeof kSpecs / sizeof kSpecs[0];
 
-// The results of kSpecs, then of the CPU reference (one core), without samples.
+constexpr size_t kInterleaved = kGpuKernels, kCpu = kGpuKernels + 1;  // the results after kSpecs'
+
+// The results of kSpecs, then of arc-interleaved (the uniform arcs into a
+// vertex buffer of stride kInterleavedStride, float3 positions at byte 0)
+// and of the CPU reference (one core), without samples.
 std::vector<KernelResult> emptyResults() {
-  std::vector<KernelResult> rs(kGpuKernels + 1);
+  std::vector<KernelResult> rs(kGpuKernels + 2);
   for (size_t i = 0; i < kGpuKernels; ++i) {
     rs[i].kernel = kSpecs[i].name;
     rs[i].clock = "gpu-timestamp";
     rs[i].bytes_read = kSpecs[i].read;
     rs[i].bytes_written = kOutputBytes;
   }
-  KernelResult& cpu = rs[kGpuKernels];
+  rs[kInterleaved] = rs[0];
+  rs[kInterleaved].kernel = "arc-interleaved";
+  rs[kInterleaved].bytes_written = 12;
+  KernelResult& cpu = rs[kCpu];
   cpu.kernel = "cpu-uniform";
   cpu.clock = "cpu-chrono";
   cpu.bytes_read = kRecordBytes + kAxisBytes;
@@ -91,11 +98,16 @@ class Bench {
     if (Status s = e_->upload(keyedBenchPlan(plan), &keyed); !s) return s;
     if (Status s = c_->finishUpload(*e_, gpu.get()); !s) return s;
     if (Status s = c_->finishUpload(*e_, keyed.get()); !s) return s;
-    if (Status s = output_.create(VkDeviceSize(n) * kOutputBytes); !s) return s;
+    if (Status s = output_.create(VkDeviceSize(n) * kInterleavedStride); !s) return s;
+    vk::VertexBufferLayout interleaved;
+    interleaved.buffer = output_.buffer();
+    interleaved.size = VkDeviceSize(n) * kInterleavedStride;
+    interleaved.stride = kInterleavedStride;
+    interleaved.position_components = 3;
     // Frame by frame, every kernel once (one submit each), then the CPU
     // reference: a slow spell of a shared machine hits them all alike.
     std::vector<KernelResult> rs = emptyResults();
-    KernelResult& cpu = rs[kGpuKernels];
+    KernelResult& cpu = rs[kCpu];
     std::vector<glm::vec3> positions(n);
     for (int k = 0; k < o_.warmup + o_.frames; ++k) {
       const float t = frameT(k);
@@ -109,9 +121,15 @@ class Bench {
         if (!s) return s;
         if (k >= o_.warmup) rs[i].samples_ms.push_back(ms);
       }
+      double ms = 0;
+      Status recorded;
+      Status s = timer_->time(
+          [&](VkCommandBuffer cmd) { recorded = e_->cmdEvaluate(cmd, *gpu, t, Evaluation::Uniform, interleaved); }, &ms);
+      if (!s || !recorded) return s ? recorded : s;
+      if (k >= o_.warmup) rs[kInterleaved].samples_ms.push_back(ms);
       const auto t0 = std::chrono::steady_clock::now();
       evaluate(plan, t, Evaluation::Uniform, positions.data());
-      const double ms = msSince(t0);
+      ms = msSince(t0);
       if (k >= o_.warmup) cpu.samples_ms.push_back(ms);
     }
     volatile float sink = positions.empty() ? 0.0f : positions[n / 2].x;
@@ -131,6 +149,7 @@ class Bench {
     if (copy->gb_per_s > 0) out->arc_over_copy_gbs = arc->gb_per_s / copy->gb_per_s;
     const KernelResult* arc_keyed = out->find("arc-keyed");
     if (arc->stats.median > 0) out->keyed_over_uniform = arc_keyed->stats.median / arc->stats.median;
+    if (arc->stats.median > 0) out->interleaved_over_uniform = out->find("arc-interleaved")->stats.median / arc->stats.median;
     return Status::success();
   }
 
@@ -242,7 +261,7 @@ Status runPlanBench(const BenchOptions& o, vk::Context* c, const vk::Evaluator& 
     out->meshes.push_back(std::move(r));
   }
   out->targets = checkTargets(out->meshes);
-  return Status::success();
+  return runInstanceBench(o, c, e, timer, &out->instances);
 }
 
 Targets checkTargets(const std::vector<MeshResult>& results) {
@@ -256,6 +275,8 @@ Targets checkTargets(const std::vector<MeshResult>& results) {
     t.arc_vs_copy = t.arc_vs_copy && r.arc_over_copy_gbs >= kArcOverCopyMin;
     t.worst_keyed_vs_uniform = std::max(t.worst_keyed_vs_uniform, r.keyed_over_uniform);
     t.keyed_vs_uniform = t.keyed_vs_uniform && r.keyed_over_uniform <= kKeyedOverUniformMax;
+    t.worst_interleaved_vs_vec4 = std::max(t.worst_interleaved_vs_vec4, r.interleaved_over_uniform);
+    t.interleaved_vs_vec4 = t.interleaved_vs_vec4 && r.interleaved_over_uniform <= kInterleavedOverVec4Max;
   }
   return t;
 }

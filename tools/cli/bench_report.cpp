@@ -76,9 +76,52 @@ J meshesJson(const std::vector<MeshResult>& results) {
                       {"kernels", std::move(kernels)},
                       {"arc_uniform_over_lerp_time", r.arc_over_lerp},
                       {"arc_uniform_over_copy_gb_per_s", r.arc_over_copy_gbs},
-                      {"arc_keyed_over_arc_uniform_time", r.keyed_over_uniform}});
+                      {"arc_keyed_over_arc_uniform_time", r.keyed_over_uniform},
+                      {"arc_interleaved_over_arc_uniform_time", r.interleaved_over_uniform}});
   }
   return meshes;
+}
+
+// The "instances" array of the plan report.
+J instancesJson(const std::vector<InstanceResult>& results) {
+  J all = J::array();
+  for (const InstanceResult& r : results) {
+    J j = {{"instances", r.instances}, {"requested_vertices_per_instance", r.requested},
+           {"vertices_per_instance", r.vertices}};
+    if (!r.skipped.empty()) {
+      j["skipped"] = r.skipped;
+      all.push_back(std::move(j));
+      continue;
+    }
+    for (const KernelResult* k : {&r.instanced, &r.separate, &r.single}) {
+      J kj = {{"clock", k->clock}};
+      addStats(&kj, k->stats);
+      kj["mvertices_per_s"] = k->mvertices_per_s;
+      kj["samples_ms"] = k->samples_ms;
+      j[k->kernel] = std::move(kj);
+    }
+    j["instances_over_separate_calls_time"] = r.over_separate;
+    j["instances_over_one_dispatch_time"] = r.over_single;
+    all.push_back(std::move(j));
+  }
+  return all;
+}
+
+// The instance kernel's lines of the table on stdout.
+void printInstances(const std::vector<InstanceResult>& results, bool cpu) {
+  for (const InstanceResult& r : results) {
+    if (!r.skipped.empty()) {
+      std::printf("instances %zu x %zu vertices: skipped (%s)\n", r.instances, r.vertices, r.skipped.c_str());
+      continue;
+    }
+    std::printf("instances %zu x %zu vertices, median ms: one instance call %.3f, %zu separate calls %.3f, one "
+                "dispatch of %zu vertices %.3f; instances / separate %.2fx%s; instances / one dispatch %.2fx%s\n",
+                r.instances, r.vertices, r.instanced.stats.median, r.instances, r.separate.stats.median,
+                r.instances * r.vertices, r.single.stats.median, r.over_separate,
+                cpu ? (r.over_separate <= kInstancesOverSeparateMax ? " (<= 0.5x: met)" : " (<= 0.5x: NOT met)") : "",
+                r.over_single,
+                cpu ? "" : (r.over_single <= kInstancesOverSingleMax ? " (<= 1.3x: met)" : " (<= 1.3x: NOT met)"));
+  }
 }
 
 }  // namespace
@@ -94,11 +137,11 @@ void printPlans(const BenchOptions& o, const PlanBench& b) {
   std::printf("bytes per vertex per frame: arc %u read (plan record %u + axis word %u) + %u written; "
               "lerp 32 + 16; copy 16 + 16; cpu 36 + 12\n",
               kRecordBytes + kAxisBytes, kRecordBytes, kAxisBytes, kOutputBytes);
-  std::printf("\n%-13s %9s %-12s %9s %9s %9s %9s %9s %8s\n", "mesh", "vertices", "kernel", "min ms", "median ms",
+  std::printf("\n%-13s %9s %-15s %9s %9s %9s %9s %9s %8s\n", "mesh", "vertices", "kernel", "min ms", "median ms",
               "p95 ms", "max ms", "Mvert/s", "GB/s");
   for (const MeshResult& r : b.meshes)
     for (const KernelResult& k : r.kernels)
-      std::printf("%-13s %9zu %-12s %9.3f %9.3f %9.3f %9.3f %9.1f %8.2f\n", r.mesh.c_str(), r.vertices,
+      std::printf("%-13s %9zu %-15s %9.3f %9.3f %9.3f %9.3f %9.1f %8.2f\n", r.mesh.c_str(), r.vertices,
                   k.kernel.c_str(), k.stats.min, k.stats.median, k.stats.p95, k.stats.max, k.mvertices_per_s,
                   k.gb_per_s);
   std::printf("\n");
@@ -115,6 +158,14 @@ void printPlans(const BenchOptions& o, const PlanBench& b) {
                 r.vertices >= kTargetVertices
                     ? (r.keyed_over_uniform <= kKeyedOverUniformMax ? " (<= 1.1x: met)" : " (<= 1.1x: NOT met)")
                     : "");
+  for (const MeshResult& r : b.meshes)
+    std::printf("%s %zu vertices: arc-interleaved (stride %u, float3) / arc-uniform (vec4) time %.2fx%s\n",
+                r.mesh.c_str(), r.vertices, kInterleavedStride, r.interleaved_over_uniform,
+                r.vertices >= kTargetVertices ? (r.interleaved_over_uniform <= kInterleavedOverVec4Max
+                                                     ? " (<= 1.1x: met)"
+                                                     : " (<= 1.1x: NOT met)")
+                                              : "");
+  printInstances(b.instances, d.cpu);
   for (const OverheadResult& r : b.overheads)
     std::printf("overhead: record + submit + wait of the arc kernel, %zu vertex(es), wall clock: min %.3f, median %.3f, "
                 "p95 %.3f, max %.3f ms\n",
@@ -126,8 +177,10 @@ void printPlans(const BenchOptions& o, const PlanBench& b) {
                 t.arc_vs_lerp ? "met" : "NOT met", t.worst_arc_vs_lerp, t.arc_vs_copy ? "met" : "NOT met",
                 100.0 * t.worst_arc_vs_copy);
   if (t.any)
-    std::printf("target at >= 1M vertices: arc-keyed <= 1.1x arc-uniform time: %s (worst %.2fx)\n",
-                t.keyed_vs_uniform ? "met" : "NOT met", t.worst_keyed_vs_uniform);
+    std::printf("targets at >= 1M vertices: arc-keyed <= 1.1x arc-uniform time: %s (worst %.2fx); "
+                "arc-interleaved <= 1.1x arc-uniform time: %s (worst %.2fx)\n",
+                t.keyed_vs_uniform ? "met" : "NOT met", t.worst_keyed_vs_uniform,
+                t.interleaved_vs_vec4 ? "met" : "NOT met", t.worst_interleaved_vs_vec4);
   else
     std::printf("targets: no size of >= 1M vertices was measured\n");
 }
@@ -148,6 +201,8 @@ Status writePlansJson(const BenchOptions& o, const PlanBench& b) {
        {{"frames", o.frames},
         {"warmup", o.warmup},
         {"sizes", o.sizes},
+        {"instances", o.instances},
+        {"instance_vertices", o.instance_vertices},
         {"submits_per_frame", 1},
         {"t", "0.05 + 0.9 * (k mod 19) / 18 for frame k"},
         {"face_rig", b.face_dir.empty() ? J(nullptr) : J(b.face_dir)}}},
@@ -159,6 +214,7 @@ Status writePlansJson(const BenchOptions& o, const PlanBench& b) {
         {"copy", {{"read", 16}, {"written", kOutputBytes}}},
         {"cpu", {{"read", kRecordBytes + kAxisBytes}, {"written", 12}}}}},
       {"meshes", meshesJson(b.meshes)},
+      {"instances", instancesJson(b.instances)},
       {"overhead", std::move(over)},
       {"targets",
        {{"min_vertices", kTargetVertices},
@@ -168,7 +224,11 @@ Status writePlansJson(const BenchOptions& o, const PlanBench& b) {
         {"arc_over_copy_gb_per_s_min", kArcOverCopyMin},
         {"arc_over_copy_gb_per_s_met", t.any ? J(t.arc_vs_copy) : J(nullptr)},
         {"arc_keyed_over_arc_uniform_time_max", kKeyedOverUniformMax},
-        {"arc_keyed_over_arc_uniform_time_met", t.any ? J(t.keyed_vs_uniform) : J(nullptr)}}},
+        {"arc_keyed_over_arc_uniform_time_met", t.any ? J(t.keyed_vs_uniform) : J(nullptr)},
+        {"arc_interleaved_over_arc_uniform_time_max", kInterleavedOverVec4Max},
+        {"arc_interleaved_over_arc_uniform_time_met", t.any ? J(t.interleaved_vs_vec4) : J(nullptr)},
+        {"instances_over_separate_calls_time_max (CPU implementations)", kInstancesOverSeparateMax},
+        {"instances_over_one_dispatch_time_max (GPUs)", kInstancesOverSingleMax}}},
   };
   return writeFileAtomic(o.json, doc.dump(2) + "\n");
 }

@@ -44,7 +44,8 @@ Status OutputBuffer::create(VkDeviceSize size) {
   release();
   vk::BufferRequest request;
   request.size = size;
-  request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+  request.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                  VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
   request.preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
   request.what = "the output";
   return vk::createBuffer(c_->resources(), request, &buffer_);
