@@ -125,16 +125,30 @@ TEST_F(Interleaved, NormalsPassWritesTheVec4NormalsBesideThePositions) {
     evaluator_->cmdEvaluate(cmd, *gp, 0.6f, Evaluation::Uniform, out, 0);
     evaluator_->cmdNormals(cmd, *topology, out, 0, out, n * 16);
   });
+  // Also by descriptor sets, which synchronisation validation tracks (it does
+  // not track push descriptors: gpu_test.cpp): the normals pass reads the
+  // positions the evaluation wrote into the same buffer.
+  vk::EmbedCreateInfo info = context_->embedInfo();
+  info.no_push_descriptor = true;
+  std::unique_ptr<vk::Evaluator> sets;
+  ASSERT_TRUE(vk::Evaluator::create(info, &sets).ok());
+  std::unique_ptr<vk::GpuPlan> sets_plan;
+  std::unique_ptr<vk::GpuTopology> sets_topology;
+  ASSERT_TRUE(sets->upload(rod.plan, &sets_plan).ok());
+  ASSERT_TRUE(sets->uploadTopology(n, rod.pair.triangles, &sets_topology).ok());
   vk::VertexBufferLayout wide = layouts(n)[0];  // float3 position and normal, then UV
   wide.offset = 8, wide.stride = 48, wide.position_offset = 16, wide.position_components = 4, wide.normal_offset = 0,
   wide.normal_components = 4, wide.size = n * 48 + 64;
-  for (const vk::VertexBufferLayout& layout : {layouts(n)[0], wide}) {
+  for (int pass = 0; pass < 3; ++pass) {
+    const vk::VertexBufferLayout layout = pass == 1 ? wide : layouts(n)[0];
+    const vk::Evaluator& ev = pass == 2 ? *sets : *evaluator_;
     Status s1, s2;
     const std::vector<uint32_t> w = words(layout.offset + layout.size, [&](VkCommandBuffer cmd, VkBuffer out) {
       vk::VertexBufferLayout l = layout;
       l.buffer = out;
-      s1 = evaluator_->cmdEvaluate(cmd, *gp, 0.6f, Evaluation::Uniform, l);
-      s2 = evaluator_->cmdNormals(cmd, *topology, l);
+      ev.beginFrame();
+      s1 = ev.cmdEvaluate(cmd, pass == 2 ? *sets_plan : *gp, 0.6f, Evaluation::Uniform, l);
+      s2 = ev.cmdNormals(cmd, pass == 2 ? *sets_topology : *topology, l);
     });
     ASSERT_TRUE(s1.ok() && s2.ok()) << s1.message << s2.message;
     std::vector<bool> written(w.size(), false);
@@ -145,7 +159,7 @@ TEST_F(Interleaved, NormalsPassWritesTheVec4NormalsBesideThePositions) {
     size_t bad = 0;
     for (size_t v = 0; v < n; ++v)
       if (std::memcmp(&normals[v], &vec4[4 * (n + v)], 12) != 0 && bad++ < 5)
-        ADD_FAILURE() << "stride " << layout.stride << " vertex " << v << ": not the vec4 pass's normal";
+        ADD_FAILURE() << "pass " << pass << " vertex " << v << ": not the vec4 pass's normal";
     EXPECT_EQ(bad, 0u);
   }
 }
