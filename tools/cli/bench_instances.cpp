@@ -3,13 +3,13 @@
 // o.instance_vertices), each at its own t, into one interleaved vertex buffer
 // (stride kInterleavedStride, float3 positions), timed frame by frame by a
 // timestamp pair around each of:
-//   instanced  cmdUpdateInstances (the frame's table, 32 bytes per character,
-//              by vkCmdUpdateBuffer) + one cmdEvaluateInstances;
-//   separate   one cmdEvaluate (layout overload) per character, each with its
-//              two barriers: what a host does without instances;
-//   single     one cmdEvaluate of a plan of instances · V vertices (the
-//              capsule's records tiled), at one t: the same work in one
-//              dispatch, the yardstick on a GPU.
+//   instance-call   cmdUpdateInstances (the frame's table, 32 bytes per
+//                   character, by vkCmdUpdateBuffer) + one cmdEvaluateInstances;
+//   separate-calls  one cmdEvaluate (layout overload) per character, each with
+//                   its two barriers: what a host does without instances;
+//   one-dispatch    one cmdEvaluate of a plan of instances · V vertices (the
+//                   capsule's records tiled), at one t: the same work in one
+//                   dispatch, the yardstick on a GPU.
 // A size whose output exceeds one storage-buffer binding is skipped, with the
 // reason in the report.
 #include <cmath>
@@ -66,7 +66,7 @@ Status runCrowd(const BenchOptions& o, vk::Context* c, const vk::Evaluator& e, T
   r->instances = n;
   r->requested = v;
   r->vertices = plan.vertexCount();
-  r->instanced = emptyResult("instances");
+  r->instanced = emptyResult("instance-call");
   r->separate = emptyResult("separate-calls");
   r->single = emptyResult("one-dispatch");
   const size_t total = n * r->vertices;
