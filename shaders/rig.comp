@@ -20,20 +20,11 @@ layout(std430, set = 0, binding = MORPH_RIG_BINDING_ENTRY_TARGETS) readonly buff
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_WEIGHTS) readonly buffer Weights { MorphRigWeight weights[]; };
 layout(std430, set = 0, binding = MORPH_RIG_BINDING_NEUTRAL) readonly buffer Neutral { vec4 neutral[]; };
 
+#include "rig_point.glsl"
+
 void main() {
   uint local = gl_GlobalInvocationID.x;
   if (local >= pc.count) return;
   uint v = pc.first + local;
-  vec3 p = neutral[v].xyz;
-  MorphRigSum s;
-  s.value = p;
-  s.any = false;
-  uint end = offsets[v + 1u];
-  for (uint e = offsets[v]; e < end; ++e) {
-    MorphRigWeight w = weights[entry_targets[e]];
-    if (!(w.w > 0.0f)) continue;
-    uint at = e * w.segments + w.segment;  // this frame's segment of the entry
-    s = morphRigAdd(s, p, morphRigArc(records[at], axes[at], targets[e].xyz, w, pc.method));
-  }
-  positions[v] = vec4(s.value, 1.0f);
+  positions[v] = vec4(morphRigPoint(v), 1.0f);
 }

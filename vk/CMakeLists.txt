@@ -17,7 +17,7 @@ set(MORPH_GRAPHICS_SHADER_HEADERS "")
 # NAME.comp → NAME_comp.h (const uint32_t kNameComp[]; rig_linear → kRigLinearComp)
 # and NAME.spv; the graphics stages NAME.vert|.frag → NAME_vert.h (kNameVert)
 # and NAME_vert.spv.
-foreach(file arc.comp arc_strided.comp arc_instances.comp lerp.comp copy.comp normals.comp normals_strided.comp rig.comp rig_linear.comp raster.vert raster.frag)
+foreach(file arc.comp arc_strided.comp arc_instances.comp lerp.comp copy.comp normals.comp normals_strided.comp rig.comp rig_strided.comp rig_linear.comp raster.vert raster.frag)
   get_filename_component(name ${file} NAME_WE)
   get_filename_component(stage ${file} LAST_EXT)
   string(SUBSTRING ${stage} 1 -1 stage)

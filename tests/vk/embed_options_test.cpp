@@ -61,8 +61,9 @@ TEST_F(EmbedOptions, EveryPipelineGoesThroughTheHostsCache) {
     std::unique_ptr<vk::RigEvaluator> rigs;
     ASSERT_TRUE(vk::Evaluator::create(info, &ev).ok());
     ASSERT_TRUE(vk::RigEvaluator::create(*ev, &rigs).ok());
-    EXPECT_EQ(g_caches.size(), 9u) << "arc, lerp, copy, normals, the two interleaved, instances, rig, linear rig";
-    EXPECT_EQ(std::count(g_caches.begin(), g_caches.end(), want), 9);
+    EXPECT_EQ(g_caches.size(), 10u) << "arc, lerp, copy, normals, the two interleaved, instances, rig, linear rig, "
+                                       "interleaved rig";
+    EXPECT_EQ(std::count(g_caches.begin(), g_caches.end(), want), 10);
   }
   size_t bytes = 0;
   ASSERT_EQ(vkGetPipelineCacheData(context_->device(), cache, &bytes, nullptr), VK_SUCCESS);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/gpu_support.h"  // first: volk before Vulkan's header
+#include "morph/vk/rig.h"
 #include "support/gpu_reference.h"
 
 namespace morph {
@@ -198,6 +199,64 @@ TEST_F(Interleaved, SmallBindingsOneWorkgroupAndDescriptorSetsGiveTheSameFrame) 
     }
     EXPECT_EQ(frames[1], frames[0]) << "chunked, t=" << t;
     EXPECT_EQ(frames[2], frames[0]) << "descriptor sets, t=" << t;
+  }
+}
+
+TEST_F(Interleaved, RigFramesGoIntoEachLayoutToo) {
+  // The rig's own kernel (RigEvaluator) through the layout overload: the
+  // vec4 overload's values bit for bit, on every layout, also with 8 KiB
+  // bindings (the rig bound in chunks of vertices) and one workgroup per
+  // dispatch where the chunks' output fits; nothing else written.
+  if (!context_) return;
+  const test::BentRod rod = test::bentRod();
+  const size_t n = rod.rig.vertexCount();
+  vk::EmbedCreateInfo info = context_->embedInfo();
+  info.max_binding_bytes = 8192;
+  info.max_workgroups_per_dispatch = 1;
+  std::unique_ptr<vk::Evaluator> small;
+  ASSERT_TRUE(vk::Evaluator::create(info, &small).ok());
+  const float weights[1] = {0.6f};
+  std::unique_ptr<vk::RigEvaluator> rigs;
+  std::unique_ptr<vk::GpuRig> gpu_rig;
+  ASSERT_TRUE(vk::RigEvaluator::create(*evaluator_, &rigs).ok());
+  ASSERT_TRUE(rigs->upload(rod.rig, &gpu_rig).ok());
+  const std::vector<uint32_t> vec4 = test::recordedWords(
+      context_.get(), n, [&](VkCommandBuffer cmd, VkBuffer out) { rigs->cmdEvaluate(cmd, *gpu_rig, weights, out, 0); });
+  for (const vk::Evaluator* ev : {evaluator_.get(), small.get()}) {
+    std::unique_ptr<vk::RigEvaluator> r;
+    std::unique_ptr<vk::GpuRig> g;
+    ASSERT_TRUE(vk::RigEvaluator::create(*ev, &r).ok());
+    ASSERT_TRUE(r->upload(rod.rig, &g).ok());
+    if (ev == small.get()) EXPECT_GT(g->chunkCount(), 1u);
+    for (const vk::VertexBufferLayout& layout : layouts(n)) {
+      Status s;
+      const std::vector<uint32_t> w = words(layout.offset + layout.size, [&](VkCommandBuffer cmd, VkBuffer out) {
+        vk::VertexBufferLayout l = layout;
+        l.buffer = out;
+        s = r->cmdEvaluate(cmd, *g, weights, l);
+      });
+      // A rig's chunks are cut by its entries and its 16-byte neutral
+      // positions: with 8 KiB bindings the 272 vertices of a chunk fit at
+      // stride 12, not at 32 or 36, which must fail with its reason.
+      if (ev == small.get() && layout.stride > 16) {
+        EXPECT_NE(s.message.find("272 vertices of stride " + std::to_string(layout.stride) +
+                                 " exceed one storage-buffer binding (8192 bytes) for the rig"),
+                  std::string::npos)
+            << s.message;
+        EXPECT_EQ(std::count(w.begin(), w.end(), kSentinel), std::ptrdiff_t(w.size()));
+        continue;
+      }
+      ASSERT_TRUE(s.ok()) << s.message;
+      std::vector<bool> written(w.size(), false);
+      const std::vector<glm::vec3> got =
+          attribute(w, layout, n, layout.position_offset, layout.position_components, 1.0f, &written);
+      expectUntouched(w, written);
+      size_t bad = 0;
+      for (size_t v = 0; v < n; ++v)
+        if (std::memcmp(&got[v], &vec4[4 * v], 12) != 0 && bad++ < 5)
+          ADD_FAILURE() << "stride " << layout.stride << " vertex " << v << ": not the vec4 rig frame";
+      EXPECT_EQ(bad, 0u) << (ev == small.get() ? "chunked" : "one binding");
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 #include "morph/vk/rig_interface.h"
 #include "shaders/rig_comp.h"
 #include "shaders/rig_linear_comp.h"
+#include "shaders/rig_strided_comp.h"
 
 namespace morph::vk {
 
@@ -20,6 +21,9 @@ Status RigEvaluator::create(const Evaluator& evaluator, std::unique_ptr<RigEvalu
   if (Status s = m.pipeline(kRigComp, sizeof(kRigComp), "rig", r->layout_, &r->arc_); !s) return s;
   if (Status s = m.pipeline(kRigLinearComp, sizeof(kRigLinearComp), "linear rig", r->layout_, &r->linear_); !s)
     return s;
+  if (Status s = m.pipeline(kRigStridedComp, sizeof(kRigStridedComp), "rig (interleaved)", r->layout_, &r->strided_);
+      !s)
+    return s;
   *out = std::move(r);
   return Status::success();
 }
@@ -28,7 +32,7 @@ RigEvaluator::~RigEvaluator() {
   const Evaluator::Impl& m = *evaluator_->impl_;
   VkDevice d = m.info.device;
   const VkAllocationCallbacks* a = m.info.allocator;
-  for (VkPipeline p : {arc_, linear_})
+  for (VkPipeline p : {arc_, linear_, strided_})
     if (p) m.vkDestroyPipeline(d, p, a);
   if (layout_) m.vkDestroyPipelineLayout(d, layout_, a);
   if (set_layout_) m.vkDestroyDescriptorSetLayout(d, set_layout_, a);
@@ -150,6 +154,26 @@ Status RigEvaluator::upload(const Rig& rig, std::unique_ptr<GpuRig>* out) const 
 
 void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, VkBuffer output,
                                VkDeviceSize offset, RigKernel kernel) const {
+  record(cmd, rig, weights, kernel, Evaluator::OutputWords{output, offset, 16, 0, 4, false});
+}
+
+Status RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights,
+                                 const VertexBufferLayout& out) const {
+  const Evaluator::Impl& m = *evaluator_->impl_;
+  if (Status s = evaluator_->checkLayout(out, rig.vertices_); !s) return s;
+  const Evaluator::OutputWords words{out.buffer, out.offset, out.stride, out.position_offset, out.position_components,
+                                     true};
+  for (const GpuRig::Chunk& c : rig.chunks_)
+    if (c.vertices && words.extent(c.vertices) + 256 > m.binding_range)
+      return Status::failure(m.name + ": vertex layout: " + std::to_string(c.vertices) + " vertices of stride " +
+                             std::to_string(out.stride) + " exceed one storage-buffer binding (" +
+                             std::to_string(m.binding_range) + " bytes) for the rig");
+  record(cmd, rig, weights, RigKernel::Arc, words);
+  return Status::success();
+}
+
+void RigEvaluator::record(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, RigKernel kernel,
+                          const Evaluator::OutputWords& out) const {
   const Evaluator::Impl& m = *evaluator_->impl_;
   const uint32_t n = rig.vertices_;
   if (n == 0) return;
@@ -182,9 +206,14 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
     m.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1,
                            &b, 0, nullptr);
   }
-  const VkDeviceSize out_size = VkDeviceSize(n) * 16;
-  m.barrierBeforeWrite(cmd, output, offset, out_size);
-  m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel == RigKernel::Arc ? arc_ : linear_);
+  const VkDeviceSize out_size = out.extent(n);
+  m.barrierBeforeWrite(cmd, out.buffer, out.offset, out_size);
+  m.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                      kernel == RigKernel::Arc ? (out.strided ? strided_ : arc_) : linear_);
+  const VkDeviceSize align = std::max<VkDeviceSize>(m.properties.limits.minStorageBufferOffsetAlignment, 4);
+  PushConstants pc{0.0f, uint32_t(rig.method_), 0, 0};
+  pc.out_stride = out.stride / 4;
+  pc.out_components = out.components;
   // One binding set and dispatch (or several past maxComputeWorkGroupCount)
   // per chunk, every binding a range of at most binding_range bytes.
   for (const GpuRig::Chunk& c : rig.chunks_) {
@@ -198,15 +227,20 @@ void RigEvaluator::cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const flo
                                         ne * k * sizeof(gpu::MorphArcRecord)};
     infos[MORPH_RIG_BINDING_AXES] = {buf, at[kAxes] + e * k * 4, ne * k * 4};
     infos[MORPH_RIG_BINDING_TARGETS] = {buf, at[kTargets] + e * 16, ne * 16};
-    infos[MORPH_RIG_BINDING_OUTPUT] = {output, offset + v * 16, nv * 16};
+    // The output: vec4 from its (aligned) vertex; strided from the aligned
+    // byte below, the kernel told the word of the chunk's first position.
+    const VkDeviceSize start = out.offset + v * out.stride;
+    const VkDeviceSize out_at = out.strided ? start / align * align : start;
+    pc.out_word = uint32_t((start - out_at + out.attribute) / 4);
+    infos[MORPH_RIG_BINDING_OUTPUT] = {out.buffer, out_at, start - out_at + out.extent(nv)};
     infos[MORPH_RIG_BINDING_OFFSETS] = {buf, at[kOffsets] + c.offset_word * 4, (nv + 1) * 4};
     infos[MORPH_RIG_BINDING_ENTRY_TARGETS] = {buf, at[kEntryTargets] + e * 4, ne * 4};
     infos[MORPH_RIG_BINDING_WEIGHTS] = {buf, weight_offset, block.range[kWeights]};
     infos[MORPH_RIG_BINDING_NEUTRAL] = {buf, at[kNeutral] + v * 16, nv * 16};
     if (!m.pushBuffers(cmd, set_layout_, layout_, infos, MORPH_RIG_BINDING_COUNT)) continue;
-    m.dispatchSplit(cmd, layout_, PushConstants{0.0f, uint32_t(rig.method_), 0, 0}, nv);
+    m.dispatchSplit(cmd, layout_, pc, nv);
   }
-  m.barrierAfterWrite(cmd, output, offset, out_size);
+  m.barrierAfterWrite(cmd, out.buffer, out.offset, out_size);
 }
 
 }  // namespace morph::vk

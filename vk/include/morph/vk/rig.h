@@ -34,6 +34,9 @@
 //   reads and writes of the range finish; after, the range holds the positions
 //   (vec4: xyz, w = 1; stride 16) and is ready for vertex-attribute, shader,
 //   transfer and host reads (the host after the caller's fence).
+// - The layout overload (morph/vk/vertex_layout.h) records the same barriers
+//   on the vertices' range of the host's interleaved vertex buffer; the one
+//   after is what a draw from it needs.
 // - The call changes the bound compute pipeline and push constants.
 // - The GpuRig's buffers must stay alive until the command buffer completes.
 #pragma once
@@ -151,6 +154,20 @@ class RigEvaluator {
   void cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, VkBuffer output,
                    VkDeviceSize offset, RigKernel kernel = RigKernel::Arc) const;
 
+  /// The same frame (RigKernel::Arc) into the host's interleaved vertex
+  /// buffer (morph/vk/vertex_layout.h): each vertex's position as 3 or 4
+  /// floats at `out.offset + v·out.stride + out.position_offset`, the other
+  /// bytes untouched, the vec4 overload's values bit for bit; the same
+  /// weight update and the two output barriers on the vertices' range, after
+  /// which the buffer is ready for vertex fetch. Fails, recording nothing,
+  /// when Evaluator::checkLayout(out, vertexCount()) fails or a chunk's
+  /// vertices (GpuRig::Chunk) at this stride exceed one storage-buffer
+  /// binding (chunks are cut for the 16-byte neutral positions, so at a
+  /// stride above 16 a chunk of more than maxStorageBufferRange / stride
+  /// vertices fails: on lavapipe, 4 million vertices at stride 32).
+  Status cmdEvaluate(VkCommandBuffer cmd, const GpuRig& rig, const float* weights,
+                     const VertexBufferLayout& out) const;
+
   /// Records the copy of a staged rig into its device-local buffer and the
   /// barrier that orders it before the rig's later weight updates and
   /// dispatches, as Evaluator::cmdUpload does a plan's; record it once before
@@ -164,7 +181,9 @@ class RigEvaluator {
   const Evaluator* evaluator_ = nullptr;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline arc_ = VK_NULL_HANDLE, linear_ = VK_NULL_HANDLE;
+  VkPipeline arc_ = VK_NULL_HANDLE, linear_ = VK_NULL_HANDLE, strided_ = VK_NULL_HANDLE;
+  void record(VkCommandBuffer cmd, const GpuRig& rig, const float* weights, RigKernel kernel,
+              const Evaluator::OutputWords& out) const;
 };
 
 }  // namespace morph::vk
