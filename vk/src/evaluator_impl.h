@@ -38,6 +38,7 @@ namespace morph::vk {
   X(vkCmdBindPipeline)               \
   X(vkCmdPushConstants)              \
   X(vkCmdDispatch)                   \
+  X(vkCmdDispatchIndirect)           \
   X(vkCmdPipelineBarrier)            \
   X(vkCmdUpdateBuffer)               \
   X(vkCmdCopyBuffer)                 \
@@ -48,6 +49,20 @@ namespace morph::vk {
   X(vkAllocateDescriptorSets)       \
   X(vkUpdateDescriptorSets)         \
   X(vkCmdBindDescriptorSets)
+
+/// Where an evaluation writes: vec4 positions (stride 16, the old path: the
+/// offset aligned by the caller) or an interleaved vertex buffer's words
+/// (strided: bound from the aligned byte below, morph/vk/vertex_layout.h).
+struct Evaluator::OutputWords {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceSize offset = 0;   ///< byte of vertex 0
+  uint32_t stride = 16;      ///< bytes per vertex
+  uint32_t attribute = 0;    ///< byte of the attribute written within a vertex
+  uint32_t components = 4;   ///< floats written per vertex
+  bool strided = false;      ///< the strided kernels (float words[])
+  /// Bytes from `offset` to the end of vertex n − 1's attribute (n ≥ 1).
+  VkDeviceSize extent(uint64_t n) const { return (n - 1) * stride + attribute + 4 * components; }
+};
 
 struct Evaluator::Impl {
 #define MORPH_DECLARE(name) PFN_##name name = nullptr;
@@ -90,9 +105,13 @@ struct Evaluator::Impl {
   VkPipelineStageFlags vertexStages() const {
     return graphics_queue ? VK_PIPELINE_STAGE_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_VERTEX_SHADER_BIT : 0;
   }
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE;
-  VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE, normals_set_layout = VK_NULL_HANDLE,
+                        instances_set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE, normals_layout = VK_NULL_HANDLE, instances_layout = VK_NULL_HANDLE;
   VkPipeline arc = VK_NULL_HANDLE, lerp = VK_NULL_HANDLE, copy = VK_NULL_HANDLE, normals = VK_NULL_HANDLE;
+  /// The interleaved-output kernels (arc_strided.comp, normals_strided.comp)
+  /// and the instance kernel (arc_instances.comp).
+  VkPipeline arc_strided = VK_NULL_HANDLE, normals_strided = VK_NULL_HANDLE, instances = VK_NULL_HANDLE;
 
   // Names `handle` "morph: WHAT" for capture tools and validation messages,
   // where the host enabled VK_EXT_debug_utils (EmbedCreateInfo::debug_utils).
@@ -110,17 +129,19 @@ struct Evaluator::Impl {
     destroyPools();
     VkDevice d = info.device;
     const VkAllocationCallbacks* a = info.allocator;
-    for (VkPipeline p : {arc, lerp, copy, normals})
+    for (VkPipeline p : {arc, lerp, copy, normals, arc_strided, normals_strided, instances})
       if (p && vkDestroyPipeline) vkDestroyPipeline(d, p, a);
-    for (VkPipelineLayout l : {layout, normals_layout})
+    for (VkPipelineLayout l : {layout, normals_layout, instances_layout})
       if (l) vkDestroyPipelineLayout(d, l, a);
-    for (VkDescriptorSetLayout l : {set_layout, normals_set_layout})
+    for (VkDescriptorSetLayout l : {set_layout, normals_set_layout, instances_set_layout})
       if (l) vkDestroyDescriptorSetLayout(d, l, a);
   }
 
   // A push-descriptor set layout of `count` storage buffers and a pipeline
-  // layout with the PushConstants range, named after `what`'s kernels.
-  Status layouts(const char* what, uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout) const {
+  // layout with a push-constant range of `push_bytes` (PushConstants'),
+  // named after `what`'s kernels.
+  Status layouts(const char* what, uint32_t count, VkDescriptorSetLayout* set, VkPipelineLayout* pipeline_layout,
+                 uint32_t push_bytes = sizeof(PushConstants)) const {
     std::vector<VkDescriptorSetLayoutBinding> bindings(count);
     for (uint32_t i = 0; i < count; ++i) {
       bindings[i] = {};
@@ -135,7 +156,7 @@ struct Evaluator::Impl {
     dl.pBindings = bindings.data();
     if (vkCreateDescriptorSetLayout(info.device, &dl, info.allocator, set) != VK_SUCCESS)
       return Status::failure(name + ": cannot create a descriptor set layout");
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(PushConstants)};
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes};
     VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pl.setLayoutCount = 1;
     pl.pSetLayouts = set;
@@ -148,35 +169,35 @@ struct Evaluator::Impl {
     return Status::success();
   }
 
-  // Before writing [offset, offset + size) of `buffer`: earlier readers
-  // (vertex fetch, shaders) and writers (earlier dispatches) finish first.
-  void barrierBeforeWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+  // One buffer memory barrier on [offset, offset + size) of `buffer`.
+  void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size,
+                     VkPipelineStageFlags src_stage, VkAccessFlags src, VkPipelineStageFlags dst_stage,
+                     VkAccessFlags dst) const {
     VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    b.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    b.srcAccessMask = src;
+    b.dstAccessMask = dst;
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.buffer = buffer;
     b.offset = offset;
     b.size = size;
-    vkCmdPipelineBarrier(cmd, vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &b, 0, nullptr);
+    vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 1, &b, 0, nullptr);
+  }
+
+  // Before writing [offset, offset + size) of `buffer`: earlier readers
+  // (vertex fetch, shaders) and writers (earlier dispatches) finish first.
+  void barrierBeforeWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
+    bufferBarrier(cmd, buffer, offset, size, vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
   }
 
   // After the dispatches: the written range becomes visible to whoever reads
   // it next — vertex fetch, shaders, transfers, or the host after a fence.
   void barrierAfterWrite(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size) const {
-    VkBufferMemoryBarrier b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-    b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    b.dstAccessMask = (graphics_queue ? VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT : 0) | VK_ACCESS_SHADER_READ_BIT |
-                      VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.buffer = buffer;
-    b.offset = offset;
-    b.size = size;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
-                             VK_PIPELINE_STAGE_HOST_BIT,
-                         0, 0, nullptr, 1, &b, 0, nullptr);
+    bufferBarrier(cmd, buffer, offset, size, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                  vertexStages() | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                      VK_PIPELINE_STAGE_HOST_BIT,
+                  (graphics_queue ? VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT : 0) | VK_ACCESS_SHADER_READ_BIT |
+                      VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT);
   }
 
   // Binds storage buffers 0 … count−1 of set 0 of `set_layout`: by push
