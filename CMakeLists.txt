@@ -66,7 +66,7 @@ if(MORPH_SANITIZE)
   # layer and the driver loaded so that leak reports can name them.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
                ${PROJECT_SOURCE_DIR}/tests/sanitizers/environment.cmake)
-  foreach(exe morph_gpu_tests morph_render_tests morph morph_draw)
+  foreach(exe morph_gpu_tests morph_render_tests morph morph_draw morph_crowd)
     if(TARGET ${exe})
       target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_vulkan_libraries.cpp)
     endif()

@@ -2,7 +2,8 @@
 // it: instance (with validation on request), device, memory, buffers, images,
 // the graphics pipeline. Nothing here is morph's but what the device must
 // offer it (Vulkan 1.1, a compute queue, VK_KHR_push_descriptor where there
-// is one). One translation unit (main.cpp) includes it.
+// is one). One translation unit includes it: morph_draw's main.cpp, and
+// morph_crowd's, which sets `program` to its name.
 #pragma once
 
 #include <volk.h>  // the host's loader; included before morph/vk/embed.h, which links none
@@ -15,8 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "draw_frag.h"  // kDrawVert, kDrawFrag: SPIR-V compiled from draw.vert, draw.frag at build time
-#include "draw_vert.h"
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#include <stb/stb_image_write.h>
 
 constexpr uint32_t kWidth = 320, kHeight = 240;  // the offscreen picture
 constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_UNORM, kDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -29,9 +33,10 @@ inline VkPhysicalDevice gpu;
 inline VkDevice device;
 inline std::vector<std::function<void()>> destroy;  // run last to first at the end: children before parents
 inline int messages = 0;                            // from the validation layer
+inline const char* program = "morph_draw";          // for messages
 
 [[noreturn]] inline void die(const std::string& why) {
-  std::fprintf(stderr, "morph_draw: %s\n", why.c_str());
+  std::fprintf(stderr, "%s: %s\n", program, why.c_str());
   std::exit(1);
 }
 #define VK(call)                                                                              \
@@ -49,7 +54,7 @@ inline VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagB
 // Vulkan 1.3 for dynamic rendering (the library itself needs 1.1).
 inline void createInstance(bool validate) {
   if (volkInitialize() != VK_SUCCESS) die("no Vulkan device: the Vulkan loader is missing");
-  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO, nullptr, "morph_draw", 1, nullptr, 0, VK_API_VERSION_1_3};
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO, nullptr, program, 1, nullptr, 0, VK_API_VERSION_1_3};
   const char* layer = "VK_LAYER_KHRONOS_validation";
   const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
   VkValidationFeatureEnableEXT sync = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
@@ -165,23 +170,24 @@ inline VkImageView createImage(VkFormat format, VkImageUsageFlags usage, VkImage
   return view;
 }
 
-// Positions and normals as vertex attributes 0 and 1: morph's vec4 outputs, one binding each, stride 16.
-inline VkPipeline createPipeline(VkPipelineLayout layout) {
+// SPIR-V words compiled at build time (glslangValidator --vn: an array).
+struct Spirv {
+  const uint32_t* words;
+  size_t bytes;
+};
+
+// The triangles of `input`'s vertices, shaded by `vert` and `frag`, depth-tested.
+inline VkPipeline createPipeline(VkPipelineLayout layout, Spirv vert, Spirv frag,
+                                 const VkPipelineVertexInputStateCreateInfo& input) {
   VkShaderModuleCreateInfo code[2] = {
-      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, sizeof kDrawVert, kDrawVert},
-      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, sizeof kDrawFrag, kDrawFrag}};
+      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, vert.bytes, vert.words},
+      {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, frag.bytes, frag.words}};
   VkPipelineShaderStageCreateInfo stages[2] = {};
   for (int i = 0; i < 2; ++i) {
     stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
                  i ? VK_SHADER_STAGE_FRAGMENT_BIT : VK_SHADER_STAGE_VERTEX_BIT, VK_NULL_HANDLE, "main"};
     VK(vkCreateShaderModule(device, &code[i], nullptr, &stages[i].module));
   }
-  const VkVertexInputBindingDescription bindings[2] = {{0, 16, VK_VERTEX_INPUT_RATE_VERTEX},
-                                                       {1, 16, VK_VERTEX_INPUT_RATE_VERTEX}};
-  const VkVertexInputAttributeDescription attributes[2] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-                                                           {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0}};
-  VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0,
-                                             2, bindings, 2, attributes};
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   const VkViewport viewport{0, 0, float(kWidth), float(kHeight), 0, 1};
@@ -219,3 +225,114 @@ inline void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags 
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
+
+// The offscreen picture: colour and depth attachments, and a host-visible
+// buffer the colour is copied into.
+struct Target {
+  VkImage colour, depth;
+  VkImageView colour_view, depth_view;
+  Buffer readback;
+};
+
+inline Target createTarget() {
+  Target t;
+  t.readback = createBuffer(4 * kWidth * kHeight, VK_BUFFER_USAGE_TRANSFER_DST_BIT, kHostVisible);
+  t.colour_view = createImage(kColourFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_IMAGE_ASPECT_COLOR_BIT, &t.colour);
+  t.depth_view = createImage(kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                             &t.depth);
+  return t;
+}
+
+// The attachments ready, then vkCmdBeginRendering (cleared).
+inline void beginDraw(VkCommandBuffer cmd, const Target& t) {
+  // Last frame's copy and depth writes are done before this frame overwrites the attachments
+  // (UNDEFINED: their old contents are dropped). Needed as soon as frames overlap.
+  imageBarrier(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+               VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+               VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  const VkPipelineStageFlags tests =
+      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+  const VkAccessFlags depth_access =
+      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  imageBarrier(cmd, t.depth, VK_IMAGE_ASPECT_DEPTH_BIT, tests, depth_access, tests, depth_access,
+               VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO, nullptr, t.colour_view,
+                                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  colour.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  colour.clearValue.color = {{0.1f, 0.1f, 0.12f, 1.0f}};
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO, nullptr, t.depth_view,
+                                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL};
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO, nullptr, 0, {{0, 0}, {kWidth, kHeight}}, 1, 0, 1,
+                            &colour, &depth};
+  vkCmdBeginRendering(cmd, &rendering);
+}
+
+// vkCmdEndRendering, then the picture to the readback buffer: rendering's
+// writes before the copy, the copy before the host reads.
+inline void endDraw(VkCommandBuffer cmd, const Target& t) {
+  vkCmdEndRendering(cmd);
+  imageBarrier(cmd, t.colour, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {kWidth, kHeight, 1}};
+  vkCmdCopyImageToBuffer(cmd, t.colour, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback.buffer, 1, &region);
+  VkBufferMemoryBarrier to_host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER, nullptr, VK_ACCESS_TRANSFER_WRITE_BIT,
+                                VK_ACCESS_HOST_READ_BIT, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED,
+                                t.readback.buffer, 0, VK_WHOLE_SIZE};
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &to_host, 0,
+                       nullptr);
+}
+
+// The picture as PNG, once the command buffer with endDraw has completed.
+inline void writePng(const Target& t, const std::string& path) {
+  if (!stbi_write_png(path.c_str(), kWidth, kHeight, 4, t.readback.mapped, 4 * kWidth)) die("cannot write " + path);
+}
+
+// A perspective camera that sees the box [lo, hi] whole, from above and in front.
+inline glm::mat4 camera(glm::vec3 lo, glm::vec3 hi) {
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = 0.5f * glm::length(hi - lo);
+  glm::mat4 proj = glm::perspectiveRH_ZO(glm::radians(40.0f), float(kWidth) / kHeight, 0.1f * radius, 10.0f * radius);
+  proj[1][1] = -proj[1][1];  // Vulkan's y points down
+  return proj * glm::lookAtRH(centre + 2.6f * radius * glm::normalize(glm::vec3(0.2f, 0.4f, 1.0f)), centre, {0, 1, 0});
+}
+
+// The frame's one primary command buffer and the fence of its submission.
+struct Frame {
+  VkCommandBuffer cmd;
+  VkFence fence;
+};
+
+inline Frame createFrame(uint32_t family) {
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr,
+                             VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT, family};
+  VkCommandPool pool;
+  VK(vkCreateCommandPool(device, &pi, nullptr, &pool));
+  destroy.push_back([pool] { vkDestroyCommandPool(device, pool, nullptr); });
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool,
+                                 VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+  Frame f;
+  VK(vkAllocateCommandBuffers(device, &ai, &f.cmd));
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK(vkCreateFence(device, &fi, nullptr, &f.fence));
+  destroy.push_back([fence = f.fence] { vkDestroyFence(device, fence, nullptr); });
+  return f;
+}
+
+inline void beginCommands(const Frame& f) {
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
+                                 VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+  VK(vkBeginCommandBuffer(f.cmd, &begin));
+}
+
+// Submits the recorded frame and waits for it: the example reads every picture back.
+inline void submitAndWait(VkQueue queue, const Frame& f) {
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO, nullptr, 0, nullptr, nullptr, 1, &f.cmd};
+  VK(vkQueueSubmit(queue, 1, &submit, f.fence));
+  VK(vkWaitForFences(device, 1, &f.fence, VK_TRUE, UINT64_MAX));
+  VK(vkResetFences(device, 1, &f.fence));
+}

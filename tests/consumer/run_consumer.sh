@@ -13,7 +13,8 @@
 #   the consumer with CMAKE_PREFIX_PATH=WORK/prefix (find_package(morph)),
 #   and the example examples/morph_draw as its own project the same way
 #   (WORK/morph_draw), built and, once the consumer has passed, run with
-#   --validate (its four frames into WORK/morph_draw/frames).
+#   --validate (its four frames into WORK/morph_draw/frames), and
+#   examples/morph_crowd the same way (WORK/morph_crowd).
 # mode=subdir: configures the consumer with -DMORPH_SOURCE_DIR=SOURCE
 #   (add_subdirectory; the engine is compiled again, inside the consumer).
 # Both build with 2 jobs, also morph_readme_example (the README's embedding
@@ -116,6 +117,12 @@ assert (morph.Morph(v, 2 * v, t, method='linear').frame(0.5) == 1.5 * v).all()"
     grep -q "^morph_DIR:PATH=$prefix/" "$work/morph_draw/CMakeCache.txt" ||
       die "the example's find_package(morph) did not find $prefix"
     step example_build "$cmake" --build "$work/morph_draw" --config "$config" --parallel 2
+    # The crowd example (the instance call) the same way.
+    crowd_args=(-S "$source/examples/morph_crowd" -B "$work/morph_crowd" "${draw_args[@]:4}")
+    step crowd_configure "$cmake" "${crowd_args[@]}" -DCMAKE_PREFIX_PATH="$path"
+    grep -q "^morph_DIR:PATH=$prefix/" "$work/morph_crowd/CMakeCache.txt" ||
+      die "the crowd example's find_package(morph) did not find $prefix"
+    step crowd_build "$cmake" --build "$work/morph_crowd" --config "$config" --parallel 2
     ;;
   subdir)
     [ -n "$prefix_path" ] && args+=(-DCMAKE_PREFIX_PATH="$prefix_path")
@@ -135,5 +142,9 @@ if [ "$mode" = install ] && [ $rc -eq 0 ]; then
   [ -n "$draw" ] || die "no morph_draw executable under $work/morph_draw"
   "$draw" --validate -o "$work/morph_draw/frames" || die "the example built from the install failed"
   [ "$(ls "$work/morph_draw/frames" | grep -c '^frame_[0-3].png$')" = 4 ] || die "the example wrote no four frames"
+  crowd=$(find "$work/morph_crowd" -maxdepth 2 -type f -name morph_crowd | head -n 1)
+  [ -n "$crowd" ] || die "no morph_crowd executable under $work/morph_crowd"
+  "$crowd" --validate -o "$work/morph_crowd/frames" || die "the crowd example built from the install failed"
+  [ "$(ls "$work/morph_crowd/frames" | grep -c '^frame_[0-3].png$')" = 4 ] || die "the crowd example wrote no four frames"
 fi
 exit $rc

@@ -8,3 +8,9 @@ if(TARGET morph_draw)
                    $<TARGET_FILE:morph_png_stats> ${CMAKE_CURRENT_BINARY_DIR}/morph_draw)
   set_tests_properties(examples.morph_draw PROPERTIES LABELS "gpu" TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+if(TARGET morph_crowd AND TARGET morph_png_stats)
+  add_test(NAME examples.morph_crowd
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/morph_crowd.sh $<TARGET_FILE:morph_crowd>
+                   $<TARGET_FILE:morph_png_stats> ${CMAKE_CURRENT_BINARY_DIR}/morph_crowd)
+  set_tests_properties(examples.morph_crowd PROPERTIES LABELS "gpu" TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

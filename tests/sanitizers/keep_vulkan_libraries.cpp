@@ -1,5 +1,5 @@
 // Linked into the executables that create Vulkan instances (morph_gpu_tests,
-// morph_render_tests, morph, morph_draw), in sanitizer builds only
+// morph_render_tests, morph, morph_draw, morph_crowd), in sanitizer builds only
 // (MORPH_SANITIZE, top-level CMakeLists.txt).
 //
 // The Vulkan loader dlcloses the validation layer and the driver at
