@@ -10,3 +10,6 @@ target_link_libraries(morph_first_builds PRIVATE morph_engine_internal morph_sha
 # ARAP create + three keys' shapes at 10k, 100k and 1M vertices (docs/measurements.md).
 add_executable(morph_arap_bench arap_bench.cpp)
 target_link_libraries(morph_arap_bench PRIVATE morph_engine_internal morph_shapes benchmark::benchmark)
+# Where the keyed arcs' edge distortion comes from (a study, issue 12).
+add_executable(morph_keyed_study keyed_study.cpp)
+target_link_libraries(morph_keyed_study PRIVATE morph_engine_internal morph_shapes)
