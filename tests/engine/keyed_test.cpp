@@ -2,6 +2,7 @@
 // evaluation (morph/plan_layout.h "Keyed plans", morph/evaluate.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -73,6 +74,39 @@ TEST(KeyedArc, CollinearStationaryAndDoublingBack) {
   expectVecNear(arc.axis, {0, 0, 1}, 1e-12);
 }
 
+// B just beyond C, all three nearly in a line: the circle through them (radius
+// |AB|·|BC|·|AC| / (4·area) ≈ 12, against keys at most 1.2 apart) would loop
+// round far from them; the segment is the chord AC instead, timed to B's
+// nearest point on it (C: f at its largest), and every point of it lies in
+// the keys' bounding box, as a side of their triangle does.
+TEST(KeyedArc, ALoopFarBeyondItsKeysIsTheChord) {
+  const glm::dvec3 a(0, 0, 0), b(1.2, 0.01, 0), c(1, 0, 0);
+  const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+  EXPECT_GT(glm::length(b - a) * glm::length(c - b) * glm::length(c - a) / (4 * area), 10.0 * glm::length(b - a));
+  double timing = 0.0;
+  bool chord = false;
+  const Arc arc = keyedArc(a, b, c, 1e-12, &timing, &chord);
+  EXPECT_TRUE(chord);
+  EXPECT_EQ(arc.linear, LinearReason::ZeroAngle);
+  EXPECT_EQ(timing, 1.0 - kKeyedTimingMin);
+  gpu::MorphArcRecord record;
+  uint32_t word = 0;
+  packArc(arc, glm::vec3(a), glm::vec3(c), gpu::MORPH_KIND_OWN, &record, &word);
+  record.radius_axial.w = float(timing);
+  for (int i = 0; i <= 16; ++i) {
+    const glm::dvec3 x(gpu::morphArcKeyed(record, word, float(i) / 16.0f));
+    EXPECT_GE(x.x, -1e-6);
+    EXPECT_LE(x.x, 1.2 + 1e-6);
+    EXPECT_GE(x.y, -1e-6);
+    EXPECT_LE(x.y, 0.01 + 1e-6);
+    EXPECT_EQ(x.z, 0.0);
+  }
+  // Keys spread round their circle keep the loop: B at 200° of 270° (above).
+  const auto on = [](double deg) { return glm::dvec3(std::cos(deg * kPi / 180), std::sin(deg * kPi / 180), 0); };
+  EXPECT_TRUE(keyedArc(on(0), on(200), on(270), 1e-12, &timing, &chord).isArc());
+  EXPECT_FALSE(chord);
+}
+
 // A record turning by more than π evaluates on its circle: the keyed
 // kernel's quarter-angle formulas hold up to 2π (the other kernels stop at π).
 TEST(KeyedArc, LongArcsEvaluateOnTheirCircle) {
@@ -139,32 +173,99 @@ const BentCapsule& bentCapsule() {
   return *c;
 }
 
+// The ARAP shapes at t = j/(2K), j = 0 … 2K, in double precision (the
+// pair's own positions at the ends): the keys a keyed plan is built on.
+std::vector<std::vector<glm::dvec3>> keysOf(const BentCapsule& c, uint32_t segments) {
+  std::vector<std::vector<glm::dvec3>> keys(2 * segments + 1, std::vector<glm::dvec3>(c.pair.vertexCount()));
+  for (uint32_t j = 0; j <= 2 * segments; ++j) c.arap.shape(double(j) / double(2 * segments), keys[j].data());
+  keys.front().assign(c.pair.from.begin(), c.pair.from.end());
+  keys.back().assign(c.pair.to.begin(), c.pair.to.end());
+  return keys;
+}
+
 // Every key is met: the ARAP shapes at t = j/(2K) within the float rounding
-// of the records (1e-6 of the diagonal), the ends bit for bit; the plan's
-// report says how close, and the segments are laid out segment-major.
+// of the records (1e-6 of the diagonal), the ends bit for bit; but the middle
+// key of a chord (keyed_plan.h step 3: a line record), missed by at most
+// min(|AB|, |BC|) (its distance to the chord AC is no more than to A or C);
+// the plan's report says how close, and the segments are laid out
+// segment-major.
 TEST(KeyedPlan, MeetsEveryKeyAndTheEndsExactly) {
   const BentCapsule& c = bentCapsule();
   const size_t n = c.pair.vertexCount();
-  const double diagonal = boundingDiagonal(c.pair);
-  for (uint32_t segments : {1u, 2u, 3u, 4u}) {
+  const double diagonal = boundingDiagonal(c.pair), rounding = 2e-6 * diagonal;
+  for (uint32_t segments : {1u, 2u, 3u, 4u, 6u, 8u}) {
     Plan plan;
     ASSERT_TRUE(buildKeyedPlan(c.pair, c.arap, segments, 0, &plan).ok());
     ASSERT_EQ(plan.segments, segments);
     ASSERT_EQ(plan.records.size(), segments * n);
     ASSERT_EQ(plan.vertexCount(), n);
-    EXPECT_TRUE(plan.report.keyed.used);
-    EXPECT_LE(plan.report.keyed.key_error_max, 1e-6 * diagonal);
+    const KeyedFit& fit = plan.report.keyed;
+    EXPECT_TRUE(fit.used);
+    EXPECT_LE(fit.key_error_max, 1e-6 * diagonal);
     EXPECT_TRUE(sameBits(evaluate(plan, 0.0f, Evaluation::Keyed), c.pair.from));
     EXPECT_TRUE(sameBits(evaluate(plan, 1.0f, Evaluation::Keyed), c.pair.to));
+    const std::vector<std::vector<glm::dvec3>> keys = keysOf(c, segments);
+    size_t misses = 0;
+    double worst_miss = 0.0;
     for (uint32_t j = 1; j < 2 * segments; ++j) {
-      const double t = double(j) / double(2 * segments);
-      std::vector<glm::dvec3> key(n);
-      c.arap.shape(double(float(t)), key.data());
-      const std::vector<glm::vec3> got = evaluate(plan, float(t), Evaluation::Keyed);
-      double worst = 0.0;
-      for (size_t v = 0; v < n; ++v) worst = std::max(worst, glm::length(glm::dvec3(got[v]) - key[v]));
-      EXPECT_LE(worst, 2e-6 * diagonal) << segments << " segments, key " << j;
+      const float t = float(double(j) / double(2 * segments));
+      const std::vector<glm::vec3> got = evaluate(plan, t, Evaluation::Keyed);
+      const uint32_t k = (j - 1) / 2;
+      for (size_t v = 0; v < n; ++v) {
+        const double error = glm::length(glm::dvec3(got[v]) - keys[j][v]);
+        if (error <= rounding) continue;
+        ASSERT_EQ(j % 2, 1u) << segments << " segments: end key " << j << ", vertex " << v;
+        ASSERT_EQ(gpu::morphKind(plan.axes[k * n + v]), gpu::MORPH_KIND_LINE) << segments << " segments, vertex " << v;
+        const glm::dvec3 &a = keys[j - 1][v], &b = keys[j][v], &cc = keys[j + 1][v];
+        EXPECT_LE(error, std::min(glm::length(b - a), glm::length(cc - b)) + rounding) << segments << " " << v;
+        ++misses;
+        worst_miss = std::max(worst_miss, error);
+      }
     }
+    EXPECT_LE(misses, fit.chords) << segments;
+    EXPECT_LE(worst_miss, fit.chord_miss_max + rounding) << segments;
+  }
+}
+
+double toSegment(const glm::dvec3& x, const glm::dvec3& p, const glm::dvec3& q) {
+  const glm::dvec3 d = q - p;
+  const double s = glm::dot(d, d) > 0.0 ? std::clamp(glm::dot(x - p, d) / glm::dot(d, d), 0.0, 1.0) : 0.0;
+  return glm::length(x - (p + s * d));
+}
+
+// Between its keys A, B, C a segment stays within 1.2 × their spread s (the
+// largest distance between two of them) of the polyline A → B → C. Why: an
+// arc of θ ≤ π is within its sagitta (|AC|/2·tan(θ/4) ≤ |AC|/2) of the chord
+// AC, whose points are within |AC|/2 of A or C: within |AC| ≤ s; a chord
+// within |AC|/2; a loop (θ > π) is kept only if its 31 sampled points stray
+// by at most s (keyed_plan.h step 3), and it holds two antipodal points
+// within s + 0.1·r of polyline points (the distance moves by at most r·π/32
+// between samples), points at most s apart, so 2r ≤ 3s + 0.2r, r ≤ 1.67·s,
+// and between samples it strays by at most s + 0.1·r ≤ 1.17·s. A loop
+// through nearly collinear keys, the circle's radius far beyond s, fails this.
+TEST(KeyedPlan, StaysNearItsKeysBetweenThem) {
+  const BentCapsule& c = bentCapsule();
+  const size_t n = c.pair.vertexCount();
+  const double rounding = 2e-6 * boundingDiagonal(c.pair);
+  for (uint32_t segments : {1u, 2u, 3u, 4u, 6u, 8u}) {
+    Plan plan;
+    ASSERT_TRUE(buildKeyedPlan(c.pair, c.arap, segments, 0, &plan).ok());
+    const std::vector<std::vector<glm::dvec3>> keys = keysOf(c, segments);
+    double worst = 0.0;  // the largest stray over the spread
+    for (uint32_t k = 0; k < segments; ++k)
+      for (int i = 1; i < 32; ++i) {
+        const float t = float((double(k) + double(i) / 32.0) / double(segments));
+        const std::vector<glm::vec3> got = evaluate(plan, t, Evaluation::Keyed);
+        for (size_t v = 0; v < n; ++v) {
+          const glm::dvec3 &a = keys[2 * k][v], &b = keys[2 * k + 1][v], &cc = keys[2 * k + 2][v];
+          const double spread = std::max({glm::length(b - a), glm::length(cc - a), glm::length(cc - b)});
+          const glm::dvec3 x(got[v]);
+          const double stray = std::min(toSegment(x, a, b), toSegment(x, b, cc));
+          ASSERT_LE(stray, 1.2 * spread + rounding) << segments << " segments, segment " << k << ", vertex " << v;
+          if (spread > 1e3 * rounding) worst = std::max(worst, stray / spread);
+        }
+      }
+    EXPECT_GT(worst, 0.0) << segments;
   }
 }
 

@@ -110,7 +110,9 @@ void addPlanDetails(const MeshPair& pair, const Morph& morph, nlohmann::ordered_
     const KeyedFit& k = plan.report.keyed;
     (*report)["keyed"] = {{"segments", k.segments},
                           {"key_error_max", k.key_error_max},
-                          {"key_error_max_over_diagonal", diagonal > 0.0 ? k.key_error_max / diagonal : 0.0}};
+                          {"key_error_max_over_diagonal", diagonal > 0.0 ? k.key_error_max / diagonal : 0.0},
+                          {"chords", k.chords},
+                          {"chord_miss_max", k.chord_miss_max}};
     addArapStats(k.arap, &(*report)["keyed"]);
   }
 }

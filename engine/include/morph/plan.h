@@ -125,8 +125,13 @@ struct KeyedFit {
   uint32_t segments = 0;      ///< K
   /// The largest |evaluated − key| over the segments' middle and end keys,
   /// evaluated in float as the evaluators do (the start keys are exact: the
-  /// records hold them), in the mesh's length unit.
+  /// records hold them), in the mesh's length unit; but the chords' middle keys.
   double key_error_max = 0.0;
+  /// Segments whose circle through the keys would have looped far beyond
+  /// them, now the chord from their start to their end key (keyed_plan.h,
+  /// step 3), and the largest |evaluated − middle key| among them.
+  size_t chords = 0;
+  double chord_miss_max = 0.0;
   ArapStats arap;             ///< what the ARAP preprocessing found
 };
 

@@ -22,6 +22,29 @@ double angleAbout(const glm::dvec3& n, const glm::dvec3& x, const glm::dvec3& y)
 
 double clampTiming(double f) { return std::clamp(f, kKeyedTimingMin, 1.0 - kKeyedTimingMin); }
 
+// The distance from x to the segment from p to q.
+double toSegment(const glm::dvec3& x, const glm::dvec3& p, const glm::dvec3& q) {
+  const glm::dvec3 d = q - p;
+  const double d2 = glm::dot(d, d);
+  const double s = d2 > 0.0 ? std::clamp(glm::dot(x - p, d) / d2, 0.0, 1.0) : 0.0;
+  return glm::length(x - (p + s * d));
+}
+
+// How far the arc from a by theta about the unit n round `centre` strays from
+// the polyline a → b → c: the largest distance from it of the arc's points at
+// the angles theta·i/kKeyedLoopSamples (keyed_plan.h, step 3).
+double loopStray(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& centre,
+                 const glm::dvec3& n, double theta) {
+  const glm::dvec3 e1 = a - centre, e2 = glm::cross(n, e1);
+  double worst = 0.0;
+  for (int i = 1; i < kKeyedLoopSamples; ++i) {
+    const double phi = theta * double(i) / double(kKeyedLoopSamples);
+    const glm::dvec3 x = centre + std::cos(phi) * e1 + std::sin(phi) * e2;
+    worst = std::max(worst, std::min(toSegment(x, a, b), toSegment(x, b, c)));
+  }
+  return worst;
+}
+
 // The keys X_j, j = 0 … 2K: the pair's own positions at the ends, the ARAP
 // solves in between (one multi-column solve of the factorisation,
 // ArapInterpolation::shapes, bit for bit shape() at each key).
@@ -42,9 +65,15 @@ std::vector<std::vector<glm::dvec3>> solveKeys(const MeshPair& pair, const ArapI
 // The largest float below 2π, the largest turn a keyed record stores.
 const float kBelowTwoPi = 6.28318501f;
 
-// Vertex v's arcs of every segment, packed, and its largest key error.
+// What one worker found: the largest key error, the chords and their misses.
+struct FitPart {
+  double key_error = 0.0, chord_miss = 0.0;
+  size_t chords = 0;
+};
+
+// Vertex v's arcs of every segment, packed, and their key errors.
 void packVertex(const std::vector<std::vector<glm::dvec3>>& keys, const MeshPair& pair, size_t v, double tiny,
-                Plan* plan, double* key_error) {
+                Plan* plan, FitPart* fit) {
   const size_t n = pair.vertexCount();
   for (uint32_t k = 0; k < plan->segments; ++k) {
     const glm::dvec3& a = keys[2 * k][v];
@@ -55,7 +84,8 @@ void packVertex(const std::vector<std::vector<glm::dvec3>>& keys, const MeshPair
     const glm::vec3 a_float = k == 0 ? pair.from[v] : glm::vec3(a);
     const glm::vec3 c_float = k + 1 == plan->segments ? pair.to[v] : glm::vec3(c);
     double timing = 0.5;
-    Arc arc = keyedArc(glm::dvec3(a_float), b, c, tiny, &timing);
+    bool chord = false;
+    Arc arc = keyedArc(glm::dvec3(a_float), b, c, tiny, &timing, &chord);
     gpu::MorphArcRecord& record = plan->records[k * n + v];
     uint32_t& word = plan->axes[k * n + v];
     // packArc stores θ below π; a keyed arc's may be up to 2π (stored below).
@@ -73,14 +103,21 @@ void packVertex(const std::vector<std::vector<glm::dvec3>>& keys, const MeshPair
     record.radius_axial.w = float(timing);
     const glm::dvec3 mid(gpu::morphArcKeyed(record, word, 0.5f));
     const glm::dvec3 end(gpu::morphArcKeyed(record, word, 1.0f));
-    *key_error = std::max({*key_error, glm::length(mid - b), glm::length(end - glm::dvec3(c_float))});
+    fit->key_error = std::max(fit->key_error, glm::length(end - glm::dvec3(c_float)));
+    if (chord) {
+      ++fit->chords;
+      fit->chord_miss = std::max(fit->chord_miss, glm::length(mid - b));
+    } else {
+      fit->key_error = std::max(fit->key_error, glm::length(mid - b));
+    }
   }
 }
 
 }  // namespace
 
-Arc keyedArc(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double tiny, double* timing) {
+Arc keyedArc(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double tiny, double* timing, bool* chord) {
   Arc arc;
+  if (chord) *chord = false;
   const glm::dvec3 u = b - a, v = c - a;
   const double len2 = glm::dot(v, v);
   *timing = 0.5;
@@ -111,7 +148,12 @@ Arc keyedArc(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, doub
     const glm::dvec3 centre = a + glm::cross(glm::dot(u, u) * v - len2 * u, w) / (2.0 * w2);
     const glm::dvec3 ea = a - centre;
     const double alpha = angleAbout(n, ea, b - centre), theta = angleAbout(n, ea, c - centre);
-    if (theta >= 1e-9 && alpha > 0.0 && alpha < theta) {
+    // A loop (beyond a half turn) that strays from the keys' polyline
+    // farther than the keys are apart: the chord AC instead (step 3).
+    const double spread = std::sqrt(std::max({glm::dot(u, u), len2, glm::dot(c - b, c - b)}));
+    const bool loop = theta > kPi && loopStray(a, b, c, centre, n, theta) > spread;
+    if (loop && chord) *chord = true;
+    if (theta >= 1e-9 && alpha > 0.0 && alpha < theta && !loop) {
       arc.theta = theta;
       arc.centre = centre;
       arc.axis = n;
@@ -144,14 +186,18 @@ Status buildKeyedPlan(const MeshPair& pair, const ArapInterpolation& arap, uint3
   // Per vertex in chunks; the maxima and counts combine in worker order.
   constexpr size_t kChunk = 512;
   const unsigned workers = detail::workersFor(threads, n, kChunk, 1);
-  std::vector<double> errors(workers, 0.0);
+  std::vector<FitPart> parts(workers);
   detail::ChunkQueue queue(n, kChunk);
   detail::runWorkers(workers, [&](unsigned w) {
     size_t begin = 0, end = 0;
     while (queue.take(&begin, &end))
-      for (size_t v = begin; v < end; ++v) packVertex(keys, pair, v, tiny, &plan, &errors[w]);
+      for (size_t v = begin; v < end; ++v) packVertex(keys, pair, v, tiny, &plan, &parts[w]);
   });
-  for (unsigned w = 0; w < workers; ++w) fit.key_error_max = std::max(fit.key_error_max, errors[w]);
+  for (const FitPart& part : parts) {
+    fit.key_error_max = std::max(fit.key_error_max, part.key_error);
+    fit.chord_miss_max = std::max(fit.chord_miss_max, part.chord_miss);
+    fit.chords += part.chords;
+  }
   PlaneTrial trial;
   trial.plane = Plane{"ARAP keyed arcs", glm::dvec3(0.0)};
   for (size_t v = 0; v < n; ++v) {

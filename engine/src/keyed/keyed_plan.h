@@ -13,15 +13,28 @@
 //     with the timing f = (angle A→B)/(angle A→C) in the record
 //     (morph/plan_layout.h "Keyed plans"), so that the segment passes through
 //     A at its start, B at its middle and C at its end: every key is met to
-//     float rounding, t = 0 and t = 1 bit for bit;
+//     float rounding (but the middle key of a chord, step 3), t = 0 and t = 1
+//     bit for bit;
 //  3. the arc may turn by up to 2π (θ stored below 2π): a path that goes out
 //     and comes back within one segment (ARAP moves a fixed part of a bend
 //     and puts it back) is the circle through its keys the long way round;
 //     A = C with B apart is the circle on the diameter AB (in a plane chosen
-//     from AB alone), f = 1/2. Collinear keys (the circle's turn below
-//     1e-9 rad) give a line with f the fraction of AC covered at B,
-//     projected (clamped to [2^-20, 1 − 2^-20], the timing's domain); all
-//     three keys within `tiny` of each other, a stationary vertex.
+//     from AB alone), f = 1/2. But a loop (θ > π) through keys that are
+//     nearly in a line is a circle far larger than the keys' spread: the
+//     vertex would swing round it between the keys (on the bent tongue at
+//     K = 6, 0.6 % of the diagonal from ARAP's path, edges stretched by a
+//     quarter). Where the loop strays from the polyline A → B → C (its
+//     largest distance from it at kKeyedLoopSamples − 1 points evenly spaced
+//     in angle) farther than the largest distance between two of the keys,
+//     the segment is the chord AC instead, f the fraction of AC at B's
+//     nearest point on it: B is then missed by its distance to the chord,
+//     at most min(|AB|, |BC|), less than the loop strayed
+//     (KeyedFit::chords, chord_miss_max). A loop whose keys are spread
+//     round it, as the diameter circle (it strays by its radius, |AB|/2),
+//     stays a loop. Collinear keys (the circle's turn below 1e-9 rad) give a
+//     line with f the fraction of AC covered at B, projected (clamped to
+//     [2^-20, 1 − 2^-20], the timing's domain), as the chord does; all three
+//     keys within `tiny` of each other, a stationary vertex.
 // The per-frame cost is that of the uniform arcs: one segment's records
 // (36 bytes per vertex), one division more. Memory: K records per vertex.
 // Why three keys per segment and not two: a circle needs three points, and
@@ -47,12 +60,19 @@ constexpr uint32_t kMaxKeyedSegments = 8;
 /// The smallest timing value (and 1 minus the largest): keeps g(s) defined.
 constexpr double kKeyedTimingMin = 0x1p-20;
 
+/// A loop's (a segment's arc beyond a half turn) stray from the keys'
+/// polyline is measured at its kKeyedLoopSamples − 1 points at the angles
+/// θ·i/kKeyedLoopSamples, 0 < i < kKeyedLoopSamples (the header's step 3).
+constexpr int kKeyedLoopSamples = 32;
+
 /// One segment's arc through a, b, c (the header's step 2 and 3), in double
 /// precision, and its timing f in (0, 1) (written to `timing`). `tiny` is the
 /// length below which two points are the same (1e-12 × the pair's bounding
 /// diagonal). Arc::theta is in (0, 2π] here (2π: the diameter circle), not
 /// below π as for the other builders: the packing stores it below 2π.
-Arc keyedArc(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double tiny, double* timing);
+/// `chord` (optional) is set where a loop gave way to the chord AC (step 3).
+Arc keyedArc(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double tiny, double* timing,
+             bool* chord = nullptr);
 
 /// Builds the keyed plan of `segments` (1 … kMaxKeyedSegments) segments from
 /// an ARAP interpolation of `pair`, with `threads` threads for the packing (0: one per core; the plan is the same for every value).
