@@ -185,7 +185,7 @@ scope: which parts choose a plane of their own: "mesh" (the paper),
     vertices' rotation axes differ); not "mesh" only with linear, paper, uniform.
 threads: preprocessing threads, 0 for one per core (the plan is the same for
     every value).
-segments: with keyed, the arc segments per vertex, 1 to 8.
+segments: with keyed, the arc segments per vertex, 1 to 16.
 device: where frame() and frames() evaluate: "cpu" (the engine's CPU
     evaluator, bit for bit), "gpu" (the Vulkan compute kernel, as
     `morph run --device gpu`: within gpu_tolerance(t) of the CPU, exact at

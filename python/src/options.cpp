@@ -56,8 +56,9 @@ MethodSpec methodByName(const std::string& name) {
 PlanOptions planOptions(const MethodSpec& method, const py::object& planes, const std::string& normals,
                         const std::string& scope, long threads, long segments) {
   PlanOptions options;
-  if (segments < 1 || segments > 8)
-    throw py::value_error("segments must be between 1 and 8 (got " + std::to_string(segments) + ")");
+  if (segments < 1 || segments > long(kMaxKeyedSegments))
+    throw py::value_error("segments must be between 1 and " + std::to_string(kMaxKeyedSegments) + " (got " +
+                          std::to_string(segments) + ")");
   options.segments = uint32_t(segments);
   options.centres = method.centres();
   options.planes = planeList(planes);

@@ -20,7 +20,7 @@ MethodSpec methodByName(const std::string& name);
 /// one normal (x, y, z) or K normals as a (K, 3) array (each through
 /// parsePlane); `normals` a parseNormalWeighting name; `scope` "mesh",
 /// "parts" or "regions" (not "mesh" only for methods that use planes);
-/// `threads` ≥ 0 (0: one per core); `segments` 1 … 8 (keyed).
+/// `threads` ≥ 0 (0: one per core); `segments` 1 … kMaxKeyedSegments (16; keyed).
 PlanOptions planOptions(const MethodSpec& method, const py::object& planes, const std::string& normals,
                         const std::string& scope, long threads, long segments = 4);
 

@@ -93,7 +93,7 @@ BAD_RIG_CASES = [
      "a rig's method must be keyed, paper, uniform, linear or axis (got 'arap')"),
     ("method_midpoint", lambda: morph.Rig(V, TARGETS, T, method="midpoint"),
      "a rig's method must be keyed, paper, uniform, linear or axis (got 'midpoint')"),
-    ("segments_zero", lambda: morph.Rig(V, TARGETS, T, segments=0), "segments must be between 1 and 8 (got 0)"),
+    ("segments_zero", lambda: morph.Rig(V, TARGETS, T, segments=0), "segments must be between 1 and 16 (got 0)"),
     ("method_unknown", lambda: morph.Rig(V, TARGETS, T, method="cubic"),
      "'cubic' is not linear, paper, uniform, axis, midpoint, keyed or arap"),
     ("target_short", lambda: morph.Rig(V, {"bend": TARGETS["bend"][:-1]}, T),

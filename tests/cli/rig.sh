@@ -64,8 +64,8 @@ one_line_no_output "bad method" "--method must be keyed, paper, uniform, linear 
   "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --method curvy
 one_line_no_output "midpoint is not a rig method" "--method must be keyed" \
   "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --method midpoint
-one_line_no_output "bad segments" "--segments must be 1 to 8 (got 9)" \
-  "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --segments 9
+one_line_no_output "bad segments" "--segments must be 1 to 16 (got 17)" \
+  "$morph" rig neutral.obj shapes/twist.obj --weights w.csv --segments 17
 
 # keyed, the default: its endpoints are the targets; ARAP moves more of the
 # tube than the target does (the bottom rings bend on the way), so the report

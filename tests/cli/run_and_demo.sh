@@ -54,7 +54,7 @@ check "help lists options" '"$morph" run --help | grep -q -- "--planes"'
 "$morph" run "$sliver" "$sliver" -o sliver_out >out.txt 2>err.txt
 rc=$?
 check "default method on an unsolvable pair: one line, nothing written" '[ $rc -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "obj_arap_sliver.obj: ARAP preprocessing (--method keyed, midpoint, arap): the system matrix is not positive definite" err.txt && [ ! -e sliver_out ] && [ ! -s out.txt ]'
-check "--segments out of range is a usage error" '"$morph" run a.obj b.obj -o seg -n 3 --segments 9 2>err.txt; [ $? -eq 2 ] && grep -q "segments must be between 1 and 8 (got 9)" err.txt && [ ! -e seg ]'
+check "--segments out of range is a usage error" '"$morph" run a.obj b.obj -o seg -n 3 --segments 17 2>err.txt; [ $? -eq 2 ] && grep -q "segments must be between 1 and 16 (got 17)" err.txt && [ ! -e seg ]'
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -355,11 +355,11 @@ TEST(KeyedPlan, DefaultMethodAndSegmentRange) {
   EXPECT_EQ(defaultMethod().evaluation(), Evaluation::Keyed);
   const BentCapsule& c = bentCapsule();
   PlanOptions options;
-  options.segments = 9;
+  options.segments = 17;
   Morph m;
   const Status s = Morph::create(c.pair, defaultMethod(), options, &m);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.message, "keyed: 9 segments is not 1 … 8");
+  EXPECT_EQ(s.message, "keyed: 17 segments is not 1 … 16");
   options.segments = 2;
   ASSERT_TRUE(Morph::create(c.pair, defaultMethod(), options, &m).ok());
   EXPECT_EQ(m.plan().segments, 2u);

@@ -169,8 +169,8 @@ TEST(RigKeyed, KeyedGoesWithArapKeysOnly) {
   EXPECT_EQ(s.message, "keyed: a rig's Evaluation::Keyed and Centres::ArapKeys go together");
   s = buildRig(cube, {{"a", a}}, keyedOptions(2), Evaluation::Uniform, &rig);
   EXPECT_FALSE(s.ok());
-  s = buildRig(cube, {{"a", a}}, keyedOptions(9), Evaluation::Keyed, &rig);
-  EXPECT_EQ(s.message.rfind("a: keyed: 9 segments", 0), 0u) << s.message;
+  s = buildRig(cube, {{"a", a}}, keyedOptions(17), Evaluation::Keyed, &rig);
+  EXPECT_EQ(s.message.rfind("a: keyed: 17 segments", 0), 0u) << s.message;
 }
 
 TEST(RigKeyed, IctFaceShapesAreTheirMorphsFrames) {

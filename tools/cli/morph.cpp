@@ -71,7 +71,7 @@ int morphMain(int argc, char** argv) {
                       "only: the quality reference)")
       ->capture_default_str();
   run_cmd->add_option("--segments", run.segments,
-                      "with --method keyed: arc segments per vertex, 1 to 8 (more follow ARAP closer; each adds "
+                      "with --method keyed: arc segments per vertex, 1 to 16 (more follow ARAP closer; each adds "
                       "32 bytes per vertex to the plan, not to a frame's reads)")
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();

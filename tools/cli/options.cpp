@@ -28,7 +28,7 @@ void addPairOptions(CLI::App* cmd, PairCli* o) {
   cmd->add_option("--target", o->input.target, "glTF morph target: name (extras.targetNames) or 0-based index");
   cmd->add_option("--planes", o->planes, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
   cmd->add_option("--plane", o->plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
-  cmd->add_option("--segments", o->input.segments, "with keyed: arc segments per vertex, 1 to 8")
+  cmd->add_option("--segments", o->input.segments, "with keyed: arc segments per vertex, 1 to 16")
       ->capture_default_str();
   cmd->add_option("--normals", o->normals, "vertex normal weighting: paper, gouraud, angle, area")->capture_default_str();
 }

@@ -70,8 +70,8 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
   }
   plan_options->centres = spec.centres();
   *method = spec.evaluation();
-  if (o.segments < 1 || o.segments > 8) {
-    std::fprintf(stderr, "morph rig: --segments must be 1 to 8 (got %d)\n", o.segments);
+  if (o.segments < 1 || o.segments > int(kMaxKeyedSegments)) {
+    std::fprintf(stderr, "morph rig: --segments must be 1 to %u (got %d)\n", kMaxKeyedSegments, o.segments);
     return 2;
   }
   plan_options->segments = uint32_t(o.segments);
@@ -329,7 +329,7 @@ void registerRig(CLI::App& app, int* exit_code) {
                   "entry; on the ICT face 8–14 s of preprocessing against 4 s for uniform), paper, uniform, linear "
                   "or axis (as in morph run)")
       ->capture_default_str();
-  cmd->add_option("--segments", o->segments, "with --method keyed: arc segments per target and vertex, 1 to 8")
+  cmd->add_option("--segments", o->segments, "with --method keyed: arc segments per target and vertex, 1 to 16")
       ->capture_default_str();
   cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target: 3, 9 or 12")
       ->capture_default_str();

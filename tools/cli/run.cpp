@@ -73,8 +73,9 @@ Status explainArapFailure(const Status& status, const std::string& from) {
 }
 
 Status segmentsOption(int segments, PlanOptions* plan_options) {
-  if (segments < 1 || segments > 8)
-    return Status::failure("--segments must be between 1 and 8 (got " + std::to_string(segments) + ")");
+  if (segments < 1 || segments > int(kMaxKeyedSegments))
+    return Status::failure("--segments must be between 1 and " + std::to_string(kMaxKeyedSegments) + " (got " +
+                           std::to_string(segments) + ")");
   plan_options->segments = uint32_t(segments);
   return Status::success();
 }

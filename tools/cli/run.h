@@ -52,7 +52,7 @@ struct RunOptions {
   int segments = 4;
 };
 
-/// --segments: K in 1 … 8 into plan_options->segments; fails with a one-line
+/// --segments: K in 1 … kMaxKeyedSegments (16) into plan_options->segments; fails with a one-line
 /// message naming the option.
 Status segmentsOption(int segments, PlanOptions* plan_options);
 

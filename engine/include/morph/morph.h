@@ -130,7 +130,8 @@ struct PlanOptions {
   PlaneScope scope = PlaneScope::Mesh;
   /// The region rule's thresholds (PlaneScope::Regions only).
   RegionOptions regions;
-  /// Centres::ArapKeys only: the number K of arc segments per vertex, 1 … 8
+  /// Centres::ArapKeys only: the number K of arc segments per vertex, 1 …
+  /// kMaxKeyedSegments (16, morph/plan.h)
   /// (buildPlan fails outside). The plan holds K records per vertex; a frame
   /// reads one segment's. Default 4, chosen by measurement (docs/measurements.md).
   uint32_t segments = 4;
@@ -140,7 +141,7 @@ struct PlanOptions {
 /// per-vertex axes (VertexAxis), the ARAP midpoint arcs (ArapMidpoint) or
 /// the keyed ARAP arcs (ArapKeys). Fails with one line: an empty plane list
 /// (Planes), an ARAP factorisation that fails ("arap: …", ArapMidpoint and
-/// ArapKeys), a segment count outside 1 … 8 ("keyed: …").
+/// ArapKeys), a segment count outside 1 … kMaxKeyedSegments ("keyed: …").
 Status buildPlan(const MeshPair& pair, const PlanOptions& options, Plan* out);
 
 /// The paper's pipeline for one given plane only, with its single trial

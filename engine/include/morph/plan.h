@@ -162,6 +162,9 @@ struct PlanReport {
   const PlaneTrial& chosenTrial() const { return trials[chosen]; }
 };
 
+/// The most segments a keyed plan may have (PlanOptions::segments, 1 … this).
+constexpr uint32_t kMaxKeyedSegments = 16;
+
 /// The plan: the per-vertex payload the per-frame evaluation reads, in the
 /// GPU's layout (morph/plan_layout.h), and beside it the report.
 struct Plan {

@@ -54,9 +54,6 @@
 
 namespace morph {
 
-/// The largest number of segments a keyed plan may have.
-constexpr uint32_t kMaxKeyedSegments = 8;
-
 /// The smallest timing value (and 1 minus the largest): keeps g(s) defined.
 constexpr double kKeyedTimingMin = 0x1p-20;
 
