@@ -84,7 +84,7 @@ void BM_KeyedMorph(benchmark::State& state) {
   state.counters["vertices"] = double(pair.vertexCount());
 }
 BENCHMARK(BM_KeyedMorph)
-    ->ArgNames({"vertices", "segments"})->Args({10002, 2})->Args({100002, 2})->Args({100002, 4})
+    ->ArgNames({"vertices", "segments"})->Args({10002, 2})->Args({100002, 2})->Args({100002, 4})->Args({100002, 12})
     ->Args({1000002, 2})->Iterations(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace

@@ -167,7 +167,7 @@ One morph of one mesh pair by one method: the preprocessing runs once, here,
 and frame(t) gives the shape at any t (the engine's CPU reference).
 
 Morph(v_from, v_to, triangles, method="keyed", planes=12, normals="paper",
-      scope="mesh", threads=0, segments=4, device="cpu", validation=False)
+      scope="mesh", threads=0, segments=12, device="cpu", validation=False)
 
 v_from, v_to: (V, 3) float32 arrays, the initial and the target shape (float64
     is accepted and rounded to float32; any strides). Vertex i of one
@@ -205,7 +205,7 @@ runs.
 )doc")
       .def(py::init(&createMorph), py::arg("v_from"), py::arg("v_to"), py::arg("triangles"),
            py::arg("method") = "keyed", py::arg("planes") = 12, py::arg("normals") = "paper",
-           py::arg("scope") = "mesh", py::arg("threads") = 0, py::arg("segments") = 4, py::arg("device") = "cpu",
+           py::arg("scope") = "mesh", py::arg("threads") = 0, py::arg("segments") = 12, py::arg("device") = "cpu",
            py::arg("validation") = false)
       .def("frame", &frame, py::arg("t"), py::arg("out") = py::none(), R"doc(
 The shape at t as a new (V, 3) float32 array (or written into `out`, a

@@ -22,7 +22,7 @@ MethodSpec methodByName(const std::string& name);
 /// "parts" or "regions" (not "mesh" only for methods that use planes);
 /// `threads` ≥ 0 (0: one per core); `segments` 1 … kMaxKeyedSegments (16; keyed).
 PlanOptions planOptions(const MethodSpec& method, const py::object& planes, const std::string& normals,
-                        const std::string& scope, long threads, long segments = 4);
+                        const std::string& scope, long threads, long segments = 12);
 
 /// `t` as the engine's float; ValueError for NaN.
 float checkedT(double t, const char* name);

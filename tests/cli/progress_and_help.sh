@@ -30,7 +30,7 @@ else
 fi
 "$morph" run a.obj b.obj -o pipe -n 40 >out.txt 2>err.txt
 check "not a terminal: no progress" '[ ! -s err.txt ]'
-check "not a terminal: the last line is the summary" 'tail -n 1 out.txt | grep -q "^morph run: wrote 40 frames and report.json to pipe in [0-9.]* s (48 vertices, 80 triangles; keyed on cpu; 4 segments)"'
+check "not a terminal: the last line is the summary" 'tail -n 1 out.txt | grep -q "^morph run: wrote 40 frames and report.json to pipe in [0-9.]* s (48 vertices, 80 triangles; keyed on cpu; 12 segments)"'
 
 for cmd in $("$morph" --help | sed -n '/Subcommands:/,$p' | awk 'NR > 1 && /^  [a-z]/ { print $1 }'); do
   "$morph" "$cmd" --help >help.txt 2>&1

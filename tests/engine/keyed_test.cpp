@@ -308,6 +308,36 @@ TEST(KeyedPlan, FollowsTheArapPathBetweenTheKeys) {
   EXPECT_GT(diagonal, 0.0);
 }
 
+// Issue 12's targets with the default settings, on the demo's limb (a capsule
+// folded by 150°, the smooth bend where the circles between keys stretched
+// edges most: 3.7× ARAP's at K = 4): at every frame of `morph quality -n 41`
+// (t = k/40) and of a finer run (t = k/96), the mean distance to ARAP's
+// frame ≤ 0.1 % and the largest ≤ 2 % of the diagonal, the edge-length
+// distortion ≤ 1.1 × ARAP's and no more collapsed triangles than ARAP's.
+TEST(KeyedPlan, DefaultMeetsTheIssuesTargetsOnAFoldedLimb) {
+  const Mesh limb = capsuleMesh(16, 48, 6, 0.25, 4.0);
+  const MeshPair pair = pairOf(limb, bent(limb, 150.0 * kPi / 180.0, 1.4, 4.0));
+  ArapInterpolation arap;
+  ASSERT_TRUE(ArapInterpolation::create(pair, &arap).ok());
+  Morph keyed;
+  ASSERT_TRUE(Morph::create(pair, defaultMethod(), PlanOptions{}, &keyed).ok());
+  for (int last : {40, 96}) {
+    QualityMeter ours(pair), theirs(pair);
+    std::vector<glm::vec3> path(pair.vertexCount());
+    for (int k = 0; k <= last; ++k) {
+      const float t = float(k) / float(last);
+      arap.shape(double(t), path.data());
+      ours.add(t, keyed.frame(t), &path);
+      theirs.add(t, path);
+    }
+    const QualityMeasures &q = ours.result(), &a = theirs.result();
+    EXPECT_LE(q.max_path_mean, 1e-3) << last;
+    EXPECT_LE(q.max_path_vertex, 2e-2) << last;
+    EXPECT_LE(q.max_edge_distortion, 1.1 * a.max_edge_distortion) << last;
+    EXPECT_LE(q.max_collapsed, a.max_collapsed) << last;
+  }
+}
+
 // The batch evaluator gives the scalar reference's bits for keyed plans too.
 TEST(KeyedPlan, BatchIsBitIdenticalToTheReference) {
   const BentCapsule& c = bentCapsule();

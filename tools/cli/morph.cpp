@@ -72,7 +72,7 @@ int morphMain(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--segments", run.segments,
                       "with --method keyed: arc segments per vertex, 1 to 16 (more follow ARAP closer; each adds "
-                      "32 bytes per vertex to the plan, not to a frame's reads)")
+                      "36 bytes per vertex to the plan, not to a frame's reads)")
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes: 3, 9 or 12")->capture_default_str();
   run_cmd->add_option("--plane", run.plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");

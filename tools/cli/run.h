@@ -49,7 +49,7 @@ struct RunOptions {
   /// (PlanOptions::region_planes; paper, uniform and linear only).
   bool region_planes = false;
   /// `--segments K`: arc segments per vertex (PlanOptions::segments; keyed only).
-  int segments = 4;
+  int segments = 12;
 };
 
 /// --segments: K in 1 … kMaxKeyedSegments (16) into plan_options->segments; fails with a one-line

@@ -133,8 +133,10 @@ struct PlanOptions {
   /// Centres::ArapKeys only: the number K of arc segments per vertex, 1 …
   /// kMaxKeyedSegments (16, morph/plan.h)
   /// (buildPlan fails outside). The plan holds K records per vertex; a frame
-  /// reads one segment's. Default 4, chosen by measurement (docs/measurements.md).
-  uint32_t segments = 4;
+  /// reads one segment's. Default 12, the fewest that keep the edge lengths
+  /// within 1.1× ARAP's distortion on smooth bends (docs/measurements.md,
+  /// "Keyed arcs against the ARAP path").
+  uint32_t segments = 12;
 };
 
 /// The plan of `options.centres` for `pair`: the paper's pipeline (Planes), the
