@@ -35,7 +35,7 @@ class Morph:
         normals: str = "paper",
         scope: str = "mesh",
         threads: int = 0,
-        segments: int = 4,
+        segments: int = 12,
         device: str = "cpu",
         validation: bool = False,
     ) -> None: ...
