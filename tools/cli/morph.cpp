@@ -76,9 +76,9 @@ int morphMain(int argc, char** argv) {
       ->check(oneOf(methodChoices()))
       ->capture_default_str();
   run_cmd->add_option("--segments", run.segments,
-                      "with --method keyed: arc segments per vertex (more follow ARAP closer; each adds 32 bytes "
+                      "with --method keyed: arc segments per vertex (more follow ARAP closer; each adds 36 bytes "
                       "per vertex to the plan, not to a frame's reads)")
-      ->check(intRange(1, 8))
+      ->check(intRange(1, int(kMaxKeyedSegments)))
       ->capture_default_str();
   run_cmd->add_option("--planes", run.plane_count, "candidate transformation planes")
       ->check(oneOf({"3", "9", "12"}))

@@ -101,7 +101,7 @@ void addPairOptions(CLI::App* cmd, PairCli* o) {
       ->capture_default_str();
   cmd->add_option("--plane", o->plane, "one transformation plane by its normal X,Y,Z (overrides --planes)");
   cmd->add_option("--segments", o->input.segments, "with keyed: arc segments per vertex")
-      ->check(intRange(1, 8))
+      ->check(intRange(1, int(kMaxKeyedSegments)))
       ->capture_default_str();
   cmd->add_option("--normals", o->normals, "vertex normal weighting")
       ->check(oneOf({"paper", "gouraud", "angle", "area"}))

@@ -77,8 +77,8 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
   }
   plan_options->centres = spec.centres();
   *method = spec.evaluation();
-  if (o.segments < 1 || o.segments > 8) {
-    std::fprintf(stderr, "morph rig: --segments must be 1 to 8 (got %d)\n", o.segments);
+  if (o.segments < 1 || o.segments > int(kMaxKeyedSegments)) {
+    std::fprintf(stderr, "morph rig: --segments must be 1 to %u (got %d)\n", kMaxKeyedSegments, o.segments);
     return 2;
   }
   plan_options->segments = uint32_t(o.segments);
@@ -421,7 +421,7 @@ void registerRig(CLI::App& app, int* exit_code) {
       ->check(oneOf({"keyed", "paper", "uniform", "linear", "axis"}))
       ->capture_default_str();
   cmd->add_option("--segments", o->segments, "with --method keyed: arc segments per target and vertex")
-      ->check(intRange(1, 8))
+      ->check(intRange(1, int(kMaxKeyedSegments)))
       ->capture_default_str();
   cmd->add_option("--planes", o->plane_count, "candidate transformation planes per target")
       ->check(oneOf({"3", "9", "12"}))
