@@ -165,15 +165,16 @@ void BM_MemoryArapCreateAndKeys(benchmark::State& state) {
 
 void BM_MemoryKeyedMorph(benchmark::State& state) {
   // The whole keyed preprocessing through the public API (Morph::create with
-  // K = 2): ARAP create, the three interior keys, the arcs and the checks;
-  // the Morph (its plan of K records per vertex) is retained.
+  // K = state.range(0): 2, and 12, the default): ARAP create, the 2K − 1
+  // interior keys, the arcs and the checks; the Morph (its plan of K records
+  // per vertex) is retained.
   MeshPair pair;
   Morph m;
   measure(
       state, [&] { pair = makePair1M(); return pair.vertexCount(); },
       [&] {
         PlanOptions options;
-        options.segments = 2;
+        options.segments = uint32_t(state.range(0));
         return bool(Morph::create(pair, MethodSpec{}, options, &m));
       });
 }
@@ -224,7 +225,7 @@ void BM_MemoryGpu(benchmark::State& state) {
 BENCHMARK(BM_MemoryMeshPair)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryPreprocess)->ArgNames({"planes"})->Arg(3)->Arg(12)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryArapCreateAndKeys)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MemoryKeyedMorph)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryKeyedMorph)->ArgNames({"segments"})->Arg(2)->Arg(12)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryEvaluateCpu)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryGpu)->Iterations(1)->Unit(benchmark::kMillisecond);
 
