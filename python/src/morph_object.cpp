@@ -205,7 +205,9 @@ runs.
 )doc")
       .def(py::init(&createMorph), py::arg("v_from"), py::arg("v_to"), py::arg("triangles"),
            py::arg("method") = "keyed", py::arg("planes") = 12, py::arg("normals") = "paper",
-           py::arg("scope") = "mesh", py::arg("threads") = 0, py::arg("segments") = 12, py::arg("device") = "cpu",
+           py::arg("scope") = "mesh", py::arg("threads") = 0,
+           py::arg("segments") = int(morph::PlanOptions{}.segments),  // the engine's default
+           py::arg("device") = "cpu",
            py::arg("validation") = false)
       .def("frame", &frame, py::arg("t"), py::arg("out") = py::none(), R"doc(
 The shape at t as a new (V, 3) float32 array (or written into `out`, a

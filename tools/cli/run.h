@@ -60,7 +60,7 @@ struct RunOptions {
   /// (PlanOptions::region_planes; paper, uniform and linear only).
   bool region_planes = false;
   /// `--segments K`: arc segments per vertex (PlanOptions::segments; keyed only).
-  int segments = 12;
+  int segments = int(PlanOptions{}.segments);
 };
 
 /// --segments: K in 1 … kMaxKeyedSegments (16) into plan_options->segments; fails with a one-line
