@@ -33,10 +33,12 @@ const Crowd& crowd() {
   static const Crowd c = [] {
     Crowd c;
     const test::BentRod rod = test::bentRod();
+    PlanOptions options;
+    options.segments = 4;  // the keyed plan's K, which the checks below reason about (not the default)
     for (MethodId id : {MethodId::Linear, MethodId::Paper, MethodId::Uniform, MethodId::Axis, MethodId::Midpoint,
                         MethodId::Keyed}) {
       Morph m;
-      EXPECT_TRUE(Morph::create(rod.pair, MethodSpec{id}, PlanOptions{}, &m).ok());
+      EXPECT_TRUE(Morph::create(rod.pair, MethodSpec{id}, options, &m).ok());
       c.morphs.push_back(std::move(m));
     }
     const Plan& u = c.morphs[2].plan();
