@@ -64,8 +64,10 @@ int fail(const std::string& message, int code = 1) {
   return exitCodeAfterFailure(code);
 }
 
-/// The plan options and kernel of --method, --planes and --segments, and
-/// --device checked; prints the error and returns 2 on a bad flag, else 0.
+/// The plan options and kernel of --method, --planes and --segments (their
+/// values already checked by the parser's validators, tools/cli/options.h),
+/// and the flags' combinations; prints the error and returns 2 on a bad
+/// one, else 0.
 int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* method) {
   // A rig's targets are plans evaluated on the GPU: not midpoint or arap
   // (keyed, whose ARAP solve per target gives a plan, is).
@@ -77,10 +79,6 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
   }
   plan_options->centres = spec.centres();
   *method = spec.evaluation();
-  if (o.segments < 1 || o.segments > int(kMaxKeyedSegments)) {
-    std::fprintf(stderr, "morph rig: --segments must be 1 to %u (got %d)\n", kMaxKeyedSegments, o.segments);
-    return 2;
-  }
   plan_options->segments = uint32_t(o.segments);
   plan_options->planes = candidatePlanes(o.plane_count);
   if (plan_options->planes.empty()) {
@@ -106,10 +104,6 @@ int rigPlanOptions(const RigOptions& o, PlanOptions* plan_options, Evaluation* m
   if (!(o.gltf_tolerance > 0.0) || !std::isfinite(o.gltf_tolerance) || !(o.fps > 0.0 && o.fps <= 1e6)) {
     std::fprintf(stderr, "morph rig: --gltf-tolerance and --fps must be positive numbers (got %g, %g)\n",
                  o.gltf_tolerance, o.fps);
-    return 2;
-  }
-  if (o.device != "cpu" && o.device != "gpu" && o.device != "auto") {
-    std::fprintf(stderr, "morph rig: --device must be cpu, gpu or auto (got '%s')\n", o.device.c_str());
     return 2;
   }
   return 0;
